@@ -1,0 +1,51 @@
+// Benchmarks: suites that time a fixed unit of work and measure its error, writing
+// rows in the DESIGN.md bench format. Benchmarks are programs, not tests: they
+// assert nothing; their numbers go in reports and notes.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sticky::bench {
+
+// One measured setting, as in DESIGN.md "bench rows".
+struct Row {
+  std::string suite;       // "cloth", "ik", "touch", "scenarios"
+  std::string case_name;   // what was measured, e.g. "curtain"
+  std::string impl;        // "sticky", or the peer's name ("mujoco-composite", "kdl")
+  int size = 0;            // suite-specific size (cloth grid side, active fingertips)
+  int iterations = 0;      // solver iterations of the setting
+  double time_us = 0;      // median wall time of one unit of work, microseconds
+  double sim_s = 0;        // simulated time one unit covers, seconds (0 if none)
+  double error = 0;        // the suite's error measure
+  std::string error_unit;  // e.g. "fraction", "m"
+  std::string settings;    // free text: the rest of the setting (substeps, damping...)
+};
+
+struct SuiteOptions {
+  bool quick = false;      // a short run (CI): fewer sizes and repetitions
+};
+
+using SuiteFn = std::function<std::vector<Row>(const SuiteOptions&)>;
+
+struct Suite {
+  std::string name;
+  SuiteFn run;
+};
+
+// Every suite `sticky bench` knows, in the order `bench all` runs them (suites.cpp).
+const std::vector<Suite>& suites();
+
+// Median of `reps` timed calls of fn, in microseconds. Calls fn `warmup` times first.
+double medianTimeUs(const std::function<void()>& fn, int reps, int warmup = 3);
+
+// Row writers. JSON: one object per line (.jsonl style); CSV with a header line.
+std::string rowToJson(const Row& r);
+void writeJsonLines(const std::string& path, const std::vector<Row>& rows);
+void writeCsv(const std::string& path, const std::vector<Row>& rows);
+// A fixed-width table for the terminal.
+std::string formatTable(const std::vector<Row>& rows);
+
+}  // namespace sticky::bench

@@ -1,0 +1,82 @@
+// Timing helper and writers for bench rows.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/bench.h"
+
+namespace sticky::bench {
+
+double medianTimeUs(const std::function<void()>& fn, int reps, int warmup) {
+  for (int i = 0; i < warmup; ++i) fn();
+  std::vector<double> us;
+  us.reserve(static_cast<size_t>(std::max(reps, 1)));
+  for (int i = 0; i < std::max(reps, 1); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    fn();
+    const auto t1 = std::chrono::steady_clock::now();
+    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
+  return us[us.size() / 2];
+}
+
+std::string rowToJson(const Row& r) {
+  nlohmann::ordered_json j;
+  j["suite"] = r.suite;
+  j["case"] = r.case_name;
+  j["impl"] = r.impl;
+  j["size"] = r.size;
+  j["iterations"] = r.iterations;
+  j["time_us"] = r.time_us;
+  j["sim_s"] = r.sim_s;
+  j["error"] = r.error;
+  j["error_unit"] = r.error_unit;
+  j["settings"] = r.settings;
+  return j.dump();
+}
+
+void writeJsonLines(const std::string& path, const std::vector<Row>& rows) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  for (const Row& r : rows) out << rowToJson(r) << '\n';
+}
+
+static std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+void writeCsv(const std::string& path, const std::vector<Row>& rows) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << "suite,case,impl,size,iterations,time_us,sim_s,error,error_unit,settings\n";
+  for (const Row& r : rows) {
+    out << csvField(r.suite) << ',' << csvField(r.case_name) << ',' << csvField(r.impl) << ','
+        << r.size << ',' << r.iterations << ',' << r.time_us << ',' << r.sim_s << ','
+        << r.error << ',' << csvField(r.error_unit) << ',' << csvField(r.settings) << '\n';
+  }
+}
+
+std::string formatTable(const std::vector<Row>& rows) {
+  std::ostringstream s;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-8s %-18s %-18s %5s %5s %12s %10s %12s %-9s %s\n", "suite",
+                "case", "impl", "size", "iter", "time_us", "sim_s", "error", "unit", "settings");
+  s << line;
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof line, "%-8s %-18s %-18s %5d %5d %12.3f %10.5f %12.4g %-9s %s\n",
+                  r.suite.c_str(), r.case_name.c_str(), r.impl.c_str(), r.size, r.iterations,
+                  r.time_us, r.sim_s, r.error, r.error_unit.c_str(), r.settings.c_str());
+    s << line;
+  }
+  return s.str();
+}
+
+}  // namespace sticky::bench

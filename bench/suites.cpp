@@ -1,0 +1,16 @@
+// The list of benchmark suites. Each suite lives in its own file.
+#include "bench/bench.h"
+
+namespace sticky::bench {
+
+
+// Suites of later modules are added here as they land (cloth_bench.cpp, ik_bench.cpp).
+
+const std::vector<Suite>& suites() {
+  static const std::vector<Suite> all = {
+    
+  };
+  return all;
+}
+
+}  // namespace sticky::bench

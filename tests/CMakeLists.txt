@@ -1,0 +1,25 @@
+# Catch2 v2 test programs, one per module, each registered test case by test case
+# with ctest (catch_discover_tests), so `ctest` counts and reports every case.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(sticky_catch_main STATIC catch_main.cpp)
+target_link_libraries(sticky_catch_main PUBLIC Catch2::Catch2)
+sticky_target(sticky_catch_main)
+
+# sticky_add_test(NAME SOURCES... LIBS libs...): one test program of Catch2 cases.
+function(sticky_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE sticky_catch_main ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE STICKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  sticky_target(${name})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                       PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(touch)
+add_subdirectory(cloth)
+add_subdirectory(teleop)
+add_subdirectory(app)
