@@ -2,9 +2,10 @@
 add_library(sticky_bench STATIC
   rows.cpp
   suites.cpp
+  touch_bench.cpp
 )
 target_include_directories(sticky_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sticky_bench
   PUBLIC sticky_touch
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE sticky_touch_tuio nlohmann_json::nlohmann_json PkgConfig::LIBLO Threads::Threads)
 sticky_target(sticky_bench)

@@ -4,3 +4,6 @@ add_library(sticky_touch STATIC
 )
 target_include_directories(sticky_touch PUBLIC ${PROJECT_SOURCE_DIR}/src)
 sticky_target(sticky_touch)
+
+add_subdirectory(io)
+add_subdirectory(tuio)

@@ -1,0 +1,126 @@
+// Touch suite: packet-to-frame latency of the live TUIO path. A sender thread sends
+// TUIO bundles (source, alive, set, fseq) over loopback with liblo; the main thread
+// polls the receiver as a simulation loop would and notes when each frame appears.
+// Latency = frame visible to the simulation thread - packet handed to the socket.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include <lo/lo.h>
+
+#include "bench/bench.h"
+#include "touch/tuio/tuio_receiver.h"
+
+namespace sticky::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct LatencyResult {
+  std::vector<double> us;  // per frame seen
+  std::uint64_t sent = 0, seen = 0;
+};
+
+// Sends `frames` frames at `rate_hz`, each moving one touch to u = k / frames.
+// `touches` touches per frame (the first one carries the index).
+LatencyResult measure(int frames, double rate_hz, int touches) {
+  touch::tuio::ReceiverSettings rs;
+  rs.port = 0;
+  touch::tuio::TuioReceiver rx(rs);
+  std::vector<Clock::time_point> sent_at(static_cast<size_t>(frames));
+  std::atomic<int> sent{0};
+  std::thread sender([&] {
+    lo_address to = lo_address_new("127.0.0.1", std::to_string(rx.port()).c_str());
+    const auto period = std::chrono::duration<double>(1.0 / rate_hz);
+    const auto t0 = Clock::now();
+    for (int k = 0; k < frames; ++k) {
+      std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(period * k));
+      lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+      lo_message src = lo_message_new();
+      lo_message_add(src, "ss", "source", "bench@127.0.0.1");
+      lo_bundle_add_message(b, "/tuio/2Dcur", src);
+      lo_message alive = lo_message_new();
+      lo_message_add_string(alive, "alive");
+      for (int i = 0; i < touches; ++i) lo_message_add_int32(alive, i + 1);
+      lo_bundle_add_message(b, "/tuio/2Dcur", alive);
+      for (int i = 0; i < touches; ++i) {
+        lo_message set = lo_message_new();
+        const float u = i == 0 ? static_cast<float>(k + 1) / static_cast<float>(frames + 1)
+                               : 0.1f + 0.001f * static_cast<float>(k % 100);
+        lo_message_add(set, "sifffff", "set", i + 1, u, 0.5f, 0.0f, 0.0f, 0.0f);
+        lo_bundle_add_message(b, "/tuio/2Dcur", set);
+      }
+      lo_message fseq = lo_message_new();
+      lo_message_add(fseq, "si", "fseq", k + 1);
+      lo_bundle_add_message(b, "/tuio/2Dcur", fseq);
+      sent_at[static_cast<size_t>(k)] = Clock::now();
+      lo_send_bundle(to, b);
+      lo_bundle_free_recursive(b);
+      sent = k + 1;
+    }
+    lo_address_free(to);
+  });
+  LatencyResult r;
+  int last_index = -1;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(frames / rate_hz + 2.0);
+  while (Clock::now() < deadline && last_index < frames - 1) {
+    for (const touch::TouchFrame& f : rx.take(0)) {
+      const auto now = Clock::now();
+      for (const touch::Touch& t : f.touches) {
+        if (t.id != 1) continue;
+        const int k = static_cast<int>(std::lround(t.u * (frames + 1))) - 1;
+        if (k > last_index && k < sent.load()) {
+          r.us.push_back(std::chrono::duration<double, std::micro>(now - sent_at[static_cast<size_t>(k)]).count());
+          last_index = k;
+          ++r.seen;
+        }
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+  sender.join();
+  r.sent = static_cast<std::uint64_t>(sent.load());
+  return r;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+}  // namespace
+
+std::vector<Row> runTouchBench(const SuiteOptions& opt) {
+  std::vector<Row> rows;
+  struct Case { const char* name; int frames; double rate; int touches; };
+  const std::vector<Case> cases = opt.quick
+      ? std::vector<Case>{{"latency_60hz_1touch", 300, 60, 1}}
+      : std::vector<Case>{{"latency_60hz_1touch", 1200, 60, 1},
+                          {"latency_60hz_5touch", 1200, 60, 5},
+                          {"latency_1khz_10touch", 5000, 1000, 10}};
+  for (const Case& c : cases) {
+    const LatencyResult r = measure(c.frames, c.rate, c.touches);
+    for (const double p : {0.5, 0.99}) {
+      Row row;
+      row.suite = "touch";
+      row.case_name = std::string(c.name) + (p == 0.5 ? "_p50" : "_p99");
+      row.impl = "sticky";
+      row.size = c.touches;
+      row.iterations = static_cast<int>(r.seen);
+      row.time_us = percentile(r.us, p);
+      row.sim_s = 0;
+      row.error = r.sent ? 1.0 - static_cast<double>(r.seen) / static_cast<double>(r.sent) : 1.0;
+      row.error_unit = "frames lost (fraction)";
+      row.settings = "rate_hz=" + std::to_string(static_cast<int>(c.rate)) + " frames=" + std::to_string(c.frames) +
+                     " poll=50us";
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+}  // namespace sticky::bench

@@ -1,0 +1,55 @@
+// `sticky bench SUITE`: benchmark suites writing DESIGN.md bench rows.
+#include <cstdio>
+
+#include "app/commands.h"
+#include "bench/bench.h"
+
+namespace sticky::app {
+
+namespace {
+
+struct BenchOptions {
+  std::string suite;
+  std::string json_path;
+  std::string csv_path;
+  bench::SuiteOptions suite_options;
+};
+
+int runBench(const BenchOptions& o) {
+  std::vector<const bench::Suite*> chosen;
+  std::string known;
+  for (const bench::Suite& s : bench::suites()) {
+    known += " " + s.name;
+    if (o.suite == "all" || o.suite == s.name) chosen.push_back(&s);
+  }
+  if (chosen.empty()) {
+    std::fprintf(stderr, "sticky bench: suite '%s' is not available (available:%s all)\n",
+                 o.suite.c_str(), known.c_str());
+    return 2;
+  }
+  std::vector<bench::Row> rows;
+  for (const bench::Suite* s : chosen) {
+    std::fprintf(stderr, "sticky bench: running %s%s\n", s->name.c_str(),
+                 o.suite_options.quick ? " (quick)" : "");
+    std::vector<bench::Row> r = s->run(o.suite_options);
+    std::printf("%s", bench::formatTable(r).c_str());
+    std::fflush(stdout);
+    rows.insert(rows.end(), r.begin(), r.end());
+  }
+  if (!o.json_path.empty()) bench::writeJsonLines(o.json_path, rows);
+  if (!o.csv_path.empty()) bench::writeCsv(o.csv_path, rows);
+  return 0;
+}
+
+}  // namespace
+
+Runner addBench(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  app.add_option("SUITE", o->suite, "cloth | ik | touch | scenarios | all")->required();
+  app.add_option("--json", o->json_path, "write rows as JSON lines");
+  app.add_option("--csv", o->csv_path, "write rows as CSV");
+  app.add_flag("--quick", o->suite_options.quick, "a short run (as in CI)");
+  return [o] { return runBench(*o); };
+}
+
+}  // namespace sticky::app

@@ -1,0 +1,30 @@
+#include "app/input_options.h"
+
+namespace sticky::app {
+
+void addInputOptions(CLI::App& app, InputOptions& o) {
+  app.add_option("--app", o.app_name, "application fed by the touches")
+      ->check(CLI::IsMember({"cloth", "teleop", "monitor"}))
+      ->capture_default_str();
+  app.add_option("--frames", o.frames_path, "write every touch frame as a JSON line to FILE.jsonl");
+  app.add_option("--video", o.video_path, "render the session to FILE.mp4");
+  app.add_option("--touch-timeout", o.tuio.touch_timeout_s,
+                 "seconds without traffic from a sender after which its touches are removed")
+      ->check(CLI::Range(0.0, 3600.0))
+      ->capture_default_str();
+  app.add_flag("--flip-u", o.tuio.flip_u, "mirror touches left-right");
+  app.add_flag("--flip-v", o.tuio.flip_v, "mirror touches top-bottom");
+  app.add_flag("--swap-uv", o.tuio.swap_uv, "exchange the pad's axes (device mounted sideways)");
+  app.add_option("--tilt-axis", o.tuio.tilt.axis, "accelerometer component along the pad's up direction (0 x, 1 y, 2 z)")
+      ->check(CLI::Range(0, 2))
+      ->capture_default_str();
+  app.add_option("--tilt-sign", o.tuio.tilt.sign, "+1 or -1: which way of tipping raises")
+      ->check(CLI::IsMember({-1.0, 1.0}))
+      ->capture_default_str();
+  app.add_option("--tilt-alpha", o.tuio.tilt.alpha, "tilt low-pass factor of eq. 3.6, (0, 1]")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  app.add_flag("--quiet,-q", o.quiet, "do not print each frame");
+}
+
+}  // namespace sticky::app

@@ -1,0 +1,84 @@
+#include "touch/io/yaml_read.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "touch/input_error.h"
+
+namespace sticky::yamlread {
+
+void fail(const Ctx& c, const YAML::Node& n, const std::string& what) {
+  const int line = n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+  throw InputError(c.file, line, c.field, what);
+}
+
+YAML::Node loadFile(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, 0, "", "cannot open file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, e.mark.line + 1, "", "YAML syntax: " + e.msg);
+  }
+}
+
+void checkKeys(const Ctx& c, const YAML::Node& n, const std::vector<std::string>& allowed) {
+  if (!n.IsMap()) fail(c, n, "expected a mapping");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(c / key, kv.first, "unknown key '" + key + "' (known: " + list + ")");
+    }
+  }
+}
+
+double number(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsDefined() || !n.IsScalar()) fail(c, n, "expected a number");
+  double x = 0;
+  try {
+    x = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(c, n, "expected a number, got '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(x)) fail(c, n, "must be finite");
+  return x;
+}
+
+double numberIn(const Ctx& c, const YAML::Node& n, double lo, double hi) {
+  const double x = number(c, n);
+  if (x < lo || x > hi)
+    fail(c, n, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + n.Scalar());
+  return x;
+}
+
+long integer(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsDefined() || !n.IsScalar()) fail(c, n, "expected an integer");
+  try {
+    return n.as<long>();
+  } catch (const YAML::Exception&) {
+    fail(c, n, "expected an integer, got '" + n.Scalar() + "'");
+  }
+}
+
+bool boolean(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsDefined() || !n.IsScalar()) fail(c, n, "expected true or false");
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(c, n, "expected true or false, got '" + n.Scalar() + "'");
+  }
+}
+
+std::string string(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsDefined() || !n.IsScalar()) fail(c, n, "expected a string");
+  return n.Scalar();
+}
+
+const YAML::Node& sequence(const Ctx& c, const YAML::Node& n) {
+  if (!n.IsDefined() || !n.IsSequence()) fail(c, n, "expected a list");
+  return n;
+}
+
+}  // namespace sticky::yamlread

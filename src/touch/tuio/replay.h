@@ -1,0 +1,38 @@
+// Replays a recording (sticky's own, or an `oscdump` capture) through the same
+// TuioTracker the live receiver uses, giving the same frames.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "touch/touch_frame.h"
+#include "touch/tuio/tuio_tracker.h"
+
+namespace sticky::touch::tuio {
+
+struct ReplayResult {
+  std::vector<TouchFrame> frames;
+  TuioStats stats;
+  double end_s = 0;  // session length: /sticky/end, else last message + touch timeout
+};
+
+// Reads and replays `path`. Throws sticky::InputError (file, line, field) on a
+// line that is not oscdump text. Times: from the /sticky/start tag if present,
+// else from the first real time tag; a message tagged "immediately" (or 0, as
+// oscdump prints bundles sent without a time) takes the previous message's time.
+ReplayResult replayFile(const std::string& path, const TuioSettings& settings);
+
+// A TouchSource over a replayed recording.
+class ReplaySource : public TouchSource {
+ public:
+  explicit ReplaySource(ReplayResult r) : r_(std::move(r)) {}
+  std::vector<TouchFrame> take(double t_s) override;
+  bool finished(double t_s) const override { return next_ >= r_.frames.size() && t_s >= r_.end_s; }
+  const ReplayResult& result() const { return r_; }
+
+ private:
+  ReplayResult r_;
+  size_t next_ = 0;
+};
+
+}  // namespace sticky::touch::tuio

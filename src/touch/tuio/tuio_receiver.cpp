@@ -1,0 +1,147 @@
+#include "touch/tuio/tuio_receiver.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace sticky::touch::tuio {
+
+TuioReceiver::TuioReceiver(const ReceiverSettings& settings)
+    : settings_(settings), tracker_(settings.tuio) {
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<std::uint16_t>(settings.port));
+  if (settings.port < 0 || settings.port > 65535)
+    throw std::runtime_error("port " + std::to_string(settings.port) + " is not in 0..65535");
+  if (inet_pton(AF_INET, settings.bind_address.c_str(), &addr.sin_addr) != 1)
+    throw std::runtime_error("bind address '" + settings.bind_address + "' is not an IPv4 address");
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) throw std::runtime_error(std::string("socket: ") + std::strerror(errno));
+  if (::bind(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    const std::string err = std::strerror(errno);
+    ::close(fd_);
+    throw std::runtime_error("cannot listen on " + settings.bind_address + ":" +
+                             std::to_string(settings.port) + ": " + err);
+  }
+  socklen_t len = sizeof addr;
+  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len);
+  port_ = ntohs(addr.sin_port);
+  int rcvbuf = 1 << 20;  // bursts of 10k touches/s must not overflow the kernel queue
+  ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
+
+  start_ = std::chrono::steady_clock::now();
+  start_tag_ = timeTagNow();
+  if (!settings.record_path.empty()) {
+    try {
+      recorder_ = std::make_unique<Recorder>(settings.record_path, start_tag_);
+    } catch (...) {
+      ::close(fd_);
+      throw;
+    }
+  }
+  thread_ = std::thread([this] { run(); });
+}
+
+TuioReceiver::~TuioReceiver() { stop(); }
+
+double TuioReceiver::now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void TuioReceiver::stop() {
+  if (thread_.joinable()) {
+    stop_ = true;
+    thread_.join();
+  }
+  if (fd_ >= 0) {
+    ::close(fd_);
+    fd_ = -1;
+    std::lock_guard<std::mutex> lock(mutex_);
+    const TimeTag end = timeTagAdd(start_tag_, now());
+    tracker_.expire(timeTagDiff(end, start_tag_));
+    for (TouchFrame& f : tracker_.takeFrames()) frames_.push_back(std::move(f));
+    if (recorder_) recorder_->close(end);
+  }
+}
+
+bool TuioReceiver::allowed(const std::string& ip) const {
+  return settings_.allow.empty() ||
+         std::find(settings_.allow.begin(), settings_.allow.end(), ip) != settings_.allow.end();
+}
+
+void TuioReceiver::run() {
+  std::vector<std::uint8_t> buf(settings_.max_packet_bytes + 1);
+  pollfd pfd{fd_, POLLIN, 0};
+  while (!stop_) {
+    const int ready = ::poll(&pfd, 1, 10);
+    if (ready > 0 && (pfd.revents & POLLIN)) {
+      sockaddr_in from{};
+      socklen_t flen = sizeof from;
+      const ssize_t n = ::recvfrom(fd_, buf.data(), buf.size(), MSG_TRUNC,
+                                   reinterpret_cast<sockaddr*>(&from), &flen);
+      if (n >= 0) {
+        char ip[INET_ADDRSTRLEN] = "?";
+        inet_ntop(AF_INET, &from.sin_addr, ip, sizeof ip);
+        const std::string sender = std::string(ip) + ":" + std::to_string(ntohs(from.sin_port));
+        const std::size_t wire = static_cast<std::size_t>(n);
+        onPacket(buf.data(), std::min(wire, buf.size()), wire, ip, sender);
+      }
+    }
+    // Timeouts and the recording's flush run even when nothing arrives.
+    std::lock_guard<std::mutex> lock(mutex_);
+    const TimeTag tag = timeTagAdd(start_tag_, now());
+    tracker_.expire(timeTagDiff(tag, start_tag_));
+    for (TouchFrame& f : tracker_.takeFrames()) frames_.push_back(std::move(f));
+    if (recorder_) recorder_->tick(tag);
+  }
+}
+
+void TuioReceiver::onPacket(const std::uint8_t* data, std::size_t n, std::size_t wire_n,
+                            const std::string& sender_ip, const std::string& sender) {
+  // Time is taken once per packet: a bundle's messages share it.
+  const TimeTag tag = timeTagAdd(start_tag_, now());
+  const double t = timeTagDiff(tag, start_tag_);
+  std::lock_guard<std::mutex> lock(mutex_);
+  TuioStats& st = tracker_.stats();
+  ++st.packets;
+  if (!allowed(sender_ip)) {
+    ++st.dropped_sender;
+    return;
+  }
+  if (wire_n > settings_.max_packet_bytes) {
+    ++st.dropped_oversized;
+    return;
+  }
+  std::vector<OscMessage> msgs;
+  switch (decodePacket(data, n, msgs)) {
+    case DecodeStatus::malformed: ++st.dropped_malformed; return;
+    case DecodeStatus::unsupported: ++st.dropped_unsupported; return;
+    case DecodeStatus::ok: break;
+  }
+  for (const OscMessage& m : msgs) {
+    if (recorder_) recorder_->write(tag, sender, m);
+    tracker_.handle(sender, t, m);
+  }
+  for (TouchFrame& f : tracker_.takeFrames()) frames_.push_back(std::move(f));
+}
+
+std::vector<TouchFrame> TuioReceiver::take(double) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<TouchFrame> out;
+  out.swap(frames_);
+  return out;
+}
+
+TuioStats TuioReceiver::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return tracker_.stats();
+}
+
+}  // namespace sticky::touch::tuio

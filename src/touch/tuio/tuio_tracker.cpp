@@ -1,0 +1,310 @@
+#include "touch/tuio/tuio_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sticky::touch::tuio {
+
+std::string TuioStats::summary() const {
+  std::ostringstream s;
+  s << "packets=" << packets << " messages=" << messages << " frames_committed=" << frames_committed
+    << " frames=" << frames_emitted << " dropped=" << dropped() << " (malformed=" << dropped_malformed
+    << " oversized=" << dropped_oversized << " unsupported=" << dropped_unsupported
+    << " bad_args=" << dropped_bad_args << " unknown=" << dropped_unknown
+    << " sender=" << dropped_sender << " late=" << dropped_late << ") restarts=" << restarts
+    << " timeouts=" << timeouts << " tilt_samples=" << tilt_samples;
+  return s.str();
+}
+
+namespace {
+
+bool inUnit(double x) { return std::isfinite(x) && x >= 0.0 && x <= 1.0; }
+
+// Argument k as a finite number, or nullopt.
+std::optional<double> num(const OscMessage& m, size_t k) {
+  if (k >= m.args.size() || !m.args[k].isNumber()) return std::nullopt;
+  const double x = m.args[k].number();
+  if (!std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+// Argument k as a session id: an integer given as int or integral float.
+std::optional<std::int32_t> sessionId(const OscMessage& m, size_t k) {
+  const auto x = num(m, k);
+  if (!x || *x != std::floor(*x) || *x < INT32_MIN || *x > INT32_MAX) return std::nullopt;
+  return static_cast<std::int32_t>(*x);
+}
+
+}  // namespace
+
+TuioTracker::TuioTracker(const TuioSettings& settings)
+    : settings_(settings), tilt_filter_(settings.tilt.alpha) {}
+
+bool TuioTracker::mapPoint(double x, double y, double X, double Y, Touch& out) const {
+  if (!inUnit(x) || !inUnit(y) || !std::isfinite(X) || !std::isfinite(Y)) return false;
+  if (settings_.swap_uv) {
+    std::swap(x, y);
+    std::swap(X, Y);
+  }
+  if (settings_.flip_u) { x = 1.0 - x; X = -X; }
+  if (settings_.flip_v) { y = 1.0 - y; Y = -Y; }
+  out.u = x;
+  out.v = y;
+  out.du = X;
+  out.dv = Y;
+  return true;
+}
+
+void TuioTracker::handle(const std::string& sender, double t_s, const OscMessage& m) {
+  t_s = std::max(t_s, now_s_);  // time never runs backwards inside the tracker
+  expire(t_s);
+  now_s_ = t_s;
+  ++stats_.messages;
+  Sender& snd = senders_[sender];
+  snd.last_seen_s = t_s;  // any traffic is a sign of life
+
+  const bool cur = m.path == "/tuio/2Dcur";
+  const bool blb = m.path == "/tuio/2Dblb";
+  if (cur || blb) {
+    if (m.args.empty() || !m.args[0].isString()) {
+      ++stats_.dropped_bad_args;
+      return;
+    }
+    if (m.args[0].s == "source") {
+      if (m.args.size() < 2 || !m.args[1].isString()) {
+        ++stats_.dropped_bad_args;
+        return;
+      }
+      snd.source_name = m.args[1].s;
+      return;
+    }
+    const std::string key = sender + '\n' + snd.source_name;
+    auto it = sources_.find(key);
+    if (it == sources_.end()) {
+      Source src;
+      src.sender = sender;
+      src.name = snd.source_name;
+      it = sources_.emplace(key, std::move(src)).first;
+    }
+    handleProfile(it->second, blb, m, t_s);
+    return;
+  }
+  if (m.path == "/msaremote/accelerometer" || m.path == "/accxyz" || m.path == "/acxyz") {
+    handleAccel(m, t_s);
+    return;
+  }
+  ++stats_.dropped_unknown;
+}
+
+void TuioTracker::handleProfile(Source& src, bool blob, const OscMessage& m, double t_s) {
+  Profile& prof = blob ? src.blb : src.cur;
+  const std::string& cmd = m.args[0].s;
+  if (cmd == "alive") {
+    std::vector<std::int32_t> ids;
+    ids.reserve(m.args.size() - 1);
+    for (size_t k = 1; k < m.args.size(); ++k) {
+      const auto id = sessionId(m, k);
+      if (!id) {
+        ++stats_.dropped_bad_args;
+        return;
+      }
+      ids.push_back(*id);
+    }
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    prof.pending.alive = std::move(ids);
+  } else if (cmd == "set") {
+    const auto id = sessionId(m, 1);
+    if (!id) {
+      ++stats_.dropped_bad_args;
+      return;
+    }
+    if (!blob) {  // set s x y X Y m [extra ignored]
+      const auto x = num(m, 2), y = num(m, 3), X = num(m, 4), Y = num(m, 5), acc = num(m, 6);
+      Touch t;
+      if (!x || !y || !X || !Y || !acc || !mapPoint(*x, *y, *X, *Y, t)) {
+        ++stats_.dropped_bad_args;
+        return;
+      }
+      prof.pending.sets[*id] = t;
+    } else {  // set s x y a w h f X Y A m r
+      std::optional<double> v[11];
+      for (size_t k = 0; k < 11; ++k) v[k] = num(m, k + 2);
+      for (size_t k = 0; k < 11; ++k)
+        if (!v[k]) {
+          ++stats_.dropped_bad_args;
+          return;
+        }
+      Touch t;
+      if (!mapPoint(*v[0], *v[1], *v[6], *v[7], t) || !inUnit(*v[3]) || !inUnit(*v[4]) ||
+          !inUnit(*v[5])) {
+        ++stats_.dropped_bad_args;
+        return;
+      }
+      double w = *v[3], h = *v[4];
+      if (settings_.swap_uv) std::swap(w, h);
+      prof.pending.blobs[*id] = {*v[5], w, h};
+    }
+  } else if (cmd == "fseq") {
+    const auto f = sessionId(m, 1);
+    if (!f) {
+      ++stats_.dropped_bad_args;
+      return;
+    }
+    if (commit(src, blob, *f)) publish(t_s);
+  } else {
+    ++stats_.dropped_unknown;
+  }
+}
+
+bool TuioTracker::commit(Source& src, bool blob, std::int32_t fseq) {
+  Profile& prof = blob ? src.blb : src.cur;
+  Pending pending = std::move(prof.pending);
+  prof.pending = Pending{};
+  if (fseq > 0 && prof.last_fseq) {
+    const std::int64_t last = *prof.last_fseq;
+    if (fseq < last) {
+      if (last - fseq > settings_.restart_jump) {
+        ++stats_.restarts;
+      } else {
+        ++stats_.dropped_late;
+        return false;
+      }
+    }
+  }
+  if (fseq > 0) prof.last_fseq = fseq;
+  ++stats_.frames_committed;
+
+  if (blob) {
+    if (pending.alive) {
+      std::map<std::int32_t, std::array<double, 3>> kept;
+      for (std::int32_t id : *pending.alive) {
+        auto it = src.blob_info.find(id);
+        if (it != src.blob_info.end()) kept.insert(*it);
+      }
+      src.blob_info = std::move(kept);
+    }
+    for (const auto& [id, info] : pending.blobs)
+      if (!pending.alive || std::binary_search(pending.alive->begin(), pending.alive->end(), id))
+        src.blob_info[id] = info;
+  } else {
+    std::vector<std::int32_t> alive;
+    if (pending.alive) {
+      alive = *pending.alive;
+    } else {  // no alive message: the live set is unchanged
+      for (const auto& kv : src.touches) alive.push_back(kv.first);
+      alive.insert(alive.end(), src.alive_no_pos.begin(), src.alive_no_pos.end());
+      std::sort(alive.begin(), alive.end());
+    }
+    std::map<std::int32_t, Touch> next;
+    std::vector<std::int32_t> no_pos;
+    for (std::int32_t id : alive) {
+      auto set = pending.sets.find(id);
+      auto old = src.touches.find(id);
+      if (old != src.touches.end()) {
+        Touch t = old->second;
+        if (set != pending.sets.end()) {
+          t.u = set->second.u;
+          t.v = set->second.v;
+          t.du = set->second.du;
+          t.dv = set->second.dv;
+        }
+        next[id] = t;
+      } else if (set != pending.sets.end()) {
+        Touch t = set->second;
+        t.uid = next_uid_++;
+        t.id = id;
+        t.source = src.name.empty() ? src.sender : src.name;
+        next[id] = t;
+      } else {
+        no_pos.push_back(id);
+      }
+    }
+    src.touches = std::move(next);
+    src.alive_no_pos = std::move(no_pos);
+  }
+  return true;
+}
+
+void TuioTracker::handleAccel(const OscMessage& m, double t_s) {
+  const auto ax = num(m, 0), ay = num(m, 1), az = num(m, 2);
+  if (!ax || !ay || !az) {
+    ++stats_.dropped_bad_args;
+    return;
+  }
+  const double pitch = pitchFromAccel(settings_.tilt, *ax, *ay, *az);
+  if (!std::isfinite(pitch)) {
+    ++stats_.dropped_bad_args;
+    return;
+  }
+  ++stats_.tilt_samples;
+  tilt_ = tilt_filter_.update(pitch);
+  publish(t_s);
+}
+
+void TuioTracker::expire(double t_s) {
+  if (!(settings_.touch_timeout_s > 0)) return;
+  // Senders whose touches expire by t_s, in order of expiry time.
+  for (;;) {
+    const std::string* victim = nullptr;
+    double when = 0;
+    for (const auto& [addr, snd] : senders_) {
+      const double deadline = snd.last_seen_s + settings_.touch_timeout_s;
+      if (deadline > t_s) continue;
+      bool has = false;
+      for (const auto& kv : sources_)
+        if (kv.second.sender == addr && (!kv.second.touches.empty() || !kv.second.alive_no_pos.empty()))
+          has = true;
+      if (has && (!victim || deadline < when)) {
+        victim = &addr;
+        when = deadline;
+      }
+    }
+    if (!victim) return;
+    for (auto& kv : sources_) {
+      if (kv.second.sender != *victim) continue;
+      stats_.timeouts += kv.second.touches.size();
+      kv.second.touches.clear();
+      kv.second.alive_no_pos.clear();
+      kv.second.blob_info.clear();
+      kv.second.cur.pending = Pending{};
+      kv.second.blb.pending = Pending{};
+    }
+    now_s_ = std::max(now_s_, when);
+    publish(when);
+  }
+}
+
+void TuioTracker::publish(double t_s) {
+  TouchFrame f;
+  f.t_s = t_s;
+  f.tilt_rad = tilt_;
+  for (const auto& kv : sources_) {
+    for (const auto& [id, touch] : kv.second.touches) {
+      Touch t = touch;
+      auto b = kv.second.blob_info.find(id);
+      if (b != kv.second.blob_info.end()) {
+        t.area = b->second[0];
+        t.width = b->second[1];
+        t.height = b->second[2];
+      }
+      f.touches.push_back(std::move(t));
+    }
+  }
+  std::sort(f.touches.begin(), f.touches.end(),
+            [](const Touch& a, const Touch& b) { return a.uid < b.uid; });
+  if (stats_.frames_emitted > 0 && f.sameState(current_)) return;
+  if (stats_.frames_emitted == 0 && f.touches.empty() && !f.tilt_rad) return;
+  current_ = f;
+  out_.push_back(std::move(f));
+  ++stats_.frames_emitted;
+}
+
+std::vector<TouchFrame> TuioTracker::takeFrames() {
+  std::vector<TouchFrame> out;
+  out.swap(out_);
+  return out;
+}
+
+}  // namespace sticky::touch::tuio

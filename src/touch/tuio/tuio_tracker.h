@@ -1,0 +1,130 @@
+// The TUIO 1.1 state machine: turns OSC messages from any number of senders into
+// committed TouchFrames. It knows nothing of sockets or files: the live receiver
+// and the replay of a recording both feed it (sender, arrival time, message), so a
+// replay reproduces a live session's frames exactly.
+//
+// Semantics (TUIO 1.1, profiles /tuio/2Dcur and /tuio/2Dblb):
+// - `source NAME` names the source of the sender's following messages; touches are
+//   kept per (sender address, source name), so two senders' session ids never mix.
+// - `alive s...` gives the full set of live session ids; `set s x y X Y m ...`
+//   (2Dcur) or `set s x y a w h f X Y A m r` (2Dblb) updates one; `fseq f` commits
+//   the frame. Touches appear and vanish by alive-list differences.
+// - fseq order per source and profile: f >= last is accepted (equal when a sender
+//   splits a frame), f <= 0 is a redundant frame and accepted, a jump back by more
+//   than `restart_jump` is a sender restart (accepted, counted); other late frames
+//   are dropped with everything pending for them, and counted.
+// - Any message from a sender is a sign of life for all its touches; touches of a
+//   sender silent for touch_timeout_s are removed, at exactly last_seen + timeout.
+// - Accelerometer messages (/msaremote/accelerometer, /accxyz, /acxyz: three
+//   numbers) give the device pitch, low-pass filtered (eq. 3.6).
+// A message with the wrong argument types, a non-finite number or a coordinate
+// outside [0, 1] is dropped and counted; it never changes state.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "touch/tilt.h"
+#include "touch/touch_frame.h"
+#include "touch/tuio/osc.h"
+
+namespace sticky::touch::tuio {
+
+struct TuioSettings {
+  double touch_timeout_s = 2.0;  // remove a sender's touches after this long without traffic
+  bool flip_u = false;           // u -> 1 - u (after swap)
+  bool flip_v = false;           // v -> 1 - v (after swap)
+  bool swap_uv = false;          // exchange u and v (a pad mounted sideways)
+  int restart_jump = 100;        // fseq falling back by more than this is a sender restart
+  TiltSettings tilt;             // accelerometer axis, sign and filter factor
+};
+
+// Counts of everything that happened to the input, printed at the end of a session.
+struct TuioStats {
+  std::uint64_t packets = 0;             // UDP packets received (live only)
+  std::uint64_t messages = 0;            // OSC messages handled
+  std::uint64_t frames_committed = 0;    // fseq commits accepted
+  std::uint64_t frames_emitted = 0;      // TouchFrames produced (state changes)
+  std::uint64_t dropped_malformed = 0;   // packets that are not valid OSC
+  std::uint64_t dropped_oversized = 0;   // packets larger than the receive limit
+  std::uint64_t dropped_unsupported = 0; // packets with argument types TUIO never sends
+  std::uint64_t dropped_bad_args = 0;    // messages with wrong types, NaN/inf, out-of-range values
+  std::uint64_t dropped_unknown = 0;     // messages to addresses or commands we do not handle
+  std::uint64_t dropped_sender = 0;      // packets from senders not on the allow list
+  std::uint64_t dropped_late = 0;        // late frames (fseq order)
+  std::uint64_t restarts = 0;            // sender restarts detected
+  std::uint64_t timeouts = 0;            // touches removed because their sender went silent
+  std::uint64_t tilt_samples = 0;        // accelerometer messages accepted
+
+  std::uint64_t dropped() const {
+    return dropped_malformed + dropped_oversized + dropped_unsupported + dropped_bad_args +
+           dropped_unknown + dropped_sender + dropped_late;
+  }
+  std::string summary() const;  // one line, "key=value ..." for the end of a session
+};
+
+class TuioTracker {
+ public:
+  explicit TuioTracker(const TuioSettings& settings = {});
+
+  // Handles one message that arrived from `sender` ("ip:port") at t_s (seconds from
+  // the session's start, non-decreasing; an earlier t is treated as the latest t).
+  // Runs expire(t_s) first.
+  void handle(const std::string& sender, double t_s, const OscMessage& m);
+  // Removes the touches of senders silent for longer than the timeout, as of t_s.
+  void expire(double t_s);
+
+  // Frames produced since the last call, oldest first.
+  std::vector<TouchFrame> takeFrames();
+  // The state the application sees now.
+  const TouchFrame& current() const { return current_; }
+  TuioStats& stats() { return stats_; }
+  const TuioStats& stats() const { return stats_; }
+  const TuioSettings& settings() const { return settings_; }
+
+ private:
+  struct Pending {  // what a profile's frame has collected before its fseq
+    std::optional<std::vector<std::int32_t>> alive;
+    std::map<std::int32_t, Touch> sets;  // cursor sets: position and velocity
+    std::map<std::int32_t, std::array<double, 3>> blobs;  // blob sets: area, width, height
+  };
+  struct Profile {
+    Pending pending;
+    std::optional<std::int32_t> last_fseq;
+  };
+  struct Source {
+    std::string sender;
+    std::string name;
+    Profile cur, blb;
+    std::map<std::int32_t, Touch> touches;     // committed, by session id (position known)
+    std::vector<std::int32_t> alive_no_pos;    // alive ids not yet given a position
+    std::map<std::int32_t, std::array<double, 3>> blob_info;  // area, width, height
+  };
+  struct Sender {
+    double last_seen_s = 0;
+    std::string source_name;  // current source name for this sender's messages
+  };
+
+  void handleProfile(Source& src, bool blob, const OscMessage& m, double t_s);
+  bool commit(Source& src, bool blob, std::int32_t fseq);
+  void handleAccel(const OscMessage& m, double t_s);
+  void publish(double t_s);
+  bool mapPoint(double x, double y, double X, double Y, Touch& out) const;
+
+  TuioSettings settings_;
+  TuioStats stats_;
+  TiltFilter tilt_filter_;
+  std::optional<double> tilt_;
+  std::map<std::string, Sender> senders_;
+  std::map<std::string, Source> sources_;  // key: sender + '\n' + source name
+  std::int64_t next_uid_ = 1;
+  double now_s_ = 0;
+  TouchFrame current_;
+  std::vector<TouchFrame> out_;
+};
+
+}  // namespace sticky::touch::tuio
