@@ -1,0 +1,19 @@
+# Standalone cloth (thesis ch. 2): Verlet particles, constraints, colliders, tearing,
+# sticky fingers and pins, and the cloth application over touch frames.
+# Eigen and the touch core only: no MuJoCo, no liblo.
+add_library(sticky_cloth STATIC
+  anchors.cpp
+  cloth_app.cpp
+  cloth_model.cpp
+  cloth_world.cpp
+  colliders.cpp
+  constraints.cpp
+  creation.cpp
+  integrate.cpp
+  measures.cpp
+  step.cpp
+  tear.cpp
+)
+target_include_directories(sticky_cloth PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sticky_cloth PUBLIC Eigen3::Eigen sticky_touch)
+sticky_target(sticky_cloth)

@@ -1,0 +1,87 @@
+// Anchors: sticky fingers and pins. Both hold a set of particles at fixed offsets from
+// the anchor's position; stuck particles are never moved by a constraint (eq. 2.5-2.6)
+// or a collider. Fingers move; pins stay. Users hold AnchorIds (slot + generation),
+// never pointers: slots are reused after release and the generation tells a stale id.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "cloth/cloth_model.h"
+#include "cloth/cloth_state.h"
+
+namespace sticky::cloth {
+
+enum class AnchorKind : std::uint8_t { Finger, Pin };
+
+struct AnchorId {
+  std::int32_t slot = -1;
+  std::uint32_t generation = 0;
+  bool valid() const { return slot >= 0; }
+  bool operator==(const AnchorId& o) const { return slot == o.slot && generation == o.generation; }
+};
+
+struct Anchor {
+  AnchorKind kind = AnchorKind::Finger;
+  bool alive = false;
+  std::uint32_t generation = 0;
+  std::array<float, 3> p{0, 0, 0};        // position now, world frame, metres
+  std::array<float, 3> p_start{0, 0, 0};  // position at the start of the frame being stepped
+  float radius = 0;                       // capture radius, metres (xy distance)
+  int stuck = 0;                          // particles held
+};
+
+// One (particle, anchor) hold. A particle held by several anchors goes to the mean
+// of their targets.
+struct StickEntry {
+  std::int32_t particle = 0;
+  std::int32_t slot = 0;
+  std::array<float, 3> offset{0, 0, 0};  // particle position - anchor position at capture
+};
+
+struct AnchorSet {
+  std::vector<Anchor> slots;
+  std::vector<StickEntry> entries;
+  std::vector<float> acc;       // (3n) scratch: summed targets (sized by ensureAnchorScratch)
+  std::vector<float> acc_prev;  // (3n) scratch: summed targets one substep earlier
+};
+
+// Sizes the scratch arrays for n particles (called when a cloth is added).
+void ensureAnchorScratch(AnchorSet& set, int n_particles);
+
+// A new anchor at p_world holding nothing yet.
+AnchorId createAnchor(AnchorSet& set, AnchorKind kind, const std::array<float, 3>& p_world,
+                      float radius_m);
+bool anchorAlive(const AnchorSet& set, AnchorId id);
+const Anchor* findAnchor(const AnchorSet& set, AnchorId id);
+
+// Which particles an anchor captures.
+enum class StickSelect : std::uint8_t {
+  AllLayers,  // every particle within the radius, whatever its cloth (default, fig. 2.5)
+  TopOnly,    // only those of the topmost layer among the particles within the radius
+};
+
+// Sticks every particle whose xy distance to the anchor is <= its radius (and, for
+// TopOnly, of the topmost layer there). Returns the number stuck.
+int stickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
+                   StickSelect select);
+
+// Moves a finger (takes effect over the next stepped frame, interpolated per substep).
+void moveAnchor(AnchorSet& set, AnchorId id, const std::array<float, 3>& p_world);
+
+// Releases an anchor and its particles. They keep the implicit velocity they had while
+// following it (the finger's velocity over the last substep). No-op for a stale id.
+void releaseAnchor(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id);
+
+// Sticky stage: puts every stuck particle at its anchors' target for substep fraction
+// a1 of the frame and x_prev at fraction a0, so its implicit velocity is the anchor's.
+void applyAnchors(const ClothModel& model, ClothState& state, AnchorSet& set, float a0, float a1);
+
+// End of a stepped frame: p_start = p for every anchor. Returns true if any finger moved.
+bool finishAnchorFrame(AnchorSet& set);
+
+// Largest finger displacement over the current frame, metres.
+float maxFingerMotion(const AnchorSet& set);
+
+}  // namespace sticky::cloth

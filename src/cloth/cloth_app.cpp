@@ -1,0 +1,291 @@
+#include "cloth/cloth_app.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sticky::cloth {
+
+namespace {
+
+std::array<float, 3> toFloat(const std::array<double, 3>& p) {
+  return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
+}
+
+}  // namespace
+
+ClothApp::ClothApp(const ClothAppSettings& settings)
+    : settings_(settings), region_(settings.region), finger_radius_m_(settings.finger_radius_m) {
+  applyAspect();
+}
+
+ClothId ClothApp::addCloth(const GridDef& def) {
+  return addGridCloth(world_, def, settings_.step.frame_dt_s / std::max(1, settings_.step.substeps));
+}
+
+void ClothApp::setMode(ClothMode mode) {
+  for (Finger& f : fingers_) {
+    releaseAnchor(world_.model, world_.state, world_.anchors, f.anchor);
+    f.anchor = {};
+  }
+  stroke_uid_ = -1;
+  stroke_.clear();
+  mode_ = mode;
+}
+
+void ClothApp::setFingerRadius(float radius_m) {
+  if (std::isfinite(radius_m) && radius_m > 0) finger_radius_m_ = radius_m;
+}
+
+void ClothApp::applyAspect() {
+  if (!(region_.half_x > 0) || !std::isfinite(region_.half_x)) region_.half_x = 0.5;
+  if (aspect_override_ && *aspect_override_ > 0)
+    region_.half_y = region_.half_x * *aspect_override_;
+  else
+    touch::clampToPadAspect(region_, settings_.pad_aspect);
+}
+
+void ClothApp::setRegion(const touch::Region& r) {
+  region_ = r;
+  applyAspect();
+}
+
+void ClothApp::moveRegion(double dx_m, double dy_m) {
+  if (!std::isfinite(dx_m) || !std::isfinite(dy_m)) return;
+  region_.center[0] += dx_m;
+  region_.center[1] += dy_m;
+}
+
+void ClothApp::scaleRegion(double factor) {
+  if (!(factor > 0) || !std::isfinite(factor)) return;
+  region_.half_x *= factor;
+  region_.half_y *= factor;
+  applyAspect();
+}
+
+void ClothApp::setAspectOverride(std::optional<double> ratio) {
+  aspect_override_ = ratio;
+  applyAspect();
+}
+
+void ClothApp::ingest(const touch::TouchFrame& frame) {
+  // Lift-offs.
+  for (size_t k = 0; k < fingers_.size();) {
+    if (!frame.find(fingers_[k].uid)) {
+      liftOff(fingers_[k], frame.t_s);
+      fingers_.erase(fingers_.begin() + static_cast<long>(k));
+    } else {
+      ++k;
+    }
+  }
+  // Moves, then touch-downs (frame touches are sorted by uid).
+  for (const touch::Touch& t : frame.touches) {
+    if (!std::isfinite(t.u) || !std::isfinite(t.v)) continue;
+    auto it = std::find_if(fingers_.begin(), fingers_.end(),
+                           [&](const Finger& f) { return f.uid == t.uid; });
+    if (it != fingers_.end())
+      touchMove(*it, t);
+    else
+      touchDown(t, frame.t_s);
+  }
+  updatePinch();
+}
+
+void ClothApp::touchDown(const touch::Touch& t, double t_s) {
+  Finger f;
+  f.uid = t.uid;
+  f.p = touch::padToWorld(region_, t.u, t.v);
+  f.pad_start = f.pad_last = {t.u, t.v};
+  f.t_down_s = t_s;
+  if (mode_ == ClothMode::Create) {
+    if (fingers_.empty() && stroke_uid_ < 0) {
+      stroke_uid_ = t.uid;
+      stroke_valid_ = true;
+      stroke_.clear();
+      stroke_.push_back({t.u, t.v});
+    } else {
+      stroke_valid_ = false;  // a second finger: not a single continuous stroke
+    }
+  } else if (mode_ == ClothMode::Manipulate) {
+    f.anchor = createAnchor(world_.anchors, AnchorKind::Finger, toFloat(f.p), finger_radius_m_);
+    stickParticles(world_.model, world_.state, world_.anchors, f.anchor,
+                   top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers);
+  }
+  fingers_.push_back(f);
+}
+
+void ClothApp::touchMove(Finger& f, const touch::Touch& t) {
+  const auto a = touch::padToWorld(region_, f.pad_last[0], f.pad_last[1]);
+  const auto b = touch::padToWorld(region_, t.u, t.v);
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  f.p[0] += dx;
+  if (f.lifting) {
+    // Pad-y motion becomes motion along +z (fig. 2.6, §2.2.3); never below the plane.
+    f.p[2] = std::max(region_.center[2], f.p[2] + dy);
+  } else {
+    f.p[1] += dy;
+  }
+  f.pad_last = {t.u, t.v};
+  f.max_move_pad = std::max(f.max_move_pad, std::hypot(t.u - f.pad_start[0], t.v - f.pad_start[1]));
+  moveAnchor(world_.anchors, f.anchor, toFloat(f.p));
+  if (mode_ == ClothMode::Create && t.uid == stroke_uid_) stroke_.push_back({t.u, t.v});
+}
+
+void ClothApp::liftOff(Finger& f, double t_s) {
+  const bool tap = t_s - f.t_down_s <= settings_.tap_max_s && f.max_move_pad <= settings_.tap_max_move_pad;
+  switch (mode_) {
+    case ClothMode::Manipulate:
+      releaseAnchor(world_.model, world_.state, world_.anchors, f.anchor);
+      break;
+    case ClothMode::Pin:
+      if (tap) {
+        const AnchorId pin = createAnchor(world_.anchors, AnchorKind::Pin, toFloat(f.p),
+                                          settings_.pin_radius_m);
+        if (stickParticles(world_.model, world_.state, world_.anchors, pin, StickSelect::AllLayers) > 0)
+          pins_.push_back(pin);
+        else
+          releaseAnchor(world_.model, world_.state, world_.anchors, pin);  // no cloth there
+      }
+      break;
+    case ClothMode::DeletePin:
+      if (tap) {
+        int best = -1;
+        double best_d = finger_radius_m_;
+        for (size_t k = 0; k < pins_.size(); ++k) {
+          const Anchor* a = findAnchor(world_.anchors, pins_[k]);
+          if (!a) continue;
+          const double d = std::hypot(a->p[0] - f.p[0], a->p[1] - f.p[1]);
+          if (d <= best_d) {
+            best_d = d;
+            best = static_cast<int>(k);
+          }
+        }
+        if (best >= 0) {
+          releaseAnchor(world_.model, world_.state, world_.anchors, pins_[best]);
+          pins_.erase(pins_.begin() + best);
+        }
+      }
+      break;
+    case ClothMode::Create:
+      if (f.uid == stroke_uid_) finishStroke(stroke_valid_ && fingers_.size() == 1);
+      break;
+  }
+  f.anchor = {};
+}
+
+void ClothApp::finishStroke(bool valid) {
+  stroke_uid_ = -1;
+  last_created_ = {};
+  if (!valid) {
+    last_creation_ = StrokeRect{};
+    last_creation_.reason = "not a single continuous stroke: another finger touched during it";
+    return;
+  }
+  last_creation_ = recognizeRectangle(stroke_, settings_.creation);
+  stroke_.clear();
+  if (!last_creation_.ok) return;
+  const auto lo = touch::padToWorld(region_, last_creation_.u_min, last_creation_.v_max);
+  const auto hi = touch::padToWorld(region_, last_creation_.u_max, last_creation_.v_min);
+  const double wx = hi[0] - lo[0], wy = hi[1] - lo[1];
+  const double sp = std::max(1e-3f, settings_.particle_spacing_m);
+  const int side = std::max(2, settings_.max_grid_side);
+  GridDef def;
+  def.cols = std::clamp(static_cast<int>(std::lround(wx / sp)) + 1, 2, side);
+  def.rows = std::clamp(static_cast<int>(std::lround(wy / sp)) + 1, 2, side);
+  // On top: above every particle already under the new rectangle (fig. 2.1).
+  double z = (settings_.step.floor ? settings_.step.floor_z_m : region_.center[2]) +
+             settings_.step.surface_offset_m;
+  const ClothState& s = world_.state;
+  for (int i = 0; i < world_.model.particles(); ++i) {
+    const float x = s.x[3 * i], y = s.x[3 * i + 1];
+    if (x >= lo[0] && x <= hi[0] && y >= lo[1] && y <= hi[1])
+      z = std::max(z, static_cast<double>(s.x[3 * i + 2]) + settings_.layer_gap_m);
+  }
+  def.origin = {static_cast<float>(lo[0]), static_cast<float>(lo[1]), static_cast<float>(z)};
+  def.edge_u = {static_cast<float>(wx), 0, 0};
+  def.edge_v = {0, static_cast<float>(wy), 0};
+  def.mass_kg = static_cast<float>(std::max(1e-4, wx * wy * settings_.cloth_density_kg_m2));
+  def.material = settings_.material;
+  last_created_ = addCloth(def);
+  if (!last_created_.valid()) {
+    last_creation_.ok = false;
+    last_creation_.reason = "rectangle could not be built into a cloth";
+  }
+}
+
+void ClothApp::updatePinch() {
+  const float d_on = settings_.pinch_distance_m;
+  const float d_off = d_on * std::max(1.0f, settings_.pinch_release_factor);
+  std::vector<char> now(fingers_.size(), 0);  // few fingers; allocation outside the step
+  for (size_t a = 0; a < fingers_.size(); ++a) {
+    const Anchor* fa = findAnchor(world_.anchors, fingers_[a].anchor);
+    if (!fa || fa->stuck == 0) continue;
+    for (size_t b = a + 1; b < fingers_.size(); ++b) {
+      const Anchor* fb = findAnchor(world_.anchors, fingers_[b].anchor);
+      if (!fb || fb->stuck == 0) continue;
+      const double d = std::hypot(fingers_[a].p[0] - fingers_[b].p[0], fingers_[a].p[1] - fingers_[b].p[1]);
+      const double limit = fingers_[a].pinched && fingers_[b].pinched ? d_off : d_on;
+      if (d < limit) now[a] = now[b] = 1;
+    }
+  }
+  for (size_t k = 0; k < fingers_.size(); ++k) {
+    Finger& f = fingers_[k];
+    f.pinched = now[k] != 0;
+    const Anchor* a = findAnchor(world_.anchors, f.anchor);
+    f.lifting = f.pinched || (lift_hotkey_ && a && a->stuck > 0);
+  }
+}
+
+StepReport ClothApp::step() { return stepDt(settings_.step.frame_dt_s); }
+
+StepReport ClothApp::stepDt(double dt_s) {
+  const StepReport r = stepWorld(world_, settings_.step, dt_s);
+  if (dt_s > 0 && std::isfinite(dt_s)) t_s_ += dt_s;
+  return r;
+}
+
+void ClothApp::play(const std::vector<touch::TouchFrame>& frames, double t_end_s) {
+  const double dt = settings_.step.frame_dt_s;
+  while (t_s_ < t_end_s - 1e-9) {
+    while (play_next_ < frames.size() && frames[play_next_].t_s <= t_s_ + 1e-9) ingest(frames[play_next_++]);
+    step();
+    (void)dt;
+  }
+}
+
+std::vector<std::int32_t> ClothApp::visibleTriangles() const {
+  std::vector<std::int32_t> out;
+  const ClothModel& m = world_.model;
+  out.reserve(m.tris.size());
+  for (int t = 0; t < m.triangles(); ++t) {
+    if (!world_.state.alive[m.tri_edges[3 * t]] || !world_.state.alive[m.tri_edges[3 * t + 1]] ||
+        !world_.state.alive[m.tri_edges[3 * t + 2]])
+      continue;
+    out.insert(out.end(), {m.tris[3 * t], m.tris[3 * t + 1], m.tris[3 * t + 2]});
+  }
+  return out;
+}
+
+std::vector<FingerView> ClothApp::fingers() const {
+  std::vector<FingerView> out;
+  for (const Finger& f : fingers_) {
+    FingerView v;
+    v.uid = f.uid;
+    v.p = toFloat(f.p);
+    v.radius = finger_radius_m_;
+    const Anchor* a = findAnchor(world_.anchors, f.anchor);
+    v.stuck = a ? a->stuck : 0;
+    v.lifting = f.lifting;
+    v.pinched = f.pinched;
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<PinView> ClothApp::pins() const {
+  std::vector<PinView> out;
+  for (AnchorId id : pins_)
+    if (const Anchor* a = findAnchor(world_.anchors, id)) out.push_back({id, a->p, a->radius});
+  return out;
+}
+
+}  // namespace sticky::cloth

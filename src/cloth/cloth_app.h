@@ -1,0 +1,143 @@
+// ClothApp: the cloth application. Reads touch frames (keyed on Touch::uid) and mode
+// commands, turns touches into sticky fingers, pins and drawn cloths over the capture
+// region, and steps the world at a fixed frame time. Exposes what a renderer needs
+// (positions, visible triangles, pins, fingers, region) but renders nothing.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "cloth/cloth_world.h"
+#include "cloth/creation.h"
+#include "cloth/step.h"
+#include "cloth/step_settings.h"
+#include "touch/region.h"
+#include "touch/touch_frame.h"
+
+namespace sticky::cloth {
+
+enum class ClothMode : std::uint8_t {
+  Create,      // a single closed stroke draws a rectangular cloth (§2.2.1)
+  Manipulate,  // touches are sticky fingers (§2.2.2)
+  Pin,         // a tap pushes a pin through the cloth (§2.2.4)
+  DeletePin,   // a tap on a pin removes it
+};
+
+struct ClothAppSettings {
+  StepSettings step;                  // solver settings; the app steps frame_dt_s per frame
+  ClothMaterial material;             // material of drawn cloths
+  float particle_spacing_m = 0.025f;  // grid spacing of drawn cloths, m
+  int max_grid_side = 96;             // cap on particles per side of a drawn cloth
+  float cloth_density_kg_m2 = 0.2f;   // areal density of drawn cloths
+  float layer_gap_m = 0.003f;         // a drawn cloth starts this far above cloth under it
+  float finger_radius_m = 0.03f;      // sticky finger capture radius (a few particles wide)
+  float pin_radius_m = 0.015f;        // pin capture radius
+  // Two or more fingers over cloth closer than this (xy, m) pinch-lift (§2.2.3); the
+  // group holds until they part past pinch_release_factor times it.
+  float pinch_distance_m = 0.05f;
+  float pinch_release_factor = 1.5f;
+  double tap_max_s = 0.35;            // a tap: down for at most this long...
+  double tap_max_move_pad = 0.02;     // ...and moving at most this far, pad units
+  double pad_aspect = 4.0 / 3.0;      // pad width / height (iPad landscape)
+  touch::Region region;               // initial capture region (clamped to the pad aspect)
+  CreationSettings creation;
+};
+
+// A sticky finger as a renderer sees it.
+struct FingerView {
+  std::int64_t uid = 0;
+  std::array<float, 3> p{0, 0, 0};  // world, m
+  float radius = 0;                 // m
+  int stuck = 0;                    // particles held
+  bool lifting = false;             // pad-y moves it along +z (hot-key or pinch)
+  bool pinched = false;             // in a pinch-lift group
+};
+
+struct PinView {
+  AnchorId id;
+  std::array<float, 3> p{0, 0, 0};
+  float radius = 0;
+};
+
+class ClothApp {
+ public:
+  explicit ClothApp(const ClothAppSettings& settings = {});
+
+  // ---- scene setup ----
+  ClothId addCloth(const GridDef& def);
+  void addCollider(const Collider& c) { world_.colliders.push_back(c); }
+
+  // ---- mode commands ----
+  void setMode(ClothMode mode);  // releases held fingers and cancels a stroke
+  ClothMode mode() const { return mode_; }
+  void setLiftHotkey(bool on) { lift_hotkey_ = on; }
+  void setStickToTopOnly(bool on) { top_only_ = on; }
+  void setFingerRadius(float radius_m);
+  // Capture region (§2.2.5). The aspect b/a follows the pad's unless overridden.
+  void setRegion(const touch::Region& r);
+  void moveRegion(double dx_m, double dy_m);
+  void scaleRegion(double factor);
+  void setAspectOverride(std::optional<double> half_y_over_half_x);
+  const touch::Region& region() const { return region_; }
+
+  // ---- input and stepping ----
+  // Applies one touch frame: lift-offs, moves, touch-downs (in that order).
+  void ingest(const touch::TouchFrame& frame);
+  // One frame of settings.step.frame_dt_s (or of dt_s: a spike, a pause).
+  StepReport step();
+  StepReport stepDt(double dt_s);
+  // Plays frames at the fixed frame rate until t_end_s: before the step at time t,
+  // every frame with t_s <= t is ingested. Frames must be in time order.
+  void play(const std::vector<touch::TouchFrame>& frames, double t_end_s);
+  double time() const { return t_s_; }
+
+  // ---- outputs ----
+  const ClothWorld& world() const { return world_; }
+  ClothWorld& world() { return world_; }
+  const std::vector<float>& positions() const { return world_.state.x; }  // (3n) world, m
+  std::vector<std::int32_t> visibleTriangles() const;  // (3t') triangles with no torn edge
+  std::vector<FingerView> fingers() const;
+  std::vector<PinView> pins() const;
+  const StrokeRect& lastCreation() const { return last_creation_; }
+  ClothId lastCreated() const { return last_created_; }
+  const ClothAppSettings& settings() const { return settings_; }
+
+ private:
+  struct Finger {
+    std::int64_t uid = 0;
+    AnchorId anchor;
+    std::array<double, 3> p{0, 0, 0};     // world, m
+    std::array<double, 2> pad_start{0, 0}, pad_last{0, 0};
+    double t_down_s = 0;
+    double max_move_pad = 0;
+    bool lifting = false, pinched = false;
+  };
+  void touchDown(const touch::Touch& t, double t_s);
+  void touchMove(Finger& f, const touch::Touch& t);
+  void liftOff(Finger& f, double t_s);
+  void updatePinch();
+  void finishStroke(bool valid);
+  void applyAspect();
+
+  ClothAppSettings settings_;
+  ClothWorld world_;
+  touch::Region region_;
+  std::optional<double> aspect_override_;
+  ClothMode mode_ = ClothMode::Manipulate;
+  bool lift_hotkey_ = false;
+  bool top_only_ = false;
+  float finger_radius_m_;
+  std::vector<Finger> fingers_;
+  std::vector<AnchorId> pins_;
+  std::vector<std::array<double, 2>> stroke_;
+  std::int64_t stroke_uid_ = -1;
+  bool stroke_valid_ = false;
+  StrokeRect last_creation_;
+  ClothId last_created_;
+  double t_s_ = 0;
+  size_t play_next_ = 0;
+};
+
+}  // namespace sticky::cloth

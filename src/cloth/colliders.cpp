@@ -1,0 +1,122 @@
+#include "cloth/colliders.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sticky::cloth {
+
+Collider sphereCollider(const std::array<float, 3>& center, float radius_m) {
+  Collider c;
+  c.kind = ColliderKind::Sphere;
+  c.a = center;
+  c.radius = radius_m;
+  return c;
+}
+
+Collider boxCollider(const std::array<float, 3>& center, const std::array<float, 3>& half_m) {
+  Collider c;
+  c.kind = ColliderKind::Box;
+  c.a = center;
+  c.half = half_m;
+  return c;
+}
+
+Collider capsuleCollider(const std::array<float, 3>& a, const std::array<float, 3>& b,
+                         float radius_m) {
+  Collider c;
+  c.kind = ColliderKind::Capsule;
+  c.a = a;
+  c.b = b;
+  c.radius = radius_m;
+  return c;
+}
+
+namespace {
+
+// Push p out of the ball (centre q, radius r). A point exactly at the centre goes up +z.
+bool projectBall(const std::array<float, 3>& q, float r, std::array<float, 3>& p,
+                 std::array<float, 3>& n) {
+  const float dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+  const float d2 = dx * dx + dy * dy + dz * dz;
+  if (!(d2 < r * r)) return false;
+  const float d = std::sqrt(d2);
+  if (d > 1e-12f) {
+    n = {dx / d, dy / d, dz / d};
+  } else {
+    n = {0, 0, 1};
+  }
+  p = {q[0] + n[0] * r, q[1] + n[1] * r, q[2] + n[2] * r};
+  return true;
+}
+
+}  // namespace
+
+bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::array<float, 3>& n) {
+  switch (c.kind) {
+    case ColliderKind::Sphere:
+      return projectBall(c.a, c.radius + offset, p, n);
+    case ColliderKind::Capsule: {
+      const float ux = c.b[0] - c.a[0], uy = c.b[1] - c.a[1], uz = c.b[2] - c.a[2];
+      const float uu = ux * ux + uy * uy + uz * uz;
+      float t = 0;
+      if (uu > 1e-20f)
+        t = std::clamp(((p[0] - c.a[0]) * ux + (p[1] - c.a[1]) * uy + (p[2] - c.a[2]) * uz) / uu,
+                       0.0f, 1.0f);
+      const std::array<float, 3> q{c.a[0] + t * ux, c.a[1] + t * uy, c.a[2] + t * uz};
+      return projectBall(q, c.radius + offset, p, n);
+    }
+    case ColliderKind::Box: {
+      // Inside the inflated box: leave through the face of least penetration.
+      int best = -1;
+      float best_depth = 0, best_sign = 1;
+      for (int k = 0; k < 3; ++k) {
+        const float h = c.half[k] + offset;
+        const float d = p[k] - c.a[k];
+        if (!(std::fabs(d) < h)) return false;
+        const float depth = h - std::fabs(d);
+        if (best < 0 || depth < best_depth) {
+          best = k;
+          best_depth = depth;
+          best_sign = d >= 0 ? 1.0f : -1.0f;
+        }
+      }
+      n = {0, 0, 0};
+      n[best] = best_sign;
+      p[best] = c.a[best] + best_sign * (c.half[best] + offset);
+      return true;
+    }
+  }
+  return false;
+}
+
+void collideParticles(const ClothModel& model, ClothState& state,
+                      const std::vector<Collider>& colliders, const StepSettings& settings) {
+  const int n = model.particles();
+  const float offset = std::max(0.0f, settings.surface_offset_m);
+  const float mu = std::clamp(settings.friction, 0.0f, 1.0f);
+  const float floor_z = settings.floor_z_m + offset;
+  float* x = state.x.data();
+  const float* xp = state.x_prev.data();
+  for (int i = 0; i < n; ++i) {
+    if (state.n_stuck[i] > 0 || model.inv_mass[i] <= 0) continue;
+    float* p = x + 3 * i;
+    const float* q = xp + 3 * i;
+    if (settings.floor && p[2] < floor_z) {
+      p[2] = floor_z;
+      // Friction: remove mu of the tangential (x, y) part of x_new - x_old.
+      p[0] -= mu * (p[0] - q[0]);
+      p[1] -= mu * (p[1] - q[1]);
+    }
+    for (const Collider& c : colliders) {
+      std::array<float, 3> pp{p[0], p[1], p[2]}, nn{0, 0, 1};
+      if (!projectOut(c, offset, pp, nn)) continue;
+      const float vx = pp[0] - q[0], vy = pp[1] - q[1], vz = pp[2] - q[2];
+      const float vn = vx * nn[0] + vy * nn[1] + vz * nn[2];
+      p[0] = pp[0] - mu * (vx - vn * nn[0]);
+      p[1] = pp[1] - mu * (vy - vn * nn[1]);
+      p[2] = pp[2] - mu * (vz - vn * nn[2]);
+    }
+  }
+}
+
+}  // namespace sticky::cloth

@@ -1,0 +1,43 @@
+// Scene colliders (§2.4.3): particles inside a shape are projected to its surface plus
+// a small offset, and friction scales down the tangential part of their motion
+// x_new - x_old. Stuck particles are skipped: a finger may drag cloth into a shape;
+// it is pushed out on the first step after release (fig. 2.11).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "cloth/cloth_model.h"
+#include "cloth/cloth_state.h"
+#include "cloth/step_settings.h"
+
+namespace sticky::cloth {
+
+enum class ColliderKind : std::uint8_t { Sphere, Box, Capsule };
+
+struct Collider {
+  ColliderKind kind = ColliderKind::Sphere;
+  std::array<float, 3> a{0, 0, 0};     // sphere/box: centre; capsule: segment start (world, m)
+  std::array<float, 3> b{0, 0, 0};     // capsule: segment end (world, m)
+  std::array<float, 3> half{0, 0, 0};  // box: half extents along world x, y, z (m)
+  float radius = 0;                    // sphere, capsule: radius (m)
+};
+
+Collider sphereCollider(const std::array<float, 3>& center, float radius_m);
+// Axis-aligned box (a table is a box).
+Collider boxCollider(const std::array<float, 3>& center, const std::array<float, 3>& half_m);
+Collider capsuleCollider(const std::array<float, 3>& a, const std::array<float, 3>& b,
+                         float radius_m);
+
+// Projects one point p that lies within `offset` of (or inside) the collider onto its
+// surface inflated by offset. Returns true and sets p and the outward unit normal n
+// if it projected; false if p is clear.
+bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::array<float, 3>& n);
+
+// Collide stage: floor z = floor_z_m (if enabled) and every collider, with friction.
+// Skips stuck particles and fixed ones.
+void collideParticles(const ClothModel& model, ClothState& state,
+                      const std::vector<Collider>& colliders, const StepSettings& settings);
+
+}  // namespace sticky::cloth

@@ -1,0 +1,21 @@
+// Iterative constraint satisfaction (§2.3.3-2.3.4, eq. 2.3-2.6).
+#pragma once
+
+#include "cloth/cloth_model.h"
+#include "cloth/cloth_state.h"
+
+namespace sticky::cloth {
+
+// One projection of constraint c, Gauss-Seidel in place. With d = x_j - x_i and the
+// inverse weights w (0 = stuck) it moves
+//   x_i += w_i/(w_i+w_j) · k·(|d| - r)·d/|d|,   x_j -= w_j/(w_i+w_j) · k·(|d| - r)·d/|d|
+// which, for the uniform masses of a grid, is eq. 2.3-2.4 when both are free (half
+// each), eq. 2.5-2.6 when one is stuck (it moves 0, the other the full correction),
+// and nothing when both are stuck. Coincident particles (|d| = 0) and dead
+// constraints (k = 0) are left alone.
+void projectConstraint(const ClothModel& model, ClothState& state, int c, float relaxation);
+
+// `iterations` passes over every constraint in model order (colour order). O(m) each.
+void solveConstraints(const ClothModel& model, ClothState& state, int iterations, float relaxation);
+
+}  // namespace sticky::cloth

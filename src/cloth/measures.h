@@ -1,0 +1,46 @@
+// Cloth measures for tests, scenarios and benchmarks. They read (model, state) and may
+// allocate; never call them inside a step.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "cloth/cloth_model.h"
+#include "cloth/cloth_state.h"
+
+namespace sticky::cloth {
+
+// Which particles a measure looks at: those of one cloth (cloth >= 0) or all (-1).
+struct Selection {
+  int cloth = -1;
+};
+
+// Area of the convex hull of the selected particles projected on the xy plane, m^2.
+double footprintArea(const ClothModel& model, const ClothState& state, Selection sel = {});
+// Mean position of the selected particles, world frame, m.
+std::array<double, 3> centroid(const ClothModel& model, const ClothState& state, Selection sel = {});
+// Angle from world +x of the major principal axis of the selected particles' xy
+// positions, radians in (-pi/2, pi/2].
+double principalAxisAngle(const ClothModel& model, const ClothState& state, Selection sel = {});
+// Sizes of the connected pieces (particles linked by alive stretch or shear
+// constraints), largest first. Selected particles only.
+std::vector<int> pieceSizes(const ClothModel& model, const ClothState& state, Selection sel = {});
+
+struct StretchStats {
+  double max = 0;   // max over alive constraints of (|d| - r)/r
+  double mean = 0;  // mean over alive constraints of |(|d| - r)/r|
+  int count = 0;
+};
+// Over alive constraints of type `type` with rest > 0 (selected cloth only).
+StretchStats stretchStats(const ClothModel& model, const ClothState& state,
+                          ConstraintType type = ConstraintType::Stretch, Selection sel = {});
+
+// FNV-1a over positions, previous positions, stuck counts and alive flags: equal
+// hashes mean bit-identical states.
+std::uint64_t stateHash(const ClothState& state);
+
+// True if every position is finite.
+bool allFinite(const ClothState& state);
+
+}  // namespace sticky::cloth

@@ -1,0 +1,56 @@
+#include "cloth/step.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cloth/anchors.h"
+#include "cloth/colliders.h"
+#include "cloth/constraints.h"
+#include "cloth/integrate.h"
+#include "cloth/tear.h"
+
+namespace sticky::cloth {
+
+void substepPlan(const StepSettings& s, double dt_s, int& n, double& h_s) {
+  n = std::max(1, s.substeps);
+  const int cap = std::max(n, s.max_substeps);
+  h_s = dt_s / n;
+  if (s.max_substep_dt_s > 0 && h_s > s.max_substep_dt_s) {
+    n = std::min(cap, static_cast<int>(std::ceil(dt_s / s.max_substep_dt_s - 1e-9)));
+    h_s = std::min(dt_s / n, s.max_substep_dt_s);  // beyond the cap, time is dropped
+  }
+}
+
+StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_s) {
+  StepReport report;
+  if (!(dt_s > 0) || !std::isfinite(dt_s)) return report;
+  const ClothModel& model = world.model;
+  ClothState& state = world.state;
+  int n = 1;
+  double h = dt_s;
+  substepPlan(settings, dt_s, n, h);
+  const int iterations = std::clamp(settings.iterations, 0, 1000);
+  const float relaxation = std::clamp(settings.relaxation, 0.0f, 1.99f);
+  for (int sub = 0; sub < n; ++sub) {
+    // 1. integrate
+    integrateVerlet(model, state, settings.gravity, settings.air_drag, h);
+    // 2. sticky fingers and pins
+    applyAnchors(model, state, world.anchors, static_cast<float>(sub) / static_cast<float>(n),
+                 static_cast<float>(sub + 1) / static_cast<float>(n));
+    // 3. constraints
+    solveConstraints(model, state, iterations, relaxation);
+    // 4. collide
+    collideParticles(model, state, world.colliders, settings);
+  }
+  report.substeps = n;
+  report.dt_used_s = h * n;
+  // 5. tear
+  const bool fingers_moved = maxFingerMotion(world.anchors) > 0;
+  if (settings.tearing && (!settings.tear_only_while_fingers_move || fingers_moved))
+    report.torn = tearOverstretched(model, state, settings.max_tears_per_frame, world.tear_scratch);
+  finishAnchorFrame(world.anchors);
+  state.frame += 1;
+  return report;
+}
+
+}  // namespace sticky::cloth

@@ -1,0 +1,35 @@
+// StepSettings: how one frame of the cloth world is stepped. Defaults are the
+// thesis's (§2.4: 5 iterations per frame) at a 60 Hz frame.
+#pragma once
+
+#include <array>
+
+namespace sticky::cloth {
+
+struct StepSettings {
+  double frame_dt_s = 1.0 / 60.0;       // fixed frame time the application steps with
+  int iterations = 5;                   // constraint passes per substep (§2.4); 0 = none
+  int substeps = 1;                     // substeps per frame of frame_dt_s
+  // A frame longer than substeps · max_substep_dt_s (a frame-time spike) is split
+  // into more substeps of at most this length...
+  double max_substep_dt_s = 1.0 / 60.0;
+  // ...but never more than this many; time beyond max_substeps · max_substep_dt_s is
+  // dropped (the cloth slows down rather than taking one huge, unstable step).
+  int max_substeps = 16;
+  std::array<float, 3> gravity{0.0f, 0.0f, -9.81f};  // world frame, m/s^2
+  // Air drag, 1/s: the implicit velocity is scaled by (1 - air_drag · h) each substep.
+  float air_drag = 0.5f;
+  // Over-relaxation of each projection, [1, 2): 1 = the thesis's plain projection.
+  float relaxation = 1.0f;
+  bool floor = true;                    // collide with the floor plane z = floor_z_m
+  float floor_z_m = 0.0f;
+  float surface_offset_m = 0.002f;      // §2.4.3: particles are kept this far off surfaces
+  float friction = 0.5f;                // §2.4.3: fraction of the tangential motion removed
+                                        // on contact, [0, 1]
+  bool tearing = true;                  // §2.3.5 tearing on/off
+  int max_tears_per_frame = 64;         // cap; the most stretched tear first
+  // Tear only in frames in which some finger moved (tearing stops when fingers stop).
+  bool tear_only_while_fingers_move = true;
+};
+
+}  // namespace sticky::cloth
