@@ -1,0 +1,196 @@
+// Cloth benchmark: a curtain hanging from its top edge, sticky's Verlet cloth at
+// several sizes, iteration counts and substeps, beside MuJoCo 2.2.2's own
+// <composite type="grid"> cloth of the same size in the same run.
+//
+// Unit of work: one 60 Hz frame (sim_s = 1/60). Error: max stretch fraction
+// (|d| - r)/r over the stretch constraints (sticky) or grid-neighbour distances
+// (MuJoCo) after the curtain has hung for settle_s; mean stretch goes in settings.
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "bench/bench.h"
+#include "cloth/cloth_world.h"
+#include "cloth/measures.h"
+#include "cloth/step.h"
+
+namespace sticky::bench {
+
+namespace {
+
+constexpr double kFrameS = 1.0 / 60.0;
+constexpr float kCurtainSideM = 1.0f;  // every curtain is 1 m x 1 m whatever its resolution
+
+struct StickySetting {
+  int iterations;
+  int substeps;
+  float relaxation;
+};
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
+  cloth::ClothWorld world;
+  cloth::GridDef def;
+  def.cols = def.rows = n;
+  def.origin = {-0.5f * kCurtainSideM, 0.0f, 1.2f};
+  def.edge_u = {kCurtainSideM, 0, 0};
+  def.edge_v = {0, 0, -kCurtainSideM};
+  def.fix_first_row = true;
+  def.mass_kg = 0.2f;
+  cloth::addGridCloth(world, def);
+  cloth::StepSettings st;
+  st.iterations = s.iterations;
+  st.substeps = s.substeps;
+  st.relaxation = s.relaxation;
+  st.max_substep_dt_s = kFrameS;  // no spike splitting: substeps as set
+  st.floor = false;
+  st.tearing = false;
+  const int settle_frames = static_cast<int>(std::lround(settle_s / kFrameS));
+  for (int f = 0; f < settle_frames; ++f) cloth::stepWorld(world, st, kFrameS);
+  const cloth::StretchStats err = cloth::stretchStats(world.model, world.state);
+  const double us = medianTimeUs([&] { cloth::stepWorld(world, st, kFrameS); }, reps, 5);
+  const double projections =
+      static_cast<double>(world.model.constraints()) * s.iterations * s.substeps;
+  Row r;
+  r.suite = "cloth";
+  r.case_name = "curtain";
+  r.impl = "sticky";
+  r.size = n;
+  r.iterations = s.iterations;
+  r.time_us = us;
+  r.sim_s = kFrameS;
+  r.error = err.max;
+  r.error_unit = "fraction";
+  r.settings = "substeps=" + std::to_string(s.substeps) + " relax=" + fmt("%.2f", s.relaxation) +
+               " constraints=" + std::to_string(world.model.constraints()) +
+               " mean_stretch=" + fmt("%.5f", err.mean) +
+               " Mproj_per_s=" + fmt("%.1f", us > 0 ? projections / us : 0.0);
+  return r;
+}
+
+// MuJoCo's grid composite, pinned along its top row, hung in the x-z plane.
+std::string mujocoCurtainXml(int n, double timestep_s) {
+  const double sp = kCurtainSideM / (n - 1);
+  std::ostringstream x;
+  x << "<mujoco model='curtain'>\n"
+    << "  <option timestep='" << timestep_s << "'/>\n"
+    // Room for the equality rows of every grid tendon (2.2's defaults are far too small).
+    << "  <size njmax='" << 4 * n * n + 1000 << "' nconmax='" << n * n + 100 << "'/>\n"
+    << "  <worldbody>\n"
+    << "    <body name='rod' pos='0 0 1.2' euler='90 0 0'>\n"
+    << "      <composite type='grid' count='" << n << " " << n << " 1' spacing='" << sp << "'>\n"
+    << "        <geom size='" << sp / 4 << "'/>\n";
+  for (int i = 0; i < n; ++i) x << "        <pin coord='" << i << " " << n - 1 << "'/>\n";
+  x << "      </composite>\n    </body>\n  </worldbody>\n</mujoco>\n";
+  return x.str();
+}
+
+// Max and mean neighbour-distance stretch of the grid bodies "B<i>_<j>".
+void mujocoStretch(const mjModel* m, const mjData* d, int n, double& max_e, double& mean_e) {
+  std::vector<int> id(static_cast<size_t>(n * n), -1);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      id[i * n + j] = mj_name2id(m, mjOBJ_BODY, ("B" + std::to_string(i) + "_" + std::to_string(j)).c_str());
+  const double rest = kCurtainSideM / (n - 1);
+  max_e = -1e300;
+  double sum = 0;
+  int count = 0;
+  auto edge = [&](int a, int b) {
+    if (a < 0 || b < 0) return;
+    const double* p = d->xpos + 3 * a;
+    const double* q = d->xpos + 3 * b;
+    const double e = (std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                                (p[2] - q[2]) * (p[2] - q[2])) - rest) / rest;
+    max_e = std::max(max_e, e);
+    sum += std::fabs(e);
+    ++count;
+  };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (i + 1 < n) edge(id[i * n + j], id[(i + 1) * n + j]);
+      if (j + 1 < n) edge(id[i * n + j], id[i * n + j + 1]);
+    }
+  mean_e = count ? sum / count : 0;
+  if (!count) max_e = 0;
+}
+
+bool runMujoco(int n, double settle_s, int reps, Row& row) {
+  const double timestep = 0.002;  // MuJoCo's default
+  char path[] = "/tmp/sticky_cloth_bench_XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) return false;
+  close(fd);
+  {
+    std::ofstream out(path);
+    out << mujocoCurtainXml(n, timestep);
+  }
+  char err[1024] = "";
+  mjModel* m = mj_loadXML(path, nullptr, err, sizeof err);
+  std::remove(path);
+  if (!m) {
+    std::fprintf(stderr, "cloth bench: MuJoCo composite %d: %s\n", n, err);
+    return false;
+  }
+  mjData* d = mj_makeData(m);
+  const int steps_per_frame = static_cast<int>(std::lround(kFrameS / timestep));  // 8
+  const int settle_steps = static_cast<int>(std::lround(settle_s / timestep));
+  for (int k = 0; k < settle_steps; ++k) mj_step(m, d);
+  double max_e = 0, mean_e = 0;
+  mujocoStretch(m, d, n, max_e, mean_e);
+  const double step_us = medianTimeUs([&] { mj_step(m, d); }, reps, 2);
+  row.suite = "cloth";
+  row.case_name = "curtain";
+  row.impl = "mujoco-composite";
+  row.size = n;
+  row.iterations = m->opt.iterations;
+  row.time_us = step_us * steps_per_frame;
+  row.sim_s = steps_per_frame * timestep;
+  row.error = max_e;
+  row.error_unit = "fraction";
+  row.settings = "timestep=" + fmt("%.4f", timestep) + " steps_per_frame=" +
+                 std::to_string(steps_per_frame) + " settle_s=" + fmt("%.2f", settle_s) +
+                 " nv=" + std::to_string(m->nv) + " mean_stretch=" + fmt("%.5f", mean_e) +
+                 " step_us=" + fmt("%.1f", step_us);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  return true;
+}
+
+}  // namespace
+
+std::vector<Row> runClothBench(const SuiteOptions& opt) {
+  std::vector<int> sizes = opt.quick ? std::vector<int>{32} : std::vector<int>{16, 32, 64, 128};
+  const std::vector<StickySetting> settings = {
+      {1, 1, 1.0f},  {2, 1, 1.0f},  {5, 1, 1.0f},  {10, 1, 1.0f}, {20, 1, 1.0f},
+      {5, 2, 1.0f},  {2, 4, 1.0f},  {1, 8, 1.0f},  {1, 12, 1.0f}, {1, 16, 1.0f},
+      {5, 1, 1.5f},
+  };
+  std::vector<Row> rows;
+  for (int n : sizes) {
+    const int reps = opt.quick ? 15 : (n >= 128 ? 40 : 120);
+    const double settle_s = opt.quick ? 2.0 : 4.0;
+    for (const StickySetting& s : settings) rows.push_back(runSticky(n, s, settle_s, reps));
+    // MuJoCo's composite is a rigid body per particle with 3 slide joints and an
+    // equality-constrained tendon per edge: 32x32 already costs ~27 ms per 2 ms step
+    // here, so larger grids settle for less time and 128x128 (hours) is not run.
+    if (n >= 128) continue;
+    const double mj_settle = opt.quick ? 1.0 : (n >= 64 ? 0.2 : (n >= 32 ? 1.0 : 2.0));
+    const int mj_reps = opt.quick ? 10 : (n >= 64 ? 3 : 20);
+    Row r;
+    if (runMujoco(n, mj_settle, mj_reps, r)) rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace sticky::bench
