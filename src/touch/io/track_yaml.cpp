@@ -13,21 +13,21 @@ TrackDef trackFromYaml(const Ctx& c, const YAML::Node& n) {
   if (n["tilt_alpha"]) def.tilt_alpha = numberIn(c / "tilt_alpha", n["tilt_alpha"], 1e-6, 1);
   if (n["source"]) def.source = string(c / "source", n["source"]);
   if (n["touches"]) {
-    const YAML::Node& list = sequence(c / "touches", n["touches"]);
+    const YAML::Node list = sequence(c / "touches", n["touches"]);
     for (size_t i = 0; i < list.size(); ++i) {
       const Ctx ci = (c / "touches")[i];
-      const YAML::Node& tn = list[i];
+      const YAML::Node tn = list[i];
       checkKeys(ci, tn, {"id", "area", "keys"});
       TrackTouch tt;
       tt.id = static_cast<std::int32_t>(tn["id"] ? integer(ci / "id", tn["id"]) : long(i + 1));
       for (size_t j = 0; j < i; ++j)
         if (def.touches[j].id == tt.id) fail(ci / "id", tn["id"], "duplicate touch id");
       if (tn["area"]) tt.area = numberIn(ci / "area", tn["area"], 0, 1);
-      const YAML::Node& keys = sequence(ci / "keys", tn["keys"]);
+      const YAML::Node keys = sequence(ci / "keys", tn["keys"]);
       if (keys.size() == 0) fail(ci / "keys", tn["keys"], "needs at least one key");
       for (size_t k = 0; k < keys.size(); ++k) {
         const Ctx ck = (ci / "keys")[k];
-        const YAML::Node& kn = keys[k];
+        const YAML::Node kn = keys[k];
         if (!kn.IsSequence() || kn.size() != 3) fail(ck, kn, "expected [t, u, v]");
         TrackKey key;
         key.t_s = numberIn(ck / "t", kn[0], 0, 1e6);
@@ -40,10 +40,10 @@ TrackDef trackFromYaml(const Ctx& c, const YAML::Node& n) {
     }
   }
   if (n["tilt"]) {
-    const YAML::Node& list = sequence(c / "tilt", n["tilt"]);
+    const YAML::Node list = sequence(c / "tilt", n["tilt"]);
     for (size_t k = 0; k < list.size(); ++k) {
       const Ctx ck = (c / "tilt")[k];
-      const YAML::Node& kn = list[k];
+      const YAML::Node kn = list[k];
       if (!kn.IsSequence() || kn.size() != 2) fail(ck, kn, "expected [t, pitch]");
       TiltKey key;
       key.t_s = numberIn(ck / "t", kn[0], 0, 1e6);

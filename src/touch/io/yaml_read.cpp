@@ -76,7 +76,7 @@ std::string string(const Ctx& c, const YAML::Node& n) {
   return n.Scalar();
 }
 
-const YAML::Node& sequence(const Ctx& c, const YAML::Node& n) {
+YAML::Node sequence(const Ctx& c, const YAML::Node& n) {
   if (!n.IsDefined() || !n.IsSequence()) fail(c, n, "expected a list");
   return n;
 }

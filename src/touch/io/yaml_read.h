@@ -28,6 +28,6 @@ double numberIn(const Ctx& c, const YAML::Node& n, double lo, double hi);
 long integer(const Ctx& c, const YAML::Node& n);
 bool boolean(const Ctx& c, const YAML::Node& n);
 std::string string(const Ctx& c, const YAML::Node& n);
-const YAML::Node& sequence(const Ctx& c, const YAML::Node& n);  // throws unless a sequence
+YAML::Node sequence(const Ctx& c, const YAML::Node& n);  // throws unless a sequence; nodes are handles
 
 }  // namespace sticky::yamlread

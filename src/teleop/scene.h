@@ -1,0 +1,56 @@
+// Scene composition: one MJCF scene from only the model pieces a task needs (robot,
+// table, objects), loaded into MuJoCo from memory. Pieces live in models/; their
+// <include> paths are relative to models/ and are inlined here the way MuJoCo
+// resolves them (so models/scene_teleop.xml opens in mujoco-simulate as it is).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace sticky::teleop {
+
+// The models directory of the source tree (compile definition STICKY_MODELS_DIR).
+std::string defaultModelsDir();
+
+// One object piece, models/objects/<name>.xml, placed with its footprint centre at pos.
+struct ObjectPlacement {
+  std::string name;                          // "cup", "pen", ... (file stem and body name)
+  std::array<double, 3> pos{0, 0, 0};        // world, metres; z = table top to rest on it
+  std::array<double, 4> quat{1, 0, 0, 0};    // world orientation (w x y z)
+  bool at_home = true;                       // true: keep the file's home spot, ignore pos/quat
+};
+
+struct SceneSpec {
+  std::string models_dir = defaultModelsDir();
+  bool robot = true;                         // SDA10 right arm + Shadow Hand + actuation
+  bool table = true;
+  bool floor = true;
+  std::vector<ObjectPlacement> objects;
+};
+
+// The composed scene as one self-contained MJCF string (no includes left).
+// Throws std::runtime_error naming the file when a piece is missing or malformed.
+std::string composeSceneXml(const SceneSpec& spec);
+
+// Reads models/<relative_path> and inlines its includes recursively: the text MuJoCo
+// would see. Throws std::runtime_error naming the file.
+std::string inlineModelFile(const std::string& models_dir, const std::string& relative_path);
+
+struct ModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
+struct DataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Compiles an MJCF string (from memory, through a MuJoCo VFS). Throws
+// std::runtime_error with MuJoCo's message on failure; a compiler warning is an error
+// too, so a model that loads here loads clean.
+ModelPtr loadModelFromString(const std::string& xml, const std::string& name = "scene.xml");
+
+// composeSceneXml + loadModelFromString.
+ModelPtr loadScene(const SceneSpec& spec);
+
+}  // namespace sticky::teleop
