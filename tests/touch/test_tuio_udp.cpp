@@ -353,3 +353,22 @@ TEST_CASE("tuio: an oscdump capture replays", "[tuio][udp][replay]") {
   std::remove(path.c_str());
   std::remove((path + ".pid").c_str());
 }
+
+TEST_CASE("tuio: a flood of sources or touches cannot grow state without bound", "[tuio][udp]") {
+  ReceiverSettings rs;
+  rs.tuio.max_sources = 3;
+  rs.tuio.max_touches = 4;
+  LoopbackRx r(rs);
+  TuioSender s(r.rx.port());
+  for (int k = 0; k < 5; ++k) {
+    s.src = "flood" + std::to_string(k);
+    s.frame(1, {{1, 0.5f, 0.5f}});
+  }
+  r.waitPackets(5);
+  CHECK(r.last().touches.size() == 3);  // sources 4 and 5 refused
+  s.src = "flood0";
+  s.frame(2, {{1, 0.1f, 0.1f}, {2, 0.2f, 0.2f}, {3, 0.3f, 0.3f}, {4, 0.4f, 0.4f}, {5, 0.5f, 0.5f}});
+  r.waitPackets(6);
+  CHECK(r.last().touches.size() == 3);  // the five-touch alive list was refused: unchanged
+  CHECK(r.rx.stats().dropped_bad_args >= 2 * 3 + 1);
+}

@@ -18,6 +18,13 @@ namespace {
 
 constexpr int kMaxBundleDepth = 8;
 
+template <typename T>
+T read(const void* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
 std::uint32_t readBE32(const std::uint8_t* p) {
   return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
          std::uint32_t(p[3]);
@@ -47,13 +54,15 @@ DecodeStatus decodeMessage(const std::uint8_t* data, std::size_t size, std::vect
     OscArg a;
     a.type = types[k];
     switch (types[k]) {
-      case 'i': a.i = argv[k]->i; break;
-      case 'h': a.i = argv[k]->h; break;
-      case 'c': a.i = static_cast<unsigned char>(argv[k]->c); break;
-      case 'f': a.d = argv[k]->f; break;
-      case 'd': a.d = argv[k]->d; break;
+      // lo_arg is an 8-byte-aligned union but arguments sit at 4-byte offsets in
+      // the message: read them by memcpy, never through the union's members.
+      case 'i': a.i = read<std::int32_t>(argv[k]); break;
+      case 'h': a.i = read<std::int64_t>(argv[k]); break;
+      case 'c': a.i = static_cast<unsigned char>(read<char>(argv[k])); break;
+      case 'f': a.d = read<float>(argv[k]); break;
+      case 'd': a.d = read<double>(argv[k]); break;
       case 's':
-      case 'S': a.s = &argv[k]->s; break;
+      case 'S': a.s = reinterpret_cast<const char*>(argv[k]); break;
       case 'T':
       case 'F':
       case 'N':

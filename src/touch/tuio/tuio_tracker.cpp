@@ -82,6 +82,10 @@ void TuioTracker::handle(const std::string& sender, double t_s, const OscMessage
     const std::string key = sender + '\n' + snd.source_name;
     auto it = sources_.find(key);
     if (it == sources_.end()) {
+      if (sources_.size() >= settings_.max_sources) {
+        ++stats_.dropped_bad_args;
+        return;
+      }
       Source src;
       src.sender = sender;
       src.name = snd.source_name;
@@ -101,6 +105,10 @@ void TuioTracker::handleProfile(Source& src, bool blob, const OscMessage& m, dou
   Profile& prof = blob ? src.blb : src.cur;
   const std::string& cmd = m.args[0].s;
   if (cmd == "alive") {
+    if (m.args.size() - 1 > settings_.max_touches) {
+      ++stats_.dropped_bad_args;
+      return;
+    }
     std::vector<std::int32_t> ids;
     ids.reserve(m.args.size() - 1);
     for (size_t k = 1; k < m.args.size(); ++k) {
@@ -127,6 +135,10 @@ void TuioTracker::handleProfile(Source& src, bool blob, const OscMessage& m, dou
         ++stats_.dropped_bad_args;
         return;
       }
+      if (prof.pending.sets.size() >= settings_.max_touches && !prof.pending.sets.count(*id)) {
+        ++stats_.dropped_bad_args;
+        return;
+      }
       prof.pending.sets[*id] = t;
     } else {  // set s x y a w h f X Y A m r
       std::optional<double> v[11];
@@ -144,6 +156,10 @@ void TuioTracker::handleProfile(Source& src, bool blob, const OscMessage& m, dou
       }
       double w = *v[3], h = *v[4];
       if (settings_.swap_uv) std::swap(w, h);
+      if (prof.pending.blobs.size() >= settings_.max_touches && !prof.pending.blobs.count(*id)) {
+        ++stats_.dropped_bad_args;
+        return;
+      }
       prof.pending.blobs[*id] = {*v[5], w, h};
     }
   } else if (cmd == "fseq") {

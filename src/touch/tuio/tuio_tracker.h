@@ -22,6 +22,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -40,6 +41,8 @@ struct TuioSettings {
   bool flip_v = false;           // v -> 1 - v (after swap)
   bool swap_uv = false;          // exchange u and v (a pad mounted sideways)
   int restart_jump = 100;        // fseq falling back by more than this is a sender restart
+  std::size_t max_sources = 64;  // sources beyond this are refused (a flood cannot grow memory)
+  std::size_t max_touches = 64;  // per source and frame: longer alive lists are refused
   TiltSettings tilt;             // accelerometer axis, sign and filter factor
 };
 
