@@ -56,9 +56,9 @@ LatencyResult measure(int frames, double rate_hz, int touches) {
       lo_message_add(fseq, "si", "fseq", k + 1);
       lo_bundle_add_message(b, "/tuio/2Dcur", fseq);
       sent_at[static_cast<size_t>(k)] = Clock::now();
+      sent = k + 1;  // before the send: the frame may be seen before lo_send returns
       lo_send_bundle(to, b);
       lo_bundle_free_recursive(b);
-      sent = k + 1;
     }
     lo_address_free(to);
   });
