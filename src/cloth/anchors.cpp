@@ -115,8 +115,11 @@ void applyAnchors(const ClothModel& model, ClothState& state, AnchorSet& set, fl
     const Anchor& a = set.slots[s.slot];
     for (int k = 0; k < 3; ++k) {
       const float d = a.p[k] - a.p_start[k];
-      set.acc[3 * s.particle + k] += a.p_start[k] + a1 * d + s.offset[k];
-      set.acc_prev[3 * s.particle + k] += a.p_start[k] + a0 * d + s.offset[k];
+      // At the frame's end the target is exactly p + offset (no rounding from the lerp).
+      const float t1 = a1 >= 1.0f ? a.p[k] : a.p_start[k] + a1 * d;
+      const float t0 = a0 <= 0.0f ? a.p_start[k] : a.p_start[k] + a0 * d;
+      set.acc[3 * s.particle + k] += t1 + s.offset[k];
+      set.acc_prev[3 * s.particle + k] += t0 + s.offset[k];
     }
   }
   // Every entry of a particle writes the same mean (the sums are cleared only after).

@@ -244,11 +244,13 @@ StepReport ClothApp::stepDt(double dt_s) {
 }
 
 void ClothApp::play(const std::vector<touch::TouchFrame>& frames, double t_end_s) {
-  const double dt = settings_.step.frame_dt_s;
   while (t_s_ < t_end_s - 1e-9) {
-    while (play_next_ < frames.size() && frames[play_next_].t_s <= t_s_ + 1e-9) ingest(frames[play_next_++]);
+    for (const touch::TouchFrame& f : frames)
+      if (f.t_s > last_ingested_t_s_ && f.t_s <= t_s_ + 1e-9) {
+        ingest(f);
+        last_ingested_t_s_ = f.t_s;
+      }
     step();
-    (void)dt;
   }
 }
 

@@ -89,7 +89,8 @@ class ClothApp {
   StepReport step();
   StepReport stepDt(double dt_s);
   // Plays frames at the fixed frame rate until t_end_s: before the step at time t,
-  // every frame with t_s <= t is ingested. Frames must be in time order.
+  // every frame with t_s <= t not yet played (t_s later than the last frame played
+  // by any call) is ingested. Frames must be in time order.
   void play(const std::vector<touch::TouchFrame>& frames, double t_end_s);
   double time() const { return t_s_; }
 
@@ -137,7 +138,7 @@ class ClothApp {
   StrokeRect last_creation_;
   ClothId last_created_;
   double t_s_ = 0;
-  size_t play_next_ = 0;
+  double last_ingested_t_s_ = -1e300;
 };
 
 }  // namespace sticky::cloth

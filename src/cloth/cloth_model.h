@@ -20,8 +20,9 @@ constexpr int kConstraintTypes = 3;
 // Per-type material of one cloth.
 struct ClothMaterial {
   // Fraction of the eq. 2.3-2.6 correction applied per projection, [0, 1];
-  // 1 = the thesis's rigid sticks.
-  std::array<float, kConstraintTypes> stiffness{1.0f, 1.0f, 1.0f};
+  // 1 = the thesis's rigid sticks. Bend defaults soft: rigid bend sticks make a cloth
+  // that springs open after a fold and will not bunch; 0.1 drapes and folds.
+  std::array<float, kConstraintTypes> stiffness{1.0f, 1.0f, 0.1f};
   // A constraint tears (§2.3.5) when its length exceeds tear_ratio · rest length.
   // 0 or below = this type never tears.
   std::array<float, kConstraintTypes> tear_ratio{3.0f, 3.0f, 3.0f};

@@ -33,9 +33,11 @@ Collider capsuleCollider(const std::array<float, 3>& a, const std::array<float, 
 
 namespace {
 
-// Push p out of the ball (centre q, radius r). A point exactly at the centre goes up +z.
+// Push p out of the ball (centre q, radius r), radially. A point exactly at the centre
+// goes up +z. Where the radial exit lies below floor_z (a ball sunk into the floor),
+// the point leaves straight up instead, through the upper surface.
 bool projectBall(const std::array<float, 3>& q, float r, std::array<float, 3>& p,
-                 std::array<float, 3>& n) {
+                 std::array<float, 3>& n, float floor_z) {
   const float dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
   const float d2 = dx * dx + dy * dy + dz * dz;
   if (!(d2 < r * r)) return false;
@@ -45,16 +47,23 @@ bool projectBall(const std::array<float, 3>& q, float r, std::array<float, 3>& p
   } else {
     n = {0, 0, 1};
   }
+  if (q[2] + n[2] * r < floor_z) {
+    const float up = std::sqrt(std::max(0.0f, r * r - dx * dx - dy * dy));
+    n = {dx / r, dy / r, up / r};
+    p = {p[0], p[1], q[2] + up};
+    return true;
+  }
   p = {q[0] + n[0] * r, q[1] + n[1] * r, q[2] + n[2] * r};
   return true;
 }
 
 }  // namespace
 
-bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::array<float, 3>& n) {
+bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::array<float, 3>& n,
+                const float* prev, float floor_z) {
   switch (c.kind) {
     case ColliderKind::Sphere:
-      return projectBall(c.a, c.radius + offset, p, n);
+      return projectBall(c.a, c.radius + offset, p, n, floor_z);
     case ColliderKind::Capsule: {
       const float ux = c.b[0] - c.a[0], uy = c.b[1] - c.a[1], uz = c.b[2] - c.a[2];
       const float uu = ux * ux + uy * uy + uz * uz;
@@ -63,26 +72,53 @@ bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::a
         t = std::clamp(((p[0] - c.a[0]) * ux + (p[1] - c.a[1]) * uy + (p[2] - c.a[2]) * uz) / uu,
                        0.0f, 1.0f);
       const std::array<float, 3> q{c.a[0] + t * ux, c.a[1] + t * uy, c.a[2] + t * uz};
-      return projectBall(q, c.radius + offset, p, n);
+      return projectBall(q, c.radius + offset, p, n, floor_z);
     }
     case ColliderKind::Box: {
-      // Inside the inflated box: leave through the face of least penetration.
+      // Inside the inflated box? Remember each axis's offset from the centre.
+      float d[3], h[3];
+      for (int k = 0; k < 3; ++k) {
+        h[k] = c.half[k] + offset;
+        d[k] = p[k] - c.a[k];
+        if (!(std::fabs(d[k]) < h[k])) return false;
+      }
+      // The bottom face is no way out when it stands on (or below) the floor.
+      const bool bottom_blocked = c.a[2] - h[2] <= floor_z;
+      auto face = [&](int k, float& sign) {
+        sign = d[k] >= 0 ? 1.0f : -1.0f;
+        if (k == 2 && sign < 0 && bottom_blocked) sign = 1.0f;
+        return h[k] - sign * d[k];  // distance to push along sign·e_k
+      };
       int best = -1;
       float best_depth = 0, best_sign = 1;
-      for (int k = 0; k < 3; ++k) {
-        const float h = c.half[k] + offset;
-        const float d = p[k] - c.a[k];
-        if (!(std::fabs(d) < h)) return false;
-        const float depth = h - std::fabs(d);
-        if (best < 0 || depth < best_depth) {
-          best = k;
-          best_depth = depth;
-          best_sign = d >= 0 ? 1.0f : -1.0f;
+      if (prev) {
+        // Entered from outside (or from the surface): leave by the axis on which prev
+        // was farthest out, as long as that face is open.
+        float out_most = -1e-6f;
+        for (int k = 0; k < 3; ++k) {
+          const float outside = std::fabs(prev[k] - c.a[k]) - h[k];
+          const bool blocked = k == 2 && prev[k] < c.a[k] && bottom_blocked;
+          if (outside >= out_most && !blocked) {
+            out_most = outside;
+            best = k;
+            best_sign = prev[k] - c.a[k] >= 0 ? 1.0f : -1.0f;
+          }
+        }
+      }
+      if (best < 0) {
+        for (int k = 0; k < 3; ++k) {
+          float sign = 1;
+          const float depth = face(k, sign);
+          if (best < 0 || depth < best_depth) {
+            best = k;
+            best_depth = depth;
+            best_sign = sign;
+          }
         }
       }
       n = {0, 0, 0};
       n[best] = best_sign;
-      p[best] = c.a[best] + best_sign * (c.half[best] + offset);
+      p[best] = c.a[best] + best_sign * h[best];
       return true;
     }
   }
@@ -95,26 +131,28 @@ void collideParticles(const ClothModel& model, ClothState& state,
   const float offset = std::max(0.0f, settings.surface_offset_m);
   const float mu = std::clamp(settings.friction, 0.0f, 1.0f);
   const float floor_z = settings.floor_z_m + offset;
+  const float floor_block = settings.floor ? settings.floor_z_m : -INFINITY;
   float* x = state.x.data();
   const float* xp = state.x_prev.data();
   for (int i = 0; i < n; ++i) {
     if (state.n_stuck[i] > 0 || model.inv_mass[i] <= 0) continue;
     float* p = x + 3 * i;
     const float* q = xp + 3 * i;
+    for (const Collider& c : colliders) {
+      std::array<float, 3> pp{p[0], p[1], p[2]}, nn{0, 0, 1};
+      if (!projectOut(c, offset, pp, nn, q, floor_block)) continue;
+      const float vx = pp[0] - q[0], vy = pp[1] - q[1], vz = pp[2] - q[2];
+      const float vn = vx * nn[0] + vy * nn[1] + vz * nn[2];
+      const float mc = std::clamp(c.friction, 0.0f, 1.0f);
+      p[0] = pp[0] - mc * (vx - vn * nn[0]);
+      p[1] = pp[1] - mc * (vy - vn * nn[1]);
+      p[2] = pp[2] - mc * (vz - vn * nn[2]);
+    }
     if (settings.floor && p[2] < floor_z) {
       p[2] = floor_z;
       // Friction: remove mu of the tangential (x, y) part of x_new - x_old.
       p[0] -= mu * (p[0] - q[0]);
       p[1] -= mu * (p[1] - q[1]);
-    }
-    for (const Collider& c : colliders) {
-      std::array<float, 3> pp{p[0], p[1], p[2]}, nn{0, 0, 1};
-      if (!projectOut(c, offset, pp, nn)) continue;
-      const float vx = pp[0] - q[0], vy = pp[1] - q[1], vz = pp[2] - q[2];
-      const float vn = vx * nn[0] + vy * nn[1] + vz * nn[2];
-      p[0] = pp[0] - mu * (vx - vn * nn[0]);
-      p[1] = pp[1] - mu * (vy - vn * nn[1]);
-      p[2] = pp[2] - mu * (vz - vn * nn[2]);
     }
   }
 }

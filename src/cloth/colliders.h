@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct Collider {
   std::array<float, 3> b{0, 0, 0};     // capsule: segment end (world, m)
   std::array<float, 3> half{0, 0, 0};  // box: half extents along world x, y, z (m)
   float radius = 0;                    // sphere, capsule: radius (m)
+  // Fraction of the tangential motion removed on contact, [0, 1]. Higher than the
+  // floor's default: cloth draped on a shape should cling, not slide off.
+  float friction = 0.9f;
 };
 
 Collider sphereCollider(const std::array<float, 3>& center, float radius_m);
@@ -32,11 +36,19 @@ Collider capsuleCollider(const std::array<float, 3>& a, const std::array<float, 
 
 // Projects one point p that lies within `offset` of (or inside) the collider onto its
 // surface inflated by offset. Returns true and sets p and the outward unit normal n
-// if it projected; false if p is clear.
-bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::array<float, 3>& n);
+// if it projected; false if p is clear. Spheres and capsules push radially. A box
+// pushes through the face of least penetration, unless `prev` (the point's position a
+// step ago) is given and was outside: then through the face it came in by, so that
+// constraints pulling a particle deep into a box (or a box standing on the floor)
+// never push it out through the far side. A box whose inflated bottom reaches down to
+// floor_z is never left through its bottom face (it stands on the floor); a sphere or
+// capsule whose radial exit lies below floor_z is left straight up.
+bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::array<float, 3>& n,
+                const float* prev = nullptr, float floor_z = -INFINITY);
 
-// Collide stage: floor z = floor_z_m (if enabled) and every collider, with friction.
-// Skips stuck particles and fixed ones.
+// Collide stage: every collider (its own friction), then the floor z = floor_z_m (if
+// enabled; settings.friction). The floor goes last so that no shape pushes a particle
+// below it. Skips stuck particles and fixed ones.
 void collideParticles(const ClothModel& model, ClothState& state,
                       const std::vector<Collider>& colliders, const StepSettings& settings);
 

@@ -12,7 +12,12 @@ void integrateVerlet(const ClothModel& model, ClothState& state, const std::arra
   const float scale =
       state.h_last_s > 0 ? static_cast<float>(h_s / state.h_last_s) : 1.0f;
   const float keep = std::clamp(1.0f - air_drag * h, 0.0f, 1.0f) * scale;
-  const float ax = gravity[0] * h * h, ay = gravity[1] * h * h, az = gravity[2] * h * h;
+  // With x - x_prev = v·h_old - a·h_old²/2 (the exact trajectory), the displacement
+  // for the new length is (x - x_prev)·h/h_old + a·h·(h_old - h)/2.
+  const float h_old = state.h_last_s > 0 ? static_cast<float>(state.h_last_s) : h;
+  const float corr = 0.5f * h * (h_old - h);
+  const float ax = gravity[0] * (h * h + corr), ay = gravity[1] * (h * h + corr),
+              az = gravity[2] * (h * h + corr);
   float* __restrict x = state.x.data();
   float* __restrict xp = state.x_prev.data();
   const float* __restrict mov = model.movable.data();

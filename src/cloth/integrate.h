@@ -11,8 +11,8 @@ namespace sticky::cloth {
 // Eq. 2.1-2.2 with air drag over one substep of h_s seconds:
 //   x_new = x + (x - x_old)·(1 - drag·h) + a·h²,  x_old = x.
 // If h_s differs from the substep the state was last stepped with, the implicit
-// velocity x - x_old is first rescaled to the new length, so a change of substep
-// (a frame-time spike) keeps velocities. Fixed particles (inv_mass 0) do not move.
+// displacement x - x_old is first converted to the new length (exactly, for constant
+// acceleration), so a change of substep (a frame-time spike) keeps velocities. Fixed particles (inv_mass 0) do not move.
 // Requires h_s > 0.
 void integrateVerlet(const ClothModel& model, ClothState& state, const std::array<float, 3>& gravity,
                      float air_drag, double h_s);

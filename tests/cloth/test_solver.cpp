@@ -1,0 +1,231 @@
+// Unit tests of the solver: eq. 2.1-2.6, seeding, substeps, iterations, anchors.
+#include <catch2/catch.hpp>
+
+#include "cloth/anchors.h"
+#include "cloth/constraints.h"
+#include "cloth/integrate.h"
+#include "cloth_test_context.h"
+
+using namespace clothtest;
+
+namespace {
+
+StepSettings vacuum() {
+  StepSettings s;
+  s.air_drag = 0;
+  s.floor = false;
+  s.tearing = false;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("free fall with seeded velocity is exact (x_prev = x - v h + a h^2 / 2)", "[cloth][integrate]") {
+  ClothWorld w;
+  GridDef d = flatCloth(0, 0, 0.1, 0.1, 0.05);
+  d.shear = d.bend = true;
+  addGridCloth(w, d);
+  const StepSettings s = vacuum();
+  const std::array<float, 3> v{0.5f, -0.25f, 3.0f};
+  const double h = s.frame_dt_s;
+  seedVelocity(w.model, w.state, 0, w.model.particles(), v, s.gravity, h);
+  const auto x0 = pos(w, 4);
+  const int frames = 60;
+  for (int f = 0; f < frames; ++f) stepWorld(w, s, h);
+  const double t = frames * h;
+  const std::array<float, 3> expect{static_cast<float>(x0[0] + v[0] * t),
+                                    static_cast<float>(x0[1] + v[1] * t),
+                                    static_cast<float>(x0[2] + v[2] * t + 0.5 * s.gravity[2] * t * t)};
+  CHECK(dist(pos(w, 4), expect) < kFloatPathM);
+  // Without seeding (x_prev = x - v h) the error is h/2·|a|·t: orders of magnitude more.
+  ClothWorld w2;
+  addGridCloth(w2, d);
+  seedVelocity(w2.model, w2.state, 0, w2.model.particles(), v, {0, 0, 0}, h);
+  for (int f = 0; f < frames; ++f) stepWorld(w2, s, h);
+  CHECK(dist(pos(w2, 4), expect) > 0.05);
+}
+
+TEST_CASE("pendulum period within 0.5% of 2 pi sqrt(L/g) at 60 Hz", "[cloth][integrate]") {
+  ClothWorld w;
+  GridDef d;
+  d.cols = d.rows = 2;
+  const double L = 1.0, theta0 = 0.05;  // small amplitude: T = T0 (1 + theta0^2/16), +0.016%
+  d.origin = {0, 0, 2};
+  d.edge_u = {0, 0.1f, 0};
+  d.edge_v = {static_cast<float>(L * std::sin(theta0)), 0, static_cast<float>(-L * std::cos(theta0))};
+  d.fix_first_row = true;
+  d.shear = d.bend = false;
+  addGridCloth(w, d);
+  const StepSettings s = vacuum();
+  const int bob = gridParticle(w, ClothId{0}, 1, 0);
+  std::vector<double> crossings;
+  double x_last = pos(w, bob)[0];
+  for (int f = 1; f < 60 * 12; ++f) {
+    stepWorld(w, s, s.frame_dt_s);
+    const double x = pos(w, bob)[0];
+    if (x_last < 0 && x >= 0) crossings.push_back((f - 1 + (-x_last) / (x - x_last)) * s.frame_dt_s);
+    x_last = x;
+  }
+  REQUIRE(crossings.size() >= 4);
+  const double period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double expected = 2 * M_PI * std::sqrt(L / 9.81) * (1 + theta0 * theta0 / 16);
+  const double kPendulumTol = 0.005;  // the accuracy requirement
+  CHECK(std::fabs(period / expected - 1) < kPendulumTol);
+}
+
+TEST_CASE("projection: both free move half each (eq. 2.3-2.4)", "[cloth][constraints]") {
+  ClothWorld w = customWorld({{0, 0, 0}, {1.5f, 0, 0}}, {{0, 1, 1.0f}});
+  projectConstraint(w.model, w.state, 0, 1.0f);
+  CHECK(pos(w, 0)[0] == Approx(0.25).margin(kFloatOneOpM));
+  CHECK(pos(w, 1)[0] == Approx(1.25).margin(kFloatOneOpM));
+}
+
+TEST_CASE("projection: a stuck end gets zero correction, the free end the full one (eq. 2.5-2.6)",
+          "[cloth][constraints]") {
+  ClothWorld w = customWorld({{0, 0, 0}, {1.5f, 0.5f, 0}}, {{0, 1, 1.0f}});
+  const AnchorId a = createAnchor(w.anchors, AnchorKind::Finger, {0, 0, 0}, 0.01f);
+  REQUIRE(stickParticles(w.model, w.state, w.anchors, a, StickSelect::AllLayers) == 1);
+  const auto before = pos(w, 0);
+  projectConstraint(w.model, w.state, 0, 1.0f);
+  CHECK(pos(w, 0) == before);  // bit-identical: w = 0 multiplies the correction
+  CHECK(dist(pos(w, 0), pos(w, 1)) == Approx(1.0).margin(kFloatOneOpM));
+  // The free end moved along d, by the whole (|d| - r).
+  const double len0 = std::hypot(1.5, 0.5);
+  CHECK(pos(w, 1)[0] == Approx(1.5 / len0).margin(kFloatOneOpM));
+  CHECK(pos(w, 1)[1] == Approx(0.5 / len0).margin(kFloatOneOpM));
+
+  SECTION("both stuck: no correction at all") {
+    ClothWorld w2 = customWorld({{0, 0, 0}, {2, 0, 0}}, {{0, 1, 1.0f}});
+    const AnchorId b = createAnchor(w2.anchors, AnchorKind::Pin, {1, 0, 0}, 1.5f);
+    REQUIRE(stickParticles(w2.model, w2.state, w2.anchors, b, StickSelect::AllLayers) == 2);
+    const auto h = stateHash(w2.state);
+    solveConstraints(w2.model, w2.state, 5, 1.0f);
+    CHECK(stateHash(w2.state) == h);
+  }
+}
+
+TEST_CASE("constraint error falls as iterations rise (hanging curtain)", "[cloth][constraints]") {
+  double last = 1e9;
+  for (int it : {1, 2, 5, 10, 20}) {
+    ClothWorld w;
+    GridDef d;
+    d.cols = d.rows = 16;
+    d.origin = {-0.5f, 0, 1.2f};
+    d.edge_u = {1, 0, 0};
+    d.edge_v = {0, 0, -1};
+    d.fix_first_row = true;
+    addGridCloth(w, d);
+    StepSettings s;
+    s.floor = false;
+    s.tearing = false;
+    s.iterations = it;
+    for (int f = 0; f < 180; ++f) stepWorld(w, s, s.frame_dt_s);
+    const double e = stretchStats(w.model, w.state).max;
+    INFO("iterations " << it << " max stretch " << e);
+    CHECK(e < last);
+    last = e;
+  }
+  CHECK(last < 0.05);
+}
+
+TEST_CASE("a pinned particle tracks its finger exactly", "[cloth][anchors]") {
+  ClothWorld w;
+  const ClothId id = addGridCloth(w, flatCloth(0, 0, 0.4, 0.4));
+  const int p = gridParticle(w, id, 8, 8);
+  const std::array<float, 3> start = pos(w, p);
+  const AnchorId f = createAnchor(w.anchors, AnchorKind::Finger, {start[0], start[1], 0}, 0.005f);
+  REQUIRE(stickParticles(w.model, w.state, w.anchors, f, StickSelect::AllLayers) == 1);
+  StepSettings s;
+  for (int k = 1; k <= 60; ++k) {
+    const float t = k / 60.0f;
+    const std::array<float, 3> fp{start[0] + 0.3f * t, start[1] + 0.1f * std::sin(6 * t), 0.05f * t};
+    moveAnchor(w.anchors, f, fp);
+    stepWorld(w, s, s.frame_dt_s);
+    const auto x = pos(w, p);
+    const std::array<float, 3> expect{fp[0] + (start[0] - start[0]), fp[1] + (start[1] - start[1]),
+                                      fp[2] + (start[2] - 0.0f)};
+    REQUIRE(x == expect);
+  }
+}
+
+TEST_CASE("released particles keep the finger's velocity", "[cloth][anchors]") {
+  ClothWorld w = customWorld({{0, 0, 1}}, {});
+  StepSettings s = vacuum();
+  s.gravity = {0, 0, 0};
+  const AnchorId f = createAnchor(w.anchors, AnchorKind::Finger, {0, 0, 1}, 0.01f);
+  stickParticles(w.model, w.state, w.anchors, f, StickSelect::AllLayers);
+  const float v = 0.6f;  // m/s along x
+  for (int k = 1; k <= 10; ++k) {
+    moveAnchor(w.anchors, f, {v * k / 60.0f, 0, 1});
+    stepWorld(w, s, s.frame_dt_s);
+  }
+  releaseAnchor(w.model, w.state, w.anchors, f);
+  const float x0 = pos(w, 0)[0];
+  stepWorld(w, s, s.frame_dt_s);
+  const float x1 = pos(w, 0)[0];
+  CHECK((x1 - x0) * 60.0 == Approx(v).epsilon(1e-4));
+}
+
+TEST_CASE("a frame-time spike is split into capped substeps", "[cloth][step]") {
+  StepSettings s;
+  int n = 0;
+  double h = 0;
+  substepPlan(s, s.frame_dt_s, n, h);
+  CHECK(n == 1);
+  substepPlan(s, 10 * s.frame_dt_s, n, h);
+  CHECK(n == 10);
+  CHECK(h == Approx(s.frame_dt_s));
+  substepPlan(s, 100 * s.frame_dt_s, n, h);
+  CHECK(n == s.max_substeps);
+  CHECK(h == Approx(s.max_substep_dt_s));  // the rest of the spike is dropped
+  s.substeps = 4;
+  substepPlan(s, s.frame_dt_s, n, h);
+  CHECK(n == 4);
+  CHECK(h == Approx(s.frame_dt_s / 4));
+}
+
+TEST_CASE("changing the substep length keeps velocity (free fall stays exact)", "[cloth][integrate]") {
+  ClothWorld w = customWorld({{0, 0, 10}}, {});
+  StepSettings s = vacuum();
+  seedVelocity(w.model, w.state, 0, 1, {1, 0, 0}, s.gravity, s.frame_dt_s);
+  double t = 0;
+  for (int f = 0; f < 30; ++f) t += stepWorld(w, s, s.frame_dt_s).dt_used_s;
+  t += stepWorld(w, s, 5 * s.frame_dt_s).dt_used_s;  // a spike: 5 substeps of 1/60
+  s.substeps = 4;
+  for (int f = 0; f < 30; ++f) t += stepWorld(w, s, s.frame_dt_s).dt_used_s;
+  // Velocity in x is exact through every change; z picks up O(h^2) per change only.
+  CHECK(pos(w, 0)[0] == Approx(t).margin(kFloatPathM));
+  CHECK(pos(w, 0)[2] == Approx(10 - 0.5 * 9.81 * t * t).margin(2e-3));
+}
+
+TEST_CASE("model and state: colouring keeps every colour free of shared particles", "[cloth][model]") {
+  ClothWorld w;
+  const ClothId id = addGridCloth(w, flatCloth(0, 0, 0.5, 0.5));
+  const ClothInfo& info = w.cloths[id.index];
+  CHECK(info.colors > 1);
+  CHECK(info.colors < 63);
+  // Cut the constraint list greedily into runs with no particle repeated: with the
+  // list sorted by colour there are at most `colors` runs (natural order: thousands).
+  std::vector<int> last_seen(w.model.particles(), -1);
+  int run_start = 0, runs = 1;
+  for (int c = 0; c < w.model.constraints(); ++c) {
+    const int i = w.model.ci[c], j = w.model.cj[c];
+    if (last_seen[i] >= run_start || last_seen[j] >= run_start) {
+      run_start = c;
+      ++runs;
+    }
+    last_seen[i] = last_seen[j] = c;
+  }
+  CHECK(runs <= info.colors);
+  // Bend spans still point at stretch constraints between the right particles.
+  for (int c = 0; c < w.model.constraints(); ++c) {
+    if (w.model.span_a[c] < 0) continue;
+    const int a = w.model.span_a[c], b = w.model.span_b[c];
+    CHECK(w.model.type[a] == static_cast<std::uint8_t>(ConstraintType::Stretch));
+    CHECK(w.model.type[b] == static_cast<std::uint8_t>(ConstraintType::Stretch));
+    const int ends[4] = {w.model.ci[a], w.model.cj[a], w.model.ci[b], w.model.cj[b]};
+    int hits = 0;
+    for (int e : ends) hits += (e == w.model.ci[c]) + (e == w.model.cj[c]);
+    CHECK(hits == 2);
+  }
+}
