@@ -3,7 +3,7 @@
      Body origin at the centre of the object's footprint on the table top; the pos below
      is its home spot on the table (the scene composer replaces it). Worldbody content. -->
 <mujoco model="cup">
-  <body name="cup" pos="0.60 -0.60 0.675">
+  <body name="cup" pos="0.60 -0.60 0.66">
     <freejoint name="cup_free"/>
     <geom name="cup_base" type="cylinder" pos="0 0 0.004" size="0.040 0.004" mass="0.032"
           friction="0.8 0.01 0.0001" rgba="0.95 0.95 0.9 1"/>

@@ -2,7 +2,7 @@
      Body origin at the centre of the object's footprint on the table top; the pos below
      is its home spot on the table (the scene composer replaces it). Worldbody content. -->
 <mujoco model="pill_bottle">
-  <body name="pill_bottle" pos="0.95 -0.55 0.675">
+  <body name="pill_bottle" pos="0.95 -0.55 0.66">
     <freejoint name="pill_bottle_free"/>
     <geom name="pill_bottle" type="cylinder" pos="0 0 0.04" size="0.020 0.040" mass="0.050"
           friction="0.7 0.01 0.0001" rgba="0.9 0.55 0.1 0.9"/>

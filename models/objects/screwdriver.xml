@@ -2,7 +2,7 @@
      Body origin at the centre of the object's footprint on the table top; the pos below
      is its home spot on the table (the scene composer replaces it). Worldbody content. -->
 <mujoco model="screwdriver">
-  <body name="screwdriver" pos="0.70 -0.55 0.675">
+  <body name="screwdriver" pos="0.70 -0.55 0.66">
     <freejoint name="screwdriver_free"/>
     <geom name="screwdriver_handle" type="capsule" fromto="-0.036 0 0.014 0.036 0 0.014" size="0.014"
           mass="0.050" friction="0.9 0.01 0.0001" rgba="0.9 0.2 0.1 1"/>

@@ -1,0 +1,13 @@
+# Teleoperation (thesis ch. 3): scene composition, robot view, whole-tree IK,
+# registration, control region, TeleopApp. Only this module and render include MuJoCo.
+add_library(sticky_teleop STATIC
+  scene.cpp
+  robot.cpp
+  ik.cpp
+)
+target_include_directories(sticky_teleop PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sticky_teleop
+  PUBLIC mujoco::mujoco Eigen3::Eigen sticky_touch
+  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(sticky_teleop PRIVATE STICKY_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+sticky_target(sticky_teleop)

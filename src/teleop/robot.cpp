@@ -1,6 +1,8 @@
 #include "teleop/robot.h"
 
 #include <algorithm>
+#include <cstdlib>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -102,9 +104,35 @@ RobotView makeRobotView(const mjModel* m) {
   for (int g = 0; g < m->ngeom; ++g)
     for (int f = 0; f < kFingers; ++f)
       if (m->geom_bodyid[g] == v.tip_body[static_cast<size_t>(f)]) v.geom_is_tip[static_cast<size_t>(g)] = 1;
+  // Finger of each body: the body's nearest ancestor that is a finger's first link.
+  static const std::pair<const char*, int> roots[] = {
+      {"rh_thbase", kThumb}, {"rh_ffknuckle", kIndex}, {"rh_mfknuckle", kMiddle},
+      {"rh_rfknuckle", kRing}, {"rh_lfmetacarpal", kLittle}};
+  std::vector<int> body_finger(static_cast<size_t>(m->nbody), -1);
+  for (const auto& r : roots) {
+    const int root = need(m, mjOBJ_BODY, r.first, "body");
+    for (int b = 0; b < m->nbody; ++b)
+      for (int a = b; a > 0; a = m->body_parentid[a])
+        if (a == root) { body_finger[static_cast<size_t>(b)] = r.second; break; }
+  }
+  v.geom_finger.assign(static_cast<size_t>(m->ngeom), -1);
+  for (int g = 0; g < m->ngeom; ++g)
+    v.geom_finger[static_cast<size_t>(g)] = body_finger[static_cast<size_t>(m->geom_bodyid[g])];
   for (int j = 0; j < m->njnt; ++j)
     if (v.body_is_robot[static_cast<size_t>(m->jnt_bodyid[j])]) v.robot_dofs.push_back(m->jnt_dofadr[j]);
   return v;
+}
+
+bool isForbiddenContact(const mjModel* m, const RobotView& v, int geom1, int geom2) {
+  const size_t g1 = static_cast<size_t>(geom1), g2 = static_cast<size_t>(geom2);
+  const bool r1 = v.body_is_robot[static_cast<size_t>(m->geom_bodyid[geom1])];
+  const bool r2 = v.body_is_robot[static_cast<size_t>(m->geom_bodyid[geom2])];
+  if (!r1 && !r2) return false;
+  if (r1 != r2) return !(r1 ? v.geom_is_tip[g1] : v.geom_is_tip[g2]);
+  if (v.geom_is_tip[g1] && v.geom_is_tip[g2]) return false;
+  const int f1 = v.geom_finger[g1], f2 = v.geom_finger[g2];
+  if (f1 >= kIndex && f2 >= kIndex && std::abs(f1 - f2) == 1) return false;
+  return true;
 }
 
 void varsFromQpos(const RobotView& v, const double* qpos, double* vars) {

@@ -45,12 +45,26 @@ struct RobotView {
   int first_robot_body = -1;                 // base_link: robot bodies are its subtree
   std::vector<char> body_is_robot;           // nbody
   std::vector<char> geom_is_tip;             // ngeom: fingertip (distal) geoms
+  std::vector<int> geom_finger;              // ngeom: finger of a finger-link geom
+                                             // (knuckle..distal, LF metacarpal, thumb), else -1
   std::vector<int> robot_dofs;               // dof addresses of the robot joints
 };
 RobotView makeRobotView(const mjModel* m);
 
+// The collision rule of the IK (thesis §3.4), for a contact MuJoCo reports (so not a
+// parent-child or MJCF-excluded pair):
+//  - a robot geom on a non-robot geom (table, object, floor) is forbidden unless the
+//    robot geom is a fingertip;
+//  - two robot geoms are forbidden unless they are adjacent: besides MuJoCo's
+//    parent-child and excluded pairs, we count as adjacent (a) links of neighbouring
+//    fingers FF-MF, MF-RF, RF-LF, which lie side by side by construction and touch
+//    whenever the fingers close together, as on the real hand, and (b) two fingertips,
+//    which meet in every pinch. Everything else (arm, forearm, palm, thumb against a
+//    finger's proximal links...) is forbidden.
+bool isForbiddenContact(const mjModel* m, const RobotView& v, int geom1, int geom2);
+
 // The hand-set start pose (thesis §3.4): palm level and down, fingers forward (+x),
-// thumb towards +y, palm 7.5 cm over the table top, fingertips about 1 cm above it,
+// thumb towards +y, palm 9 cm over the table top, fingertip sites 2.6 cm above it,
 // arm clear of its limits. Found once with an offline palm-pose IK; values in varDefs order.
 const std::array<double, kVars>& startPose();
 // Rest posture of each finger's variables (the start pose's finger values).

@@ -38,7 +38,7 @@ std::string stripRoot(const std::string& text, const std::string& path) {
 
 std::string inlineIncludes(const std::string& dir, const std::string& body, int depth) {
   if (depth > 8) throw std::runtime_error(dir + ": includes nested too deeply");
-  static const std::regex inc(R"(<include\s+file="([^"]+)"\s*/>)");
+  static const std::regex inc(R"re(<include\s+file="([^"]+)"\s*/>)re");
   std::string out;
   std::sregex_iterator it(body.begin(), body.end(), inc), end;
   size_t last = 0;

@@ -1,0 +1,3 @@
+sticky_add_test(test_teleop
+  SOURCES test_models.cpp test_ik.cpp
+  LIBS sticky_teleop)

@@ -1,0 +1,325 @@
+// Whole-tree IK: kinematics identities (own FK = MuJoCo, Jacobian = finite differences
+// = mj_jacSite) and the behaviours of thesis §3.4 (convergence with the palm level,
+// monotone error, zero motion at the goal, bounded steps and no NaN near singularities
+// and for unreachable targets, limits, collisions).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "mujoco_fixture.h"
+
+using namespace sticky::teleop;
+using sticky::teleop::test::Context;
+using sticky::teleop::test::makeContext;
+using sticky::teleop::test::WarningGuard;
+
+namespace {
+
+// Own FK and MuJoCo compose the same rotations in a different order: agreement to
+// rounding (1e-10 m over a 1.5 m tree).
+constexpr double kFkTol_m = 1e-10;
+// The brief's Jacobian check: central differences with h = 1e-6 have truncation error
+// ~h^2 |d3x/dq3| ~ 1e-12 and rounding ~eps/h ~ 1e-10; 1e-6 leaves a wide margin.
+constexpr double kJacTol = 1e-6;
+// Convergence goals of issue 4: 0.5 mm within 50 control steps, palm roll within 2 deg.
+constexpr double kConverged_m = 5e-4;
+const double kRollTol_rad = 2.0 * M_PI / 180.0;
+// Monotonicity: the RMS error may not rise by more than rounding.
+constexpr double kMonotoneSlack_m = 1e-12;
+
+std::array<double, kVars> randomVars(std::mt19937& rng, const IkModel& k, double spread_arm,
+                                     double spread_hand) {
+  std::array<double, kVars> q = startPose();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (size_t i = 0; i < kVars; ++i) {
+    const double s = i < kArmVars + kWristVars ? spread_arm : spread_hand;
+    q[i] = std::min(k.hi[i] - 0.02, std::max(k.lo[i] + 0.02, q[i] + s * u(rng)));
+  }
+  return q;
+}
+
+bool allFinite(const IkData& d) {
+  for (double x : d.q)
+    if (!std::isfinite(x)) return false;
+  for (const auto& t : d.tip)
+    if (!t.allFinite()) return false;
+  return std::isfinite(d.error_m) && std::isfinite(d.roll_rad);
+}
+
+double maxStepRatio(const IkModel& k, const std::array<double, kVars>& a,
+                    const std::array<double, kVars>& b, double dt) {
+  double r = 0;
+  for (size_t i = 0; i < kVars; ++i) r = std::max(r, std::abs(b[i] - a[i]) / (k.vmax[i] * dt));
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("own tree FK matches MuJoCo's sites and palm frame", "[ik]") {
+  Context c = makeContext();
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto q = randomVars(rng, *c.ik, 1.0, 1.0);
+    varsToQpos(c.ik->view, q.data(), c.d->qpos);
+    mj_kinematics(c.m.get(), c.d.get());
+    ikForward(*c.ik, *c.ikd, q.data());
+    for (size_t f = 0; f < kFingers; ++f)
+      CHECK((c.ikd->tip[f] - Eigen::Vector3d(c.d->site_xpos + 3 * c.ik->view.tip_site[f])).norm() < kFkTol_m);
+    const int palm = c.ik->view.palm_body;
+    CHECK(std::abs(std::sin(ikPalmRoll(*c.ik, *c.ikd)) - c.d->xmat[9 * palm + 6]) < 1e-12);
+  }
+}
+
+TEST_CASE("fingertip and roll Jacobians agree with finite differences and mj_jacSite", "[ik]") {
+  Context c = makeContext();
+  std::mt19937 rng(11);
+  Eigen::MatrixXd J(3 * kFingers, kVars), Jfd(3 * kFingers, kVars);
+  Eigen::RowVectorXd J2(kVars), J2fd(kVars);
+  for (int trial = 0; trial < 5; ++trial) {
+    const auto q = randomVars(rng, *c.ik, 0.8, 0.8);
+    ikForward(*c.ik, *c.ikd, q.data());
+    ikJacobian(*c.ik, *c.ikd, J);
+    ikRollJacobian(*c.ik, *c.ikd, J2);
+    const double h = 1e-6;
+    for (int v = 0; v < kVars; ++v) {
+      auto qp = q, qm = q;
+      qp[static_cast<size_t>(v)] += h;
+      qm[static_cast<size_t>(v)] -= h;
+      ikForward(*c.ik, *c.ikd, qp.data());
+      Eigen::VectorXd tp(3 * kFingers), tm(3 * kFingers);
+      for (int f = 0; f < kFingers; ++f) tp.segment<3>(3 * f) = c.ikd->tip[static_cast<size_t>(f)];
+      const double rp = std::sin(ikPalmRoll(*c.ik, *c.ikd));
+      ikForward(*c.ik, *c.ikd, qm.data());
+      for (int f = 0; f < kFingers; ++f) tm.segment<3>(3 * f) = c.ikd->tip[static_cast<size_t>(f)];
+      const double rm = std::sin(ikPalmRoll(*c.ik, *c.ikd));
+      Jfd.col(v) = (tp - tm) / (2 * h);
+      J2fd(v) = v < kArmVars ? (rp - rm) / (2 * h) : 0.0;  // J2 is over the arm joints only
+    }
+    CHECK((J - Jfd).cwiseAbs().maxCoeff() < kJacTol);
+    CHECK((J2 - J2fd).cwiseAbs().maxCoeff() < kJacTol);
+    // MuJoCo's Jacobian of the same sites, coupled dofs summed into one column.
+    varsToQpos(c.ik->view, q.data(), c.d->qpos);
+    mj_forward(c.m.get(), c.d.get());
+    const int nv = c.m->nv;
+    std::vector<double> jac(static_cast<size_t>(3 * nv));
+    for (int f = 0; f < kFingers; ++f) {
+      mj_jacSite(c.m.get(), c.d.get(), jac.data(), nullptr, c.ik->view.tip_site[static_cast<size_t>(f)]);
+      for (int v = 0; v < kVars; ++v) {
+        const size_t vi = static_cast<size_t>(v);
+        for (int r = 0; r < 3; ++r) {
+          double col = jac[static_cast<size_t>(r * nv + c.m->jnt_dofadr[c.ik->view.joint1[vi]])];
+          if (c.ik->view.joint2[vi] >= 0)
+            col += jac[static_cast<size_t>(r * nv + c.m->jnt_dofadr[c.ik->view.joint2[vi]])];
+          CHECK(std::abs(col - J(3 * f + r, v)) < 1e-9);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("random reachable targets converge within 50 steps, palm level, error never rising", "[ik]") {
+  // No table: this is about the solver; the collision check still guards self-contact.
+  SceneSpec spec;
+  spec.table = false;
+  Context c = makeContext(spec);
+  const IkSettings s;
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> subset(1, 31);
+  int trials = 0;
+  while (trials < 30) {
+    const auto goal = randomVars(rng, *c.ik, 0.12, 0.3);
+    ikForward(*c.ik, *c.ikd, goal.data());
+    if (std::abs(ikPalmRoll(*c.ik, *c.ikd)) > 0.5 * kRollTol_rad) continue;  // level goals only
+    std::array<Eigen::Vector3d, kFingers> targets = c.ikd->tip;
+    if (ikForbiddenContacts(*c.ik, *c.ikd, goal.data(), c.ikd->cand_contacts) > 0) continue;
+    ++trials;
+    const int mask = subset(rng);
+    IkData& d = *c.ikd;
+    d.q = startPose();
+    for (size_t f = 0; f < kFingers; ++f) {
+      d.active[f] = (mask >> f) & 1;
+      d.target[f] = targets[f];
+    }
+    INFO("trial " << trials << " mask " << mask);
+    double prev = std::numeric_limits<double>::infinity();
+    for (int step = 0; step < 50; ++step) {
+      const auto q_before = d.q;
+      ikStep(*c.ik, d, s);
+      REQUIRE(allFinite(d));
+      CHECK(d.rms_error_m <= prev + kMonotoneSlack_m);
+      CHECK(maxStepRatio(*c.ik, q_before, d.q, s.dt_s) <= 1.0 + 1e-9);
+      prev = d.rms_error_m;
+    }
+    CHECK(d.error_m < kConverged_m);
+    CHECK(std::abs(d.roll_rad) < kRollTol_rad);
+    CHECK_FALSE(d.stalled);
+  }
+}
+
+TEST_CASE("targets already met give exactly zero motion", "[ik]") {
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  d.q = startPose();
+  ikForward(*c.ik, d, d.q.data());
+  for (size_t f = 0; f < kFingers; ++f) {
+    d.active[f] = true;
+    d.target[f] = d.tip[f];
+  }
+  for (int i = 0; i < 5; ++i) ikStep(*c.ik, d, IkSettings{});
+  CHECK(d.q == startPose());
+  CHECK(d.error_m == 0.0);
+}
+
+TEST_CASE("outstretched (singular) arm and unreachable targets: bounded steps, no NaN", "[ik]") {
+  SceneSpec spec;
+  spec.table = false;
+  Context c = makeContext(spec);
+  const IkSettings s;
+  IkData& d = *c.ikd;
+  SECTION("arm straight out at q = 0, targets far beyond reach") {
+    d.q.fill(0.0);
+    for (size_t f = 0; f < kFingers; ++f) {
+      d.active[f] = true;
+      d.target[f] = Eigen::Vector3d(0.1 + 0.02 * static_cast<double>(f), -3.0, 1.2);
+    }
+  }
+  SECTION("arm straight out, targets back towards the shoulder (through the singularity)") {
+    d.q.fill(0.0);
+    for (size_t f = 0; f < kFingers; ++f) {
+      d.active[f] = true;
+      d.target[f] = Eigen::Vector3d(0.15, -0.9 - 0.01 * static_cast<double>(f), 1.2);
+    }
+  }
+  SECTION("from the start pose, targets 3 m away") {
+    d.q = startPose();
+    for (size_t f = 0; f < kFingers; ++f) {
+      d.active[f] = true;
+      d.target[f] = Eigen::Vector3d(3.0, -0.35 + 0.02 * static_cast<double>(f), 0.7);
+    }
+  }
+  ikForward(*c.ik, d, d.q.data());
+  double e0 = 0;  // RMS error at the start (the measure the solver never lets rise)
+  for (size_t f = 0; f < kFingers; ++f) e0 += (d.target[f] - d.tip[f]).squaredNorm();
+  e0 = std::sqrt(e0 / kFingers);
+  std::vector<double> err;
+  for (int step = 0; step < 250; ++step) {
+    const auto before = d.q;
+    ikStep(*c.ik, d, s);
+    REQUIRE(allFinite(d));
+    CHECK(maxStepRatio(*c.ik, before, d.q, s.dt_s) <= 1.0 + 1e-9);
+    for (size_t i = 0; i < kVars; ++i) {
+      CHECK(d.q[i] >= c.ik->lo[i] - 1e-12);
+      CHECK(d.q[i] <= c.ik->hi[i] + 1e-12);
+    }
+    err.push_back(d.rms_error_m);
+  }
+  CHECK(err.back() <= e0);                               // moved towards the targets
+  CHECK(std::abs(err[249] - err[229]) < 1e-3);           // ...and stopped (settled to 1 mm)
+}
+
+TEST_CASE("non-finite targets are ignored, never propagated", "[ik]") {
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  d.active.fill(true);
+  for (auto& t : d.target) t = Eigen::Vector3d(std::nan(""), 0, 0);
+  ikStep(*c.ik, d, IkSettings{});
+  CHECK(allFinite(d));
+  CHECK(d.q == startPose());
+}
+
+TEST_CASE("a start outside a joint limit recovers at the velocity limit", "[ik]") {
+  Context c = makeContext();
+  const IkSettings s;
+  IkData& d = *c.ikd;
+  const size_t U = 3, FF3 = 15;
+  d.q = startPose();
+  ikForward(*c.ik, d, d.q.data());
+  for (size_t f = 0; f < kFingers; ++f) {
+    d.active[f] = true;
+    d.target[f] = d.tip[f];
+  }
+  d.q[U] = c.ik->lo[U] - 0.25;    // 0.25 rad below U's lower limit
+  d.q[FF3] = c.ik->hi[FF3] + 0.1; // index J3 beyond full flexion
+  const double stepU = c.ik->vmax[U] * s.dt_s;
+  int steps = 0;
+  while (d.q[U] < c.ik->lo[U] && steps < 100) {
+    const double before = d.q[U];
+    ikStep(*c.ik, d, s);
+    ++steps;
+    REQUIRE(allFinite(d));
+    CHECK(d.q[U] - before == Approx(std::min(stepU, c.ik->lo[U] - before)).margin(1e-12));
+  }
+  CHECK(steps == static_cast<int>(std::ceil(0.25 / stepU)));
+  CHECK(d.q[FF3] <= c.ik->hi[FF3]);
+  for (int i = 0; i < 60; ++i) ikStep(*c.ik, d, s);
+  CHECK(d.error_m < kConverged_m);  // then tracks its targets again
+}
+
+TEST_CASE("joints clamp at their limits and the others take over", "[ik]") {
+  SceneSpec spec;
+  spec.table = false;
+  Context c = makeContext(spec);
+  const IkSettings s;
+  IkData& d = *c.ikd;
+  const size_t FF3 = 15;
+  // Index and middle active. The middle holds still; the index wants to be where it
+  // would be with J3 hyper-extended to -0.6 rad (limit -0.26): a motion relative to the
+  // middle finger that J3 cannot make alone.
+  auto beyond = startPose();
+  beyond[FF3] = -0.6;
+  ikForward(*c.ik, d, beyond.data());
+  const Eigen::Vector3d target = d.tip[kIndex];
+  auto at_limit = startPose();  // the best J3 alone can do
+  at_limit[FF3] = c.ik->lo[FF3];
+  ikForward(*c.ik, d, at_limit.data());
+  const double j3_alone = (d.tip[kIndex] - target).norm();
+  d.q = startPose();
+  ikForward(*c.ik, d, d.q.data());
+  d.active.fill(false);
+  d.active[kIndex] = d.active[kMiddle] = true;
+  d.target[kMiddle] = d.tip[kMiddle];
+  d.target[kIndex] = target;
+  int clamped = 0;
+  for (int step = 0; step < 100; ++step) {
+    ikStep(*c.ik, d, s);
+    clamped += d.clamped;
+    CHECK(d.q[FF3] >= c.ik->lo[FF3] - 1e-12);
+  }
+  CHECK(clamped > 0);
+  // Held at the limit, not fighting it (a scaled or halved step may stop it 0.1 mrad short).
+  CHECK(d.q[FF3] == Approx(c.ik->lo[FF3]).margin(1e-3));
+  CHECK((d.tip[kIndex] - target).norm() < 0.5 * j3_alone); // the other joints took over
+}
+
+TEST_CASE("a step that would make the hand hit the table is not taken; stall reported", "[ik]") {
+  WarningGuard guard;
+  Context c = makeContext();  // with the table
+  const IkSettings s;
+  IkData& d = *c.ikd;
+  const int table = mj_name2id(c.m.get(), mjOBJ_SITE, "table_center");
+  const double table_z = c.d->site_xpos[3 * table + 2];
+  // Targets 10 cm under the table top: the palm and phalanges would go through it.
+  ikForward(*c.ik, d, d.q.data());
+  for (size_t f = 0; f < kFingers; ++f) {
+    d.active[f] = true;
+    d.target[f] = d.tip[f];
+    d.target[f].z() = table_z - 0.10;
+  }
+  bool stalled = false;
+  for (int step = 0; step < 100; ++step) {
+    ikStep(*c.ik, d, s);
+    stalled = stalled || d.stalled;
+    // The commanded pose never has a forbidden contact.
+    CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
+  }
+  CHECK(stalled);
+  for (size_t f = 0; f < kFingers; ++f) CHECK(d.tip[f].z() > table_z - 0.02);
+  SECTION("without the check the same targets drive links into the table") {
+    IkSettings off = s;
+    off.check_collisions = false;
+    d.q = startPose();
+    for (int step = 0; step < 100; ++step) ikStep(*c.ik, d, off);
+    CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) > 0);
+  }
+}
