@@ -26,13 +26,14 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(mujoco REQUIRED)
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
-pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 
 # ---- Modules: app -> scenario -> {teleop, cloth, render} -> touch -------------
 add_subdirectory(src/touch)
 add_subdirectory(src/cloth)
 add_subdirectory(src/teleop)
+add_subdirectory(src/render)
 add_subdirectory(bench)
 add_subdirectory(src/app)
 

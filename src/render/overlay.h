@@ -1,0 +1,51 @@
+// What is drawn over the simulated scene: touches, the capture or control region,
+// fingertip targets, cloth meshes and lines of text. All positions in the world
+// frame, metres. Plain data: the applications fill it, the renderer draws it.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace sticky::render {
+
+using Rgba = std::array<float, 4>;
+using Vec3 = std::array<double, 3>;
+
+// A triangle mesh in flat arrays (e.g. a cloth): xyz[3·i..3·i+2] is vertex i,
+// tri[3·k..3·k+2] the vertices of triangle k (any winding: drawn two-sided).
+// The pointers must stay valid until render() returns.
+struct MeshView {
+  const float* xyz = nullptr;
+  int n_vertices = 0;
+  const int* tri = nullptr;
+  int n_triangles = 0;
+  Rgba front{0.85f, 0.35f, 0.25f, 1.0f};
+  Rgba back{0.55f, 0.20f, 0.15f, 1.0f};
+};
+
+struct Overlay {
+  struct Disk {       // a touch: a flat disk on the region plane
+    Vec3 center{};
+    double radius = 0.01;
+    Rgba rgba{0.1f, 0.6f, 1.0f, 0.6f};
+  };
+  struct Rect {       // a region: an outline in the plane z = center[2]
+    Vec3 center{};
+    double half_x = 0, half_y = 0;
+    Rgba rgba{1.0f, 0.85f, 0.1f, 1.0f};
+  };
+  struct Marker {     // a target: a small sphere
+    Vec3 center{};
+    double radius = 0.006;
+    Rgba rgba{0.1f, 1.0f, 0.3f, 0.8f};
+  };
+  std::vector<Disk> touches;
+  std::vector<Rect> regions;
+  std::vector<Marker> markers;
+  std::vector<MeshView> meshes;
+  std::string text_left;   // top-left text block (lines separated by \n)
+  std::string text_right;  // top-right values block (same number of lines)
+};
+
+}  // namespace sticky::render

@@ -1,0 +1,252 @@
+#include "render/scene_renderer.h"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace sticky::render {
+
+namespace {
+
+// Column-major 4x4 matrices, as OpenGL takes them.
+using Mat4 = std::array<double, 16>;
+
+// Perspective frustum of an mjvGLCamera for a viewport of this aspect (w / h):
+// vertical extent [bottom, top] at the near plane, horizontal extent centred on
+// frustum_center with half-width aspect·(top − bottom)/2, as MuJoCo draws it.
+Mat4 frustumMatrix(const mjvGLCamera& c, double aspect) {
+  const double half_w = 0.5 * aspect * (c.frustum_top - c.frustum_bottom);
+  const double l = c.frustum_center - half_w, r = c.frustum_center + half_w;
+  const double b = c.frustum_bottom, t = c.frustum_top, n = c.frustum_near, f = c.frustum_far;
+  Mat4 m{};
+  m[0] = 2 * n / (r - l);
+  m[5] = 2 * n / (t - b);
+  m[8] = (r + l) / (r - l);
+  m[9] = (t + b) / (t - b);
+  m[10] = -(f + n) / (f - n);
+  m[11] = -1;
+  m[14] = -2 * f * n / (f - n);
+  return m;
+}
+
+// World -> eye transform of a camera at pos looking along forward with up.
+Mat4 lookAtMatrix(const mjvGLCamera& c) {
+  const double fw[3] = {c.forward[0], c.forward[1], c.forward[2]};
+  const double up0[3] = {c.up[0], c.up[1], c.up[2]};
+  double s[3] = {fw[1] * up0[2] - fw[2] * up0[1], fw[2] * up0[0] - fw[0] * up0[2],
+                 fw[0] * up0[1] - fw[1] * up0[0]};
+  const double sn = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  for (double& x : s) x /= sn > 0 ? sn : 1;
+  const double u[3] = {s[1] * fw[2] - s[2] * fw[1], s[2] * fw[0] - s[0] * fw[2],
+                       s[0] * fw[1] - s[1] * fw[0]};
+  Mat4 m{};
+  for (int i = 0; i < 3; ++i) {
+    m[4 * i + 0] = s[i];
+    m[4 * i + 1] = u[i];
+    m[4 * i + 2] = -fw[i];
+  }
+  m[12] = -(s[0] * c.pos[0] + s[1] * c.pos[1] + s[2] * c.pos[2]);
+  m[13] = -(u[0] * c.pos[0] + u[1] * c.pos[1] + u[2] * c.pos[2]);
+  m[14] = (fw[0] * c.pos[0] + fw[1] * c.pos[1] + fw[2] * c.pos[2]);
+  m[15] = 1;
+  return m;
+}
+
+void mul(const Mat4& a, const double v[4], double out[4]) {
+  for (int r = 0; r < 4; ++r)
+    out[r] = a[r] * v[0] + a[4 + r] * v[1] + a[8 + r] * v[2] + a[12 + r] * v[3];
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(mjModel* m, const RendererSettings& s) : model_(m), settings_(s) {
+  if (s.width < 16 || s.height < 16 || s.width > 8192 || s.height > 8192)
+    throw std::invalid_argument("frame size must be within 16..8192 pixels");
+  m->vis.global.offwidth = std::max(m->vis.global.offwidth, s.width);
+  m->vis.global.offheight = std::max(m->vis.global.offheight, s.height);
+  mjv_defaultScene(&scene_);
+  mjv_defaultCamera(&camera_);
+  mjv_defaultOption(&option_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(m, &scene_, s.max_geoms);
+  mjr_makeContext(m, &context_, mjFONTSCALE_150);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN)
+    throw std::runtime_error("MuJoCo: no offscreen framebuffer in this GL context");
+  scene_.flags[mjRND_SHADOW] = s.shadows ? 1 : 0;
+  scene_.flags[mjRND_REFLECTION] = s.reflections ? 1 : 0;
+}
+
+SceneRenderer::~SceneRenderer() {
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+}
+
+void SceneRenderer::setCamera(const CameraDef& c) {
+  camera_.type = mjCAMERA_FREE;
+  for (int i = 0; i < 3; ++i) camera_.lookat[i] = c.lookat[i];
+  camera_.distance = c.distance;
+  camera_.azimuth = c.azimuth_deg;
+  camera_.elevation = c.elevation_deg;
+}
+
+void SceneRenderer::addDecor(const Overlay& ov) {
+  auto next = [this]() -> mjvGeom* {
+    if (scene_.ngeom >= scene_.maxgeom) return nullptr;
+    return &scene_.geoms[scene_.ngeom++];
+  };
+  const mjtNum eye[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (const auto& d : ov.touches) {
+    mjvGeom* g = next();
+    if (!g) return;
+    const mjtNum size[3] = {d.radius, d.radius, 0.0015};
+    const mjtNum pos[3] = {d.center[0], d.center[1], d.center[2] + 0.002};
+    mjv_initGeom(g, mjGEOM_CYLINDER, size, pos, eye, d.rgba.data());
+    g->category = mjCAT_DECOR;
+  }
+  for (const auto& r : ov.regions) {
+    const double x0 = r.center[0] - r.half_x, x1 = r.center[0] + r.half_x;
+    const double y0 = r.center[1] - r.half_y, y1 = r.center[1] + r.half_y;
+    const double z = r.center[2] + 0.002;
+    const double pts[5][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
+    for (int k = 0; k < 4; ++k) {
+      mjvGeom* g = next();
+      if (!g) return;
+      mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, r.rgba.data());
+      mjv_makeConnector(g, mjGEOM_CAPSULE, 0.003, pts[k][0], pts[k][1], z, pts[k + 1][0],
+                        pts[k + 1][1], z);
+      g->category = mjCAT_DECOR;
+    }
+  }
+  for (const auto& mk : ov.markers) {
+    mjvGeom* g = next();
+    if (!g) return;
+    const mjtNum size[3] = {mk.radius, mk.radius, mk.radius};
+    const mjtNum pos[3] = {mk.center[0], mk.center[1], mk.center[2]};
+    mjv_initGeom(g, mjGEOM_SPHERE, size, pos, eye, mk.rgba.data());
+    g->category = mjCAT_DECOR;
+  }
+}
+
+void SceneRenderer::drawMeshes(const Overlay& ov) {
+  if (ov.meshes.empty()) return;
+  const double aspect = static_cast<double>(settings_.width) / settings_.height;
+  const Mat4 proj = frustumMatrix(gl_camera_, aspect);
+  const Mat4 view = lookAtMatrix(gl_camera_);
+  glPushAttrib(GL_ALL_ATTRIB_BITS);
+  glViewport(0, 0, settings_.width, settings_.height);
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadMatrixd(proj.data());
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  // A headlight-like directional light, in eye coordinates (set before the view).
+  const float light_dir[4] = {0.3f, 0.6f, 1.0f, 0.0f};
+  const float white[4] = {0.85f, 0.85f, 0.85f, 1.0f};
+  const float ambient[4] = {0.25f, 0.25f, 0.25f, 1.0f};
+  for (int i = 0; i < 8; ++i) glDisable(GL_LIGHT0 + i);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glLightfv(GL_LIGHT0, GL_POSITION, light_dir);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glLoadMatrixd(view.data());
+  // MuJoCo leaves colour-material tracking on: it would override glMaterial.
+  glDisable(GL_COLOR_MATERIAL);
+  glDisable(GL_TEXTURE_2D);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+  for (const MeshView& mv : ov.meshes) {
+    if (!mv.xyz || !mv.tri || mv.n_vertices <= 0 || mv.n_triangles <= 0) continue;
+    // Area-weighted vertex normals (unnormalised; GL_NORMALIZE scales them).
+    normals_.assign(static_cast<size_t>(mv.n_vertices) * 3, 0.0f);
+    for (int k = 0; k < mv.n_triangles; ++k) {
+      const int* t = mv.tri + 3 * k;
+      if (t[0] < 0 || t[1] < 0 || t[2] < 0 || t[0] >= mv.n_vertices || t[1] >= mv.n_vertices ||
+          t[2] >= mv.n_vertices)
+        continue;
+      const float* a = mv.xyz + 3 * t[0];
+      const float* b = mv.xyz + 3 * t[1];
+      const float* c = mv.xyz + 3 * t[2];
+      const float e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const float e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const float n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                          e1[0] * e2[1] - e1[1] * e2[0]};
+      for (int j = 0; j < 3; ++j)
+        for (int q = 0; q < 3; ++q) normals_[3 * static_cast<size_t>(t[j]) + q] += n[q];
+    }
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mv.front.data());
+    glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, mv.back.data());
+    glBegin(GL_TRIANGLES);
+    for (int k = 0; k < mv.n_triangles; ++k) {
+      const int* t = mv.tri + 3 * k;
+      if (t[0] < 0 || t[1] < 0 || t[2] < 0 || t[0] >= mv.n_vertices || t[1] >= mv.n_vertices ||
+          t[2] >= mv.n_vertices)
+        continue;
+      for (int j = 0; j < 3; ++j) {
+        glNormal3fv(&normals_[3 * static_cast<size_t>(t[j])]);
+        glVertex3fv(mv.xyz + 3 * t[j]);
+      }
+    }
+    glEnd();
+  }
+  glMatrixMode(GL_MODELVIEW);
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glPopAttrib();
+}
+
+void SceneRenderer::render(const mjData* d, const Overlay& ov) {
+  mjv_updateScene(model_, const_cast<mjData*>(d), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  addDecor(ov);
+  const mjrRect viewport{0, 0, settings_.width, settings_.height};
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  mjr_render(viewport, &scene_, &context_);
+  gl_camera_ = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
+  drawMeshes(ov);
+  if (!ov.text_left.empty() || !ov.text_right.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, ov.text_left.c_str(),
+                ov.text_right.empty() ? nullptr : ov.text_right.c_str(), &context_);
+}
+
+void SceneRenderer::readRgb(std::vector<std::uint8_t>& rgb) const {
+  const size_t row = static_cast<size_t>(settings_.width) * 3;
+  rgb.resize(row * static_cast<size_t>(settings_.height));
+  const mjrRect viewport{0, 0, settings_.width, settings_.height};
+  mjr_readPixels(rgb.data(), nullptr, viewport, &context_);
+  // OpenGL rows run bottom-up; flip in place so the top row comes first.
+  std::vector<std::uint8_t> tmp(row);
+  for (int y = 0; y < settings_.height / 2; ++y) {
+    std::uint8_t* a = rgb.data() + row * static_cast<size_t>(y);
+    std::uint8_t* b = rgb.data() + row * static_cast<size_t>(settings_.height - 1 - y);
+    std::memcpy(tmp.data(), a, row);
+    std::memcpy(a, b, row);
+    std::memcpy(b, tmp.data(), row);
+  }
+}
+
+bool SceneRenderer::project(const Vec3& p, double& x_px, double& y_px) const {
+  const double aspect = static_cast<double>(settings_.width) / settings_.height;
+  const Mat4 proj = frustumMatrix(gl_camera_, aspect);
+  const Mat4 view = lookAtMatrix(gl_camera_);
+  const double w[4] = {p[0], p[1], p[2], 1.0};
+  double e[4], c[4];
+  mul(view, w, e);
+  mul(proj, e, c);
+  if (c[3] <= 0) return false;
+  x_px = (c[0] / c[3] * 0.5 + 0.5) * settings_.width;
+  y_px = (0.5 - c[1] / c[3] * 0.5) * settings_.height;
+  return true;
+}
+
+}  // namespace sticky::render

@@ -1,0 +1,65 @@
+// Draws a MuJoCo scene with MuJoCo's own renderer into its offscreen framebuffer,
+// adds the overlay (touch disks, region outlines and target markers as MuJoCo decor
+// geoms; meshes as lit two-sided triangles in the same camera; text), and reads
+// the pixels back. Needs a current GL context (OffscreenContext or a window's).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "render/overlay.h"
+
+namespace sticky::render {
+
+struct CameraDef {
+  Vec3 lookat{0, 0, 0};      // world point the camera looks at
+  double distance = 2.0;     // metres from lookat
+  double azimuth_deg = 90;   // MuJoCo's free-camera angles
+  double elevation_deg = -45;
+};
+
+struct RendererSettings {
+  int width = 1280;
+  int height = 720;
+  int max_geoms = 6000;      // mjvScene capacity, including overlay decor
+  bool shadows = true;
+  bool reflections = false;  // floor reflections cost a second pass on llvmpipe
+};
+
+class SceneRenderer {
+ public:
+  // `m` is written once: its offscreen buffer size (vis.global.offwidth/offheight)
+  // is raised to the frame size, which MuJoCo needs before making its context.
+  SceneRenderer(mjModel* m, const RendererSettings& s);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  void setCamera(const CameraDef& c);
+  // Renders state `d` of the model with the overlay.
+  void render(const mjData* d, const Overlay& overlay);
+  // The last frame as RGB bytes, top row first (width·height·3).
+  void readRgb(std::vector<std::uint8_t>& rgb) const;
+  // Projects a world point to pixel coordinates (x right, y down) with the camera
+  // of the last render; false if behind the camera.
+  bool project(const Vec3& p, double& x_px, double& y_px) const;
+  int width() const { return settings_.width; }
+  int height() const { return settings_.height; }
+
+ private:
+  void addDecor(const Overlay& overlay);
+  void drawMeshes(const Overlay& overlay);
+
+  const mjModel* model_;
+  RendererSettings settings_;
+  mjvScene scene_;
+  mjvCamera camera_;
+  mjvOption option_;
+  mjrContext context_;
+  mjvGLCamera gl_camera_{};  // the averaged eye camera of the last render
+  std::vector<float> normals_;  // scratch for mesh vertex normals
+};
+
+}  // namespace sticky::render

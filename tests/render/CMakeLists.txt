@@ -1,0 +1,3 @@
+sticky_add_test(test_render
+  SOURCES test_render.cpp
+  LIBS sticky_render)

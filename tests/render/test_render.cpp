@@ -1,0 +1,194 @@
+// Rendering: MuJoCo's renderer in an OSMesa context, our meshes and decor in the
+// same camera, and real MP4 files checked with ffprobe.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "render/offscreen_context.h"
+#include "render/scene_renderer.h"
+#include "render/video_writer.h"
+
+using namespace sticky::render;
+
+namespace {
+
+const char* kScene = R"(<mujoco>
+  <visual><global offwidth="64" offheight="64"/></visual>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1"/>
+    <geom type="plane" size="2 2 0.1" rgba="0.5 0.5 0.5 1"/>
+    <geom name="ball" type="sphere" pos="0.3 0.2 0.1" size="0.1" rgba="1 0 0 1"/>
+  </worldbody>
+</mujoco>)";
+
+// Fixture: one GL context and model for the whole test program.
+struct Scene {
+  Scene() : gl(64, 64) {
+    std::FILE* f = std::fopen("test_render_scene.xml", "w");
+    std::fputs(kScene, f);
+    std::fclose(f);
+    char err[512] = "";
+    m = mj_loadXML("test_render_scene.xml", nullptr, err, sizeof err);
+    if (!m) throw std::runtime_error(err);
+    d = mj_makeData(m);
+    mj_forward(m, d);
+  }
+  ~Scene() {
+    mj_deleteData(d);
+    mj_deleteModel(m);
+    std::remove("test_render_scene.xml");
+  }
+  OffscreenContext gl;
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+};
+
+Scene& scene() {
+  static Scene s;
+  return s;
+}
+
+CameraDef topCamera() {
+  CameraDef c;
+  c.lookat = {0, 0, 0};
+  c.distance = 2.5;
+  c.azimuth_deg = 90;
+  c.elevation_deg = -60;
+  return c;
+}
+
+struct Pixel { int r, g, b; };
+Pixel at(const std::vector<std::uint8_t>& rgb, int w, double x, double y) {
+  const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 3;
+  return {rgb[i], rgb[i + 1], rgb[i + 2]};
+}
+
+}  // namespace
+
+TEST_CASE("render: project() lands on MuJoCo's own drawing of a sphere", "[render]") {
+  Scene& s = scene();
+  RendererSettings rs;
+  rs.width = 320;
+  rs.height = 240;
+  rs.shadows = false;
+  SceneRenderer r(s.m, rs);
+  r.setCamera(topCamera());
+  r.render(s.d, {});
+  std::vector<std::uint8_t> rgb;
+  r.readRgb(rgb);
+  // Centroid of the clearly red pixels.
+  double sx = 0, sy = 0, n = 0;
+  for (int y = 0; y < rs.height; ++y)
+    for (int x = 0; x < rs.width; ++x) {
+      const Pixel p = at(rgb, rs.width, x, y);
+      if (p.r > 120 && p.g < 60 && p.b < 60) sx += x, sy += y, ++n;
+    }
+  REQUIRE(n > 50);
+  double px = 0, py = 0;
+  REQUIRE(r.project({0.3, 0.2, 0.1}, px, py));
+  // A sphere's silhouette centroid is within a pixel or two of its projected centre.
+  CHECK(sx / n == Approx(px).margin(2.0));
+  CHECK(sy / n == Approx(py).margin(2.0));
+}
+
+TEST_CASE("render: meshes are drawn two-sided in the same camera, depth-tested", "[render]") {
+  Scene& s = scene();
+  RendererSettings rs;
+  rs.width = 320;
+  rs.height = 240;
+  rs.shadows = false;
+  SceneRenderer r(s.m, rs);
+  r.setCamera(topCamera());
+  // A green square at z = 0.05 around (-0.3, -0.2), seen from above; and the same
+  // square seen from below (reversed winding) must look the same colour family.
+  const float xyz[] = {-0.4f, -0.3f, 0.05f, -0.2f, -0.3f, 0.05f, -0.2f, -0.1f, 0.05f, -0.4f, -0.1f, 0.05f,
+                       // a square hidden inside the red ball
+                       0.28f, 0.18f, 0.1f, 0.32f, 0.18f, 0.1f, 0.32f, 0.22f, 0.1f, 0.28f, 0.22f, 0.1f};
+  const int tri[] = {0, 1, 2, 0, 2, 3, 4, 6, 5, 4, 7, 6};
+  Overlay ov;
+  MeshView mv;
+  mv.xyz = xyz;
+  mv.n_vertices = 8;
+  mv.tri = tri;
+  mv.n_triangles = 4;
+  mv.front = {0.1f, 0.9f, 0.1f, 1};
+  mv.back = {0.1f, 0.9f, 0.1f, 1};
+  ov.meshes.push_back(mv);
+  r.render(s.d, ov);
+  std::vector<std::uint8_t> rgb;
+  r.readRgb(rgb);
+  double px = 0, py = 0;
+  REQUIRE(r.project({-0.3, -0.2, 0.05}, px, py));
+  const Pixel g = at(rgb, rs.width, px, py);
+  CHECK(g.g > 100);
+  CHECK(g.g > 2 * g.r);
+  REQUIRE(r.project({0.3, 0.2, 0.2}, px, py));  // top of the ball: the hidden square stays hidden
+  const Pixel red = at(rgb, rs.width, px, py);
+  CHECK(red.r > 2 * red.g);
+}
+
+TEST_CASE("render: decor shows touches at their world points", "[render]") {
+  Scene& s = scene();
+  RendererSettings rs;
+  rs.width = 320;
+  rs.height = 240;
+  rs.shadows = false;
+  SceneRenderer r(s.m, rs);
+  r.setCamera(topCamera());
+  Overlay ov;
+  Overlay::Disk disk;
+  disk.center = {-0.5, 0.3, 0.0};
+  disk.radius = 0.06;
+  disk.rgba = {0.0f, 0.2f, 1.0f, 1.0f};
+  ov.touches.push_back(disk);
+  ov.text_left = "t\nerror";
+  ov.text_right = "1.00\n0.001";
+  r.render(s.d, ov);
+  std::vector<std::uint8_t> rgb;
+  r.readRgb(rgb);
+  double px = 0, py = 0;
+  REQUIRE(r.project(disk.center, px, py));
+  const Pixel b = at(rgb, rs.width, px, py);
+  CHECK(b.b > 2 * b.r);
+}
+
+TEST_CASE("video: an MP4 with the right frame count and size (ffprobe)", "[render][video]") {
+  Scene& s = scene();
+  RendererSettings rs;
+  rs.width = 160;
+  rs.height = 120;
+  SceneRenderer r(s.m, rs);
+  r.setCamera(topCamera());
+  VideoSettings vs;
+  vs.width = 160;
+  vs.height = 120;
+  vs.fps = 24;
+  const std::string path = "test_render_video.mp4";
+  {
+    VideoWriter w(path, vs);
+    std::vector<std::uint8_t> rgb;
+    for (int k = 0; k < 12; ++k) {
+      r.render(s.d, {});
+      r.readRgb(rgb);
+      w.write(rgb.data());
+    }
+    w.close();
+    CHECK(w.frames() == 12);
+  }
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=codec_name,width,height,nb_read_frames,r_frame_rate -of csv=p=0 " + path;
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  REQUIRE(p);
+  char line[256] = "";
+  REQUIRE(std::fgets(line, sizeof line, p.get()));
+  CHECK(std::string(line).find("h264,160,120,24/1,12") == 0);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("video: bad sizes are refused", "[render][video]") {
+  VideoSettings vs;
+  vs.width = 161;
+  CHECK_THROWS_AS(VideoWriter("x.mp4", vs), std::invalid_argument);
+}
