@@ -48,6 +48,8 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   def.edge_v = {0, 0, -kCurtainSideM};
   def.fix_first_row = true;
   def.mass_kg = 0.2f;
+  // The thesis's cloth: every constraint a rigid stick (the app's default bends softer).
+  def.material.stiffness = {1.0f, 1.0f, 1.0f};
   cloth::addGridCloth(world, def);
   cloth::StepSettings st;
   st.iterations = s.iterations;
@@ -73,6 +75,7 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   r.error = err.max;
   r.error_unit = "fraction";
   r.settings = "substeps=" + std::to_string(s.substeps) + " relax=" + fmt("%.2f", s.relaxation) +
+               " stiffness=1/1/1" +
                " constraints=" + std::to_string(world.model.constraints()) +
                " mean_stretch=" + fmt("%.5f", err.mean) +
                " Mproj_per_s=" + fmt("%.1f", us > 0 ? projections / us : 0.0);
@@ -85,8 +88,9 @@ std::string mujocoCurtainXml(int n, double timestep_s) {
   std::ostringstream x;
   x << "<mujoco model='curtain'>\n"
     << "  <option timestep='" << timestep_s << "'/>\n"
-    // Room for the equality rows of every grid tendon (2.2's defaults are far too small).
-    << "  <size njmax='" << 4 * n * n + 1000 << "' nconmax='" << n * n + 100 << "'/>\n"
+    // Room for the equality row of every grid tendon, 2n(n-1) (2.2's default 500 is
+    // too small from 16x16 on: the cloth then falls apart).
+    << "  <size njmax='" << 2 * n * (n - 1) + 200 << "' nconmax='" << n * n + 100 << "'/>\n"
     << "  <worldbody>\n"
     << "    <body name='rod' pos='0 0 1.2' euler='90 0 0'>\n"
     << "      <composite type='grid' count='" << n << " " << n << " 1' spacing='" << sp << "'>\n"
@@ -182,11 +186,15 @@ std::vector<Row> runClothBench(const SuiteOptions& opt) {
     const double settle_s = opt.quick ? 2.0 : 4.0;
     for (const StickySetting& s : settings) rows.push_back(runSticky(n, s, settle_s, reps));
     // MuJoCo's composite is a rigid body per particle with 3 slide joints and an
-    // equality-constrained tendon per edge: 32x32 already costs ~27 ms per 2 ms step
-    // here, so larger grids settle for less time and 128x128 (hours) is not run.
-    if (n >= 128) continue;
-    const double mj_settle = opt.quick ? 1.0 : (n >= 64 ? 0.2 : (n >= 32 ? 1.0 : 2.0));
-    const int mj_reps = opt.quick ? 10 : (n >= 64 ? 3 : 20);
+    // equality-constrained tendon per edge: 32x32 costs ~30 ms per 2 ms step here, and
+    // from 64x64 on MuJoCo 2.2.2 cannot even allocate its mjData (njmax x nv arrays),
+    // so the peer is measured at 16 and 32 only.
+    if (n > 32) {
+      std::fprintf(stderr, "cloth bench: mujoco-composite %dx%d skipped (2.2.2 cannot allocate mjData)\n", n, n);
+      continue;
+    }
+    const double mj_settle = opt.quick ? 1.0 : (n >= 32 ? 1.0 : 2.0);
+    const int mj_reps = opt.quick ? 10 : 20;
     Row r;
     if (runMujoco(n, mj_settle, mj_reps, r)) rows.push_back(r);
   }
