@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -76,6 +77,37 @@ IkModel makeIkModel(const mjModel* m) {
     const int var = k.var[static_cast<size_t>(n)];
     if (var >= 0 && var < kArmVars) k.palm_chain.push_back(n);
   }
+  // Collision classes as contype bits; a pair collides iff one's class is in the
+  // other's conaffinity. World (table, objects, floor) W; arm, forearm, wrist, palm and
+  // thumb links A; fingertips T; links of finger i (index..little) F_i.
+  k.check_model.reset(mj_copyModel(nullptr, m));
+  {
+    mjModel* c = k.check_model.get();
+    const int W = 1, A = 2, T = 4;
+    auto F = [](int finger) { return 8 << (finger - kIndex); };
+    const int allF = F(kIndex) | F(kMiddle) | F(kRing) | F(kLittle);
+    for (int g = 0; g < c->ngeom; ++g) {
+      const size_t gi = static_cast<size_t>(g);
+      if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;  // visual only
+      const bool robot = v.body_is_robot[static_cast<size_t>(m->geom_bodyid[g])];
+      const int f = v.geom_finger[gi];
+      int own = W, aff = 0;
+      if (robot && v.geom_is_tip[gi]) {
+        own = T;
+        aff = A | allF;
+      } else if (robot && f >= kIndex) {
+        own = F(f);
+        aff = W | A | T;
+        for (int o = kIndex; o <= kLittle; ++o)
+          if (std::abs(o - f) > 1) aff |= F(o);
+      } else if (robot) {
+        own = A;
+        aff = W | A | T | allF;
+      }
+      c->geom_contype[g] = own;
+      c->geom_conaffinity[g] = aff;
+    }
+  }
   const auto& defs = varDefs();
   for (size_t i = 0; i < kVars; ++i) {
     k.var_finger[i] = defs[i].finger;
@@ -105,8 +137,8 @@ IkData makeIkData(const IkModel& model) {
   d.y.resize(kMaxRows);
   d.dq.resize(kVars);
   d.dq_free.resize(kVars);
-  d.scratch.reset(mj_makeData(model.m));
-  mj_forward(model.m, d.scratch.get());
+  d.scratch.reset(mj_makeData(model.check_model.get()));
+  mj_forward(model.check_model.get(), d.scratch.get());
   d.base_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   d.cand_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   ikForward(model, d, d.q.data());
@@ -172,7 +204,7 @@ void ikSyncWorld(const IkModel& k, IkData& d, const mjData* live) {
 
 int ikForbiddenContacts(const IkModel& k, IkData& d, const double* vars,
                         std::vector<IkData::Contact>& out) {
-  const mjModel* m = k.m;
+  const mjModel* m = k.check_model.get();
   mjData* s = d.scratch.get();
   varsToQpos(k.view, vars, s->qpos);
   mj_kinematics(m, s);

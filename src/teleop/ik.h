@@ -48,6 +48,11 @@ struct IkSettings {
 // The robot tree as flat arrays: nodes in topological order (parent before child).
 struct IkModel {
   const mjModel* m = nullptr;    // the scene (not owned; must outlive the IkModel)
+  // A copy of the scene for the collision check, with contype/conaffinity set so MuJoCo
+  // only generates contacts the §3.4 rule could forbid: no world-world pairs (table,
+  // objects), no fingertip-world and no tip-tip pairs, no pairs of neighbouring fingers.
+  // Same geoms and ids as m; isForbiddenContact still classifies what it finds.
+  ModelPtr check_model;
   RobotView view;
   int nnode = 0;
   std::vector<int> parent;                       // node index, -1 = torso (fixed)
@@ -107,7 +112,7 @@ struct IkData {
   std::array<int, kVars> free_vars{};
   std::array<bool, kVars> fixed{};
   // ---- collision scratch
-  DataPtr scratch;                               // copy of the scene for collision checks
+  DataPtr scratch;                               // data of model.check_model
   struct Contact { int g1, g2; double dist; };
   std::vector<Contact> base_contacts;            // forbidden contacts at the current q
   std::vector<Contact> cand_contacts;
