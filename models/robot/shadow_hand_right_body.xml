@@ -44,8 +44,13 @@
                 <inertial pos="0 0 0.0131" mass="0.013" diaginertia="1.3e-6 1.3e-6 4.2e-7"/>
                 <joint name="rh_FFJ1" axis="1 0 0" range="0 1.5708"/>
                 <geom name="rh_ffdistal" class="rh_tip" type="capsule" fromto="0 0 0.006 0 0 0.024" size="0.008"/>
-                <!-- contact point: pad centre on the palmar surface (reference 1.4) -->
-                <site name="rh_fftip" pos="0 -0.0070 0.0170"/>
+                <!-- contact point (thesis 3.5.2 "middle of the roundest part"): on the rounded
+                     end, 45 deg between pad and tip, on our capsule's surface (reference 1.4 alt.
+                     point (0, -0.0045, 0.0295) is on the mesh). Palm down with the fingers curled
+                     this is the point that meets the table; the pad centre (rh_ffpad) meets it only
+                     when the distal phalanx lies flat. -->
+                <site name="rh_fftip" pos="0 -0.005657 0.029657"/>
+                <site name="rh_ffpad" pos="0 -0.0070 0.0170"/>
                 <!-- sr_description tip frame (reference 1.2 notes), for checks -->
                 <site name="rh_fftip_frame" pos="0 0 0.026"/>
               </body>
@@ -68,8 +73,13 @@
                 <inertial pos="0 0 0.0131" mass="0.013" diaginertia="1.3e-6 1.3e-6 4.2e-7"/>
                 <joint name="rh_MFJ1" axis="1 0 0" range="0 1.5708"/>
                 <geom name="rh_mfdistal" class="rh_tip" type="capsule" fromto="0 0 0.006 0 0 0.024" size="0.008"/>
-                <!-- contact point: pad centre on the palmar surface (reference 1.4) -->
-                <site name="rh_mftip" pos="0 -0.0070 0.0170"/>
+                <!-- contact point (thesis 3.5.2 "middle of the roundest part"): on the rounded
+                     end, 45 deg between pad and tip, on our capsule's surface (reference 1.4 alt.
+                     point (0, -0.0045, 0.0295) is on the mesh). Palm down with the fingers curled
+                     this is the point that meets the table; the pad centre (rh_mfpad) meets it only
+                     when the distal phalanx lies flat. -->
+                <site name="rh_mftip" pos="0 -0.005657 0.029657"/>
+                <site name="rh_mfpad" pos="0 -0.0070 0.0170"/>
                 <!-- sr_description tip frame (reference 1.2 notes), for checks -->
                 <site name="rh_mftip_frame" pos="0 0 0.026"/>
               </body>
@@ -92,8 +102,13 @@
                 <inertial pos="0 0 0.0131" mass="0.013" diaginertia="1.3e-6 1.3e-6 4.2e-7"/>
                 <joint name="rh_RFJ1" axis="1 0 0" range="0 1.5708"/>
                 <geom name="rh_rfdistal" class="rh_tip" type="capsule" fromto="0 0 0.006 0 0 0.024" size="0.008"/>
-                <!-- contact point: pad centre on the palmar surface (reference 1.4) -->
-                <site name="rh_rftip" pos="0 -0.0070 0.0170"/>
+                <!-- contact point (thesis 3.5.2 "middle of the roundest part"): on the rounded
+                     end, 45 deg between pad and tip, on our capsule's surface (reference 1.4 alt.
+                     point (0, -0.0045, 0.0295) is on the mesh). Palm down with the fingers curled
+                     this is the point that meets the table; the pad centre (rh_rfpad) meets it only
+                     when the distal phalanx lies flat. -->
+                <site name="rh_rftip" pos="0 -0.005657 0.029657"/>
+                <site name="rh_rfpad" pos="0 -0.0070 0.0170"/>
                 <!-- sr_description tip frame (reference 1.2 notes), for checks -->
                 <site name="rh_rftip_frame" pos="0 0 0.026"/>
               </body>
@@ -120,8 +135,13 @@
                   <inertial pos="0 0 0.0131" mass="0.013" diaginertia="1.3e-6 1.3e-6 4.2e-7"/>
                   <joint name="rh_LFJ1" axis="1 0 0" range="0 1.5708"/>
                   <geom name="rh_lfdistal" class="rh_tip" type="capsule" fromto="0 0 0.006 0 0 0.024" size="0.008"/>
-                  <!-- contact point: pad centre on the palmar surface (reference 1.4) -->
-                  <site name="rh_lftip" pos="0 -0.0070 0.0170"/>
+                  <!-- contact point (thesis 3.5.2 "middle of the roundest part"): on the rounded
+                       end, 45 deg between pad and tip, on our capsule's surface (reference 1.4 alt.
+                       point (0, -0.0045, 0.0295) is on the mesh). Palm down with the fingers curled
+                       this is the point that meets the table; the pad centre (rh_lfpad) meets it only
+                       when the distal phalanx lies flat. -->
+                  <site name="rh_lftip" pos="0 -0.005657 0.029657"/>
+                  <site name="rh_lfpad" pos="0 -0.0070 0.0170"/>
                   <!-- sr_description tip frame (reference 1.2 notes), for checks -->
                   <site name="rh_lftip_frame" pos="0 0 0.026"/>
                 </body>

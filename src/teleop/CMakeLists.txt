@@ -4,6 +4,9 @@ add_library(sticky_teleop STATIC
   scene.cpp
   robot.cpp
   ik.cpp
+  registration.cpp
+  control_region.cpp
+  teleop_app.cpp
 )
 target_include_directories(sticky_teleop PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_teleop

@@ -54,10 +54,10 @@ const std::array<double, kVars>& startPose() {
       0.0, -0.35,                                                 // WRJ2, WRJ1 (forearm tilted
                                                                   // 20 deg down, palm level)
       0.2, 0.6, 0.0, 0.0, 0.2,                                    // THJ5..THJ1
-      0.0, 0.6, 0.35,                                             // FF J4 J3 J0/2
-      0.0, 0.6, 0.35,                                             // MF
-      0.0, 0.6, 0.35,                                             // RF
-      0.0, 0.0, 0.6, 0.35,                                        // LF J5 J4 J3 J0/2
+      0.0, 0.45, 0.2,                                             // FF J4 J3 J1=J2
+      0.0, 0.45, 0.2,                                             // MF   (distal 49 deg
+      0.0, 0.45, 0.2,                                             // RF    down: the tip
+      0.0, 0.0, 0.45, 0.2,                                        // LF    site meets the table)
   }};
   return q;
 }

@@ -171,7 +171,7 @@ TEST_CASE("zero-pose fingertip points match the reference (palm frame)", "[model
   const TipRef tips[] = {
       {"rh_fftip_frame", {0.033, 0, 0.191}},     {"rh_mftip_frame", {0.011, 0, 0.195}},
       {"rh_rftip_frame", {-0.011, 0, 0.191}},    {"rh_lftip_frame", {-0.033, 0, 0.1825}},
-      {"rh_thtip_frame", {0.1029, -0.0086, 0.0979}}, {"rh_fftip", {0.033, -0.007, 0.182}},
+      {"rh_thtip_frame", {0.1029, -0.0086, 0.0979}}, {"rh_ffpad", {0.033, -0.007, 0.182}},
       {"rh_thpad", {0.0895, -0.0086, 0.0965}},   {"rh_thtip", {0.0948, -0.0189, 0.0898}},
   };
   for (const TipRef& t : tips) {
@@ -179,6 +179,10 @@ TEST_CASE("zero-pose fingertip points match the reference (palm frame)", "[model
     const Eigen::Vector3d want = palmToWorld(m.get(), d.get(), t.palm);
     CHECK((sitePos(m.get(), d.get(), t.site) - want).norm() < kRefTol_m);
   }
+  // Contact points on the rounded ends: reference 1.4 alt. point on the mesh, ours on
+  // the capsule (1.2 mm apart by construction).
+  CHECK((sitePos(m.get(), d.get(), "rh_fftip") - palmToWorld(m.get(), d.get(), {0.033, -0.0045, 0.1945})).norm() < 1.5e-3);
+  CHECK((sitePos(m.get(), d.get(), "rh_lftip") - palmToWorld(m.get(), d.get(), {-0.033, -0.0045, 0.1865})).norm() < 1.5e-3);
   // Palm origin in the forearm: 0.010 palmar, 0.24701 along the forearm; forearm face
   // to MF tip 0.442 along the forearm (= world -y at q = 0).
   const int palm = mj_name2id(m.get(), mjOBJ_BODY, "rh_palm");
