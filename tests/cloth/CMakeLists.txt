@@ -7,4 +7,5 @@ sticky_add_test(test_cloth
     test_creation.cpp
     test_app.cpp
     test_tasks.cpp
+    test_alloc.cpp
   LIBS sticky_cloth)
