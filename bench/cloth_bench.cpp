@@ -31,6 +31,7 @@ struct StickySetting {
   int iterations;
   int substeps;
   float relaxation;
+  bool tethers = false;
 };
 
 std::string fmt(const char* f, double v) {
@@ -55,6 +56,7 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   st.iterations = s.iterations;
   st.substeps = s.substeps;
   st.relaxation = s.relaxation;
+  st.tethers = s.tethers;
   st.max_substep_dt_s = kFrameS;  // no spike splitting: substeps as set
   st.floor = false;
   st.tearing = false;
@@ -75,7 +77,7 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   r.error = err.max;
   r.error_unit = "fraction";
   r.settings = "substeps=" + std::to_string(s.substeps) + " relax=" + fmt("%.2f", s.relaxation) +
-               " stiffness=1/1/1" +
+               " stiffness=1/1/1" + (s.tethers ? " tethers=on" : "") +
                " constraints=" + std::to_string(world.model.constraints()) +
                " mean_stretch=" + fmt("%.5f", err.mean) +
                " Mproj_per_s=" + fmt("%.1f", us > 0 ? projections / us : 0.0);
@@ -178,7 +180,7 @@ std::vector<Row> runClothBench(const SuiteOptions& opt) {
   const std::vector<StickySetting> settings = {
       {1, 1, 1.0f},  {2, 1, 1.0f},  {5, 1, 1.0f},  {10, 1, 1.0f}, {20, 1, 1.0f},
       {5, 2, 1.0f},  {2, 4, 1.0f},  {1, 8, 1.0f},  {1, 12, 1.0f}, {1, 16, 1.0f},
-      {5, 1, 1.5f},
+      {5, 1, 1.5f},  {2, 1, 1.0f, true}, {5, 1, 1.0f, true}, {1, 4, 1.0f, true},
   };
   std::vector<Row> rows;
   for (int n : sizes) {

@@ -50,6 +50,13 @@ struct ClothModel {
   std::vector<std::int32_t> tri_edges;  // (3t) constraint index of each edge; a triangle is
                                         // shown while all three are alive
 
+  // ---- tethers (long-range attachments, Kim et al. 2012), used if enabled ----
+  // Each free particle of a cloth with fixed particles may be at most tether_len from
+  // the nearest fixed particle (rest distance). One-sided: never pushes inwards.
+  std::vector<std::int32_t> tether_p;       // (k) the free particle
+  std::vector<std::int32_t> tether_anchor;  // (k) its nearest fixed particle
+  std::vector<float> tether_len;            // (k) their rest distance, metres
+
   int particles() const { return static_cast<int>(inv_mass.size()); }
   int constraints() const { return static_cast<int>(ci.size()); }
   int triangles() const { return static_cast<int>(tris.size() / 3); }

@@ -112,6 +112,29 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   info.n_constraints = m.constraints() - info.first_constraint;
   info.n_tris = m.triangles() - info.first_tri;
   info.colors = colorConstraints(m, info.first_constraint, info.first_tri);
+  // Tethers: each free particle to its nearest fixed one (rest distance = straight line
+  // in the flat rest shape, which is the geodesic on a grid).
+  std::vector<int> fixed;
+  for (int i = info.first_particle; i < info.first_particle + info.n_particles; ++i)
+    if (m.inv_mass[i] <= 0) fixed.push_back(i);
+  if (!fixed.empty())
+    for (int i = info.first_particle; i < info.first_particle + info.n_particles; ++i) {
+      if (m.inv_mass[i] <= 0) continue;
+      int best = fixed[0];
+      float best_d2 = INFINITY;
+      for (int f : fixed) {
+        const float dx = s.x[3 * i] - s.x[3 * f], dy = s.x[3 * i + 1] - s.x[3 * f + 1],
+                    dz = s.x[3 * i + 2] - s.x[3 * f + 2];
+        const float d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 < best_d2) {
+          best_d2 = d2;
+          best = f;
+        }
+      }
+      m.tether_p.push_back(i);
+      m.tether_anchor.push_back(best);
+      m.tether_len.push_back(std::sqrt(best_d2));
+    }
   for (int c = info.first_constraint; c < m.constraints(); ++c) {
     s.alive.push_back(1);
     s.k_live.push_back(m.stiffness[c]);

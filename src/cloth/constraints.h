@@ -18,4 +18,8 @@ void projectConstraint(const ClothModel& model, ClothState& state, int c, float 
 // `iterations` passes over every constraint in model order (colour order). O(m) each.
 void solveConstraints(const ClothModel& model, ClothState& state, int iterations, float relaxation);
 
+// Tether pass: moves every free, unstuck tethered particle back onto the sphere of
+// radius tether_len about its anchor when it is outside. O(k).
+void applyTethers(const ClothModel& model, ClothState& state);
+
 }  // namespace sticky::cloth

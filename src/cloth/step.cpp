@@ -39,6 +39,7 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
                  static_cast<float>(sub + 1) / static_cast<float>(n));
     // 3. constraints
     solveConstraints(model, state, iterations, relaxation);
+    if (settings.tethers) applyTethers(model, state);
     // 4. collide
     collideParticles(model, state, world.colliders, settings);
   }

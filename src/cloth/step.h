@@ -15,7 +15,7 @@ struct StepReport {
 // Steps the world by dt_s (normally settings.frame_dt_s). Per substep h:
 //   1. integrate  (eq. 2.1-2.2, gravity, air drag)
 //   2. sticky/pins (stuck particles follow their anchors, interpolated over the frame)
-//   3. constraints (settings.iterations passes of eq. 2.3-2.6)
+//   3. constraints (settings.iterations passes of eq. 2.3-2.6; then tethers if enabled)
 //   4. collide     (floor and colliders, surface offset, friction)
 // and once per frame, after the last substep:
 //   5. tear        (§2.3.5, capped, only while fingers move if so set)

@@ -21,6 +21,11 @@ struct StepSettings {
   float air_drag = 0.5f;
   // Over-relaxation of each projection, [1, 2): 1 = the thesis's plain projection.
   float relaxation = 1.0f;
+  // Long-range attachments to fixed particles (inv_mass 0), applied after each
+  // substep's constraint passes: a hanging cloth then cannot stretch beyond its rest
+  // length however few the iterations (plain Gauss-Seidel needs O(side^2) passes).
+  // Off by default: the thesis's solver. Stuck particles are never moved by one.
+  bool tethers = false;
   bool floor = true;                    // collide with the floor plane z = floor_z_m
   float floor_z_m = 0.0f;
   float surface_offset_m = 0.002f;      // §2.4.3: particles are kept this far off surfaces

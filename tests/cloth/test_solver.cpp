@@ -229,3 +229,46 @@ TEST_CASE("model and state: colouring keeps every colour free of shared particle
     CHECK(hits == 2);
   }
 }
+
+TEST_CASE("tethers: a hanging curtain stays within its rest length at few iterations", "[cloth][constraints]") {
+  auto hang = [](bool tethers) {
+    ClothWorld w;
+    GridDef d;
+    d.cols = d.rows = 32;
+    d.origin = {-0.5f, 0, 1.2f};
+    d.edge_u = {1, 0, 0};
+    d.edge_v = {0, 0, -1};
+    d.fix_first_row = true;
+    addGridCloth(w, d);
+    StepSettings s;
+    s.floor = false;
+    s.tearing = false;
+    s.tethers = tethers;
+    for (int f = 0; f < 180; ++f) stepWorld(w, s, s.frame_dt_s);
+    const ClothInfo& ci = w.cloths[0];
+    // The bottom row's drop below the rod, relative to the curtain's 1 m length.
+    double drop = 0;
+    for (int c = 0; c < ci.cols; ++c) drop = std::max(drop, 1.2 - pos(w, gridParticle(w, ClothId{0}, ci.rows - 1, c))[2]);
+    return drop;
+  };
+  const double plain = hang(false), tethered = hang(true);
+  INFO("bottom drop: plain " << plain << " m, tethered " << tethered << " m");
+  CHECK(plain > 1.1);               // 5 Gauss-Seidel passes leave it >10% long
+  CHECK(tethered <= 1.0 + 1e-5);    // tethers cap it at the rest length (float rounding)
+  CHECK(tethered > 0.95);           // and it still hangs
+}
+
+TEST_CASE("tethers never move a stuck particle", "[cloth][constraints]") {
+  ClothWorld w;
+  GridDef d = flatCloth(0, 0, 0.2, 0.2);
+  d.fix_first_row = true;
+  const ClothId id = addGridCloth(w, d);
+  const int p = gridParticle(w, id, 8, 4);
+  const AnchorId f = createAnchor(w.anchors, AnchorKind::Finger, {pos(w, p)[0], pos(w, p)[1], 0}, 0.005f);
+  stickParticles(w.model, w.state, w.anchors, f, StickSelect::AllLayers);
+  moveAnchor(w.anchors, f, {0, 0.5f, 0});  // far beyond its tether
+  StepSettings s;
+  s.tethers = true;
+  stepWorld(w, s, s.frame_dt_s);
+  CHECK(pos(w, p)[1] == Approx(0.5f));
+}
