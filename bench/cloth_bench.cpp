@@ -195,8 +195,9 @@ std::vector<Row> runClothBench(const SuiteOptions& opt) {
       std::fprintf(stderr, "cloth bench: mujoco-composite %dx%d skipped (2.2.2 cannot allocate mjData)\n", n, n);
       continue;
     }
-    const double mj_settle = opt.quick ? 1.0 : (n >= 32 ? 1.0 : 2.0);
-    const int mj_reps = opt.quick ? 10 : 20;
+    // Quick (CI): a short settle, so the MuJoCo row's error is not of a settled curtain.
+    const double mj_settle = opt.quick ? 0.25 : (n >= 32 ? 1.0 : 2.0);
+    const int mj_reps = opt.quick ? 5 : 20;
     Row r;
     if (runMujoco(n, mj_settle, mj_reps, r)) rows.push_back(r);
   }
