@@ -133,3 +133,56 @@ TEST_CASE("stale anchor ids are refused after their slot is reused", "[cloth][an
   moveAnchor(set, b, {NAN, 0, 0});  // non-finite positions are ignored
   CHECK(findAnchor(set, b)->p[0] == 1.0f);
 }
+
+TEST_CASE("random touches, modes, commands and frame times never give NaN", "[cloth][robust][app]") {
+  std::uint64_t rng = 0x9E3779B97F4A7C15ull;  // fixed seed: the test is deterministic
+  auto next = [&rng] {
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return static_cast<double>(rng >> 11) / 9007199254740992.0;  // [0, 1)
+  };
+  ClothAppSettings st;
+  st.material.tear_ratio = {1.6f, 1.6f, 1.6f};
+  ClothApp app(st);
+  app.addCloth(flatCloth(0, 0, 0.4, 0.3));
+  app.addCollider(sphereCollider({0.1f, 0.1f, 0.05f}, 0.06f));
+  app.addCollider(boxCollider({-0.2f, -0.1f, 0.03f}, {0.05f, 0.05f, 0.03f}));
+  app.addCollider(capsuleCollider({-0.1f, 0.2f, 0.02f}, {0.2f, 0.2f, 0.02f}, 0.02f));
+  std::vector<touch::Touch> alive;
+  std::int64_t next_uid = 1;
+  for (int frame = 0; frame < 600; ++frame) {
+    const double r = next();
+    if (r < 0.02) app.setMode(static_cast<ClothMode>(static_cast<int>(next() * 4)));
+    else if (r < 0.04) app.setLiftHotkey(next() < 0.5);
+    else if (r < 0.05) app.setStickToTopOnly(next() < 0.5);
+    else if (r < 0.06) app.setFingerRadius(static_cast<float>(0.005 + 0.1 * next()));
+    else if (r < 0.065) app.scaleRegion(0.5 + next());
+    else if (r < 0.07) app.moveRegion(0.2 * (next() - 0.5), 0.2 * (next() - 0.5));
+    // Touches: appear, wander (sometimes far off the pad, sometimes NaN), vanish.
+    if (alive.size() < 10 && next() < 0.1) {
+      touch::Touch t;
+      t.uid = next_uid++;
+      t.u = next();
+      t.v = next();
+      alive.push_back(t);
+    }
+    for (auto& t : alive) {
+      t.u += 0.05 * (next() - 0.5);
+      t.v += 0.05 * (next() - 0.5);
+      if (next() < 0.01) t.u += 20 * (next() - 0.5);  // a jump of metres
+      if (next() < 0.005) t.v = std::nan("");
+    }
+    if (!alive.empty() && next() < 0.08) alive.erase(alive.begin() + static_cast<long>(next() * alive.size()));
+    touch::TouchFrame f;
+    f.t_s = app.time();
+    f.touches = alive;
+    app.ingest(f);
+    for (auto& t : alive)
+      if (!std::isfinite(t.v)) t.v = 0.5;
+    const double dt = next() < 0.02 ? 10 * st.step.frame_dt_s : (next() < 0.02 ? 0.0 : st.step.frame_dt_s);
+    app.stepDt(dt);
+    REQUIRE(allFinite(app.world().state));
+  }
+  CHECK(app.world().model.particles() >= 13 * 17);
+}
