@@ -108,6 +108,58 @@ IkModel makeIkModel(const mjModel* m) {
       c->geom_conaffinity[g] = aff;
     }
   }
+  // Proximity prefilter geoms and pairs.
+  {
+    const mjModel* c = k.check_model.get();
+    std::vector<int> prox_of(static_cast<size_t>(c->ngeom), -1);
+    for (int g = 0; g < c->ngeom; ++g) {
+      if (c->geom_contype[g] == 0 && c->geom_conaffinity[g] == 0) continue;
+      ProxGeom pg;
+      pg.geom = g;
+      pg.node = node_of[static_cast<size_t>(c->geom_bodyid[g])];
+      const double* sz = c->geom_size + 3 * g;
+      switch (c->geom_type[g]) {
+        case mjGEOM_SPHERE: pg.kind = ProxGeom::kPoint; pg.radius = sz[0]; break;
+        case mjGEOM_CAPSULE:
+        case mjGEOM_CYLINDER: pg.kind = ProxGeom::kSegment; pg.radius = sz[0]; pg.half_len = sz[1]; break;
+        case mjGEOM_BOX: pg.kind = ProxGeom::kBox; pg.box_half = Eigen::Vector3d(sz[0], sz[1], sz[2]); break;
+        case mjGEOM_PLANE: pg.kind = ProxGeom::kPlane; break;
+        default: pg.kind = ProxGeom::kPoint; pg.radius = c->geom_rbound[g]; break;  // ellipsoid, mesh...
+      }
+      pg.bound = pg.kind == ProxGeom::kBox ? pg.box_half.norm() : pg.radius + pg.half_len;
+      prox_of[static_cast<size_t>(g)] = static_cast<int>(k.prox.size());
+      k.prox.push_back(pg);
+    }
+    auto weld = [&](int b) { return c->body_weldid[b]; };
+    auto excluded = [&](int b1, int b2) {
+      for (int e = 0; e < c->nexclude; ++e) {
+        // MuJoCo 2.2.2 signature: ((lower body id + 1) << 16) + higher body id + 1.
+        const int sig = c->exclude_signature[e];
+        const int lo = std::min(b1, b2) + 1, hi = std::max(b1, b2) + 1;
+        if (sig == ((lo << 16) + hi)) return true;
+      }
+      return false;
+    };
+    const bool filterparent = !(c->opt.disableflags & mjDSBL_FILTERPARENT);
+    for (size_t a = 0; a < k.prox.size(); ++a)
+      for (size_t b = a + 1; b < k.prox.size(); ++b) {
+        const ProxGeom &A = k.prox[a], &B = k.prox[b];
+        if (A.node < 0 && B.node < 0) continue;  // the IK moves neither
+        const int g1 = A.geom, g2 = B.geom;
+        if (!((c->geom_contype[g1] & c->geom_conaffinity[g2]) || (c->geom_contype[g2] & c->geom_conaffinity[g1])))
+          continue;
+        const int b1 = c->geom_bodyid[g1], b2 = c->geom_bodyid[g2];
+        const int w1 = weld(b1), w2 = weld(b2);
+        if (w1 == w2) continue;
+        if (filterparent) {
+          const int p1 = weld(c->body_parentid[w1]), p2 = weld(c->body_parentid[w2]);
+          if ((w1 != 0 && p2 == w1) || (w2 != 0 && p1 == w2)) continue;
+        }
+        if (excluded(b1, b2)) continue;
+        if (!isForbiddenContact(m, v, g1, g2)) continue;  // allowed even if touching
+        k.prox_pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+      }
+  }
   const auto& defs = varDefs();
   for (size_t i = 0; i < kVars; ++i) {
     k.var_finger[i] = defs[i].finger;
@@ -139,6 +191,8 @@ IkData makeIkData(const IkModel& model) {
   d.dq_free.resize(kVars);
   d.scratch.reset(mj_makeData(model.check_model.get()));
   mj_forward(model.check_model.get(), d.scratch.get());
+  d.prox_pos.assign(model.prox.size(), Eigen::Vector3d::Zero());
+  d.prox_rot.assign(model.prox.size(), Eigen::Matrix3d::Identity());
   d.base_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   d.cand_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   ikForward(model, d, d.q.data());
@@ -200,6 +254,7 @@ void ikSyncWorld(const IkModel& k, IkData& d, const mjData* live) {
     const int nq = m->jnt_type[j] == mjJNT_FREE ? 7 : (m->jnt_type[j] == mjJNT_BALL ? 4 : 1);
     for (int i = 0; i < nq; ++i) s->qpos[adr + i] = live->qpos[adr + i];
   }
+  mj_kinematics(m, s);  // world geom poses for the prefilter
 }
 
 int ikForbiddenContacts(const IkModel& k, IkData& d, const double* vars,
@@ -220,6 +275,7 @@ int ikForbiddenContacts(const IkModel& k, IkData& d, const double* vars,
 
 namespace {
 
+// (prefilter helpers below)
 // Sum of squared errors over active tips at the last ikForward; worst error in *worst.
 double tipErrorSq(const IkData& d, const std::array<bool, kFingers>& act, double* worst) {
   double sum = 0, w = 0;
@@ -231,6 +287,97 @@ double tipErrorSq(const IkData& d, const std::array<bool, kFingers>& act, double
     }
   if (worst) *worst = std::sqrt(w);
   return sum;
+}
+
+// ---- proximity prefilter geometry
+double segSegDistance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                      const Eigen::Vector3d& q2) {
+  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double sc = 0, tc = 0;
+  if (a <= 1e-18 && e <= 1e-18) return r.norm();
+  if (a <= 1e-18) {
+    tc = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-18) {
+      sc = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), den = a * e - b * b;
+      sc = den > 1e-18 ? std::clamp((b * f - c * e) / den, 0.0, 1.0) : 0.0;
+      tc = (b * sc + f) / e;
+      if (tc < 0) { tc = 0; sc = std::clamp(-c / a, 0.0, 1.0); }
+      else if (tc > 1) { tc = 1; sc = std::clamp((b - c) / a, 0.0, 1.0); }
+    }
+  }
+  return (p1 + sc * d1 - (p2 + tc * d2)).norm();
+}
+
+double pointBoxDistance(const Eigen::Vector3d& p_box, const Eigen::Vector3d& half) {
+  const Eigen::Vector3d q = p_box.cwiseAbs() - half;
+  return q.cwiseMax(0.0).norm();
+}
+
+// Distance from a segment (box frame) to the box: convex along the segment, so a golden
+// section search; its tolerance is subtracted, keeping the result a lower bound.
+double segBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& half) {
+  double lo = 0, hi = 1;
+  const double g = 0.6180339887498949;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = pointBoxDistance(a + x1 * (b - a), half), f2 = pointBoxDistance(a + x2 * (b - a), half);
+  for (int i = 0; i < 30; ++i) {
+    if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = pointBoxDistance(a + x1 * (b - a), half); }
+    else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = pointBoxDistance(a + x2 * (b - a), half); }
+  }
+  const double best = std::min({f1, f2, pointBoxDistance(a, half), pointBoxDistance(b, half)});
+  return best - (b - a).norm() * 1e-5;  // 0.618^30 < 1e-6 of the segment
+}
+
+// Lower bound on the distance between two prefilter geoms (negative: overlapping).
+double proxDistance(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
+                    const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb) {
+  if (A.kind == ProxGeom::kPlane || B.kind == ProxGeom::kPlane) {
+    const bool a_plane = A.kind == ProxGeom::kPlane;
+    const ProxGeom& G = a_plane ? B : A;
+    const Eigen::Vector3d& pg = a_plane ? pb : pa;
+    const Eigen::Matrix3d& Rg = a_plane ? Rb : Ra;
+    const Eigen::Vector3d n = (a_plane ? Ra : Rb).col(2), p0 = a_plane ? pa : pb;
+    double h = n.dot(pg - p0);
+    if (G.kind == ProxGeom::kSegment) h -= std::abs(n.dot(Rg.col(2))) * G.half_len;
+    if (G.kind == ProxGeom::kBox) h -= (Rg.transpose() * n).cwiseAbs().dot(G.box_half);
+    return h - G.radius;
+  }
+  const double centre = (pa - pb).norm();
+  if (centre > A.bound + B.bound) return centre - A.bound - B.bound;  // quick reject
+  auto ends = [](const ProxGeom& G, const Eigen::Vector3d& p, const Eigen::Matrix3d& R,
+                 Eigen::Vector3d& e0, Eigen::Vector3d& e1) {
+    const Eigen::Vector3d ax = R.col(2) * G.half_len;
+    e0 = p - ax;
+    e1 = p + ax;
+  };
+  if (A.kind != ProxGeom::kBox && B.kind != ProxGeom::kBox) {
+    Eigen::Vector3d a0, a1, b0, b1;
+    ends(A, pa, Ra, a0, a1);
+    ends(B, pb, Rb, b0, b1);
+    return segSegDistance(a0, a1, b0, b1) - A.radius - B.radius;
+  }
+  // One box at least: the other as a segment (a box by its bounding sphere), in the
+  // first box's frame.
+  const bool a_box = A.kind == ProxGeom::kBox;
+  const ProxGeom& X = a_box ? A : B;
+  const ProxGeom& O = a_box ? B : A;
+  const Eigen::Vector3d& px = a_box ? pa : pb;
+  const Eigen::Matrix3d& Rx = a_box ? Ra : Rb;
+  const Eigen::Vector3d& po = a_box ? pb : pa;
+  const Eigen::Matrix3d& Ro = a_box ? Rb : Ra;
+  if (O.kind == ProxGeom::kBox)
+    return pointBoxDistance(Rx.transpose() * (po - px), X.box_half) - O.bound;
+  const Eigen::Vector3d po_box = Rx.transpose() * (po - px);
+  const double sphere = pointBoxDistance(po_box, X.box_half) - O.bound;  // lower bound
+  if (sphere > 0 || O.kind == ProxGeom::kPoint) return sphere;
+  Eigen::Vector3d o0, o1;
+  ends(O, po, Ro, o0, o1);
+  return segBoxDistance(Rx.transpose() * (o0 - px), Rx.transpose() * (o1 - px), X.box_half) - O.radius;
 }
 
 bool newCollision(const std::vector<IkData::Contact>& cand, const std::vector<IkData::Contact>& base,
@@ -248,6 +395,29 @@ bool newCollision(const std::vector<IkData::Contact>& cand, const std::vector<Ik
 }
 
 }  // namespace
+
+bool ikMayCollide(const IkModel& k, IkData& d, const double* vars, double margin_m) {
+  ikForward(k, d, vars);
+  const mjData* s = d.scratch.get();
+  for (size_t i = 0; i < k.prox.size(); ++i) {
+    const ProxGeom& g = k.prox[i];
+    const Eigen::Vector3d gp(k.check_model->geom_pos + 3 * g.geom);
+    if (g.node >= 0) {
+      const size_t n = static_cast<size_t>(g.node);
+      d.prox_pos[i] = d.p[n] + d.R[n] * gp;
+      d.prox_rot[i] = d.R[n] * quatToMat(k.check_model->geom_quat + 4 * g.geom);
+    } else {
+      d.prox_pos[i] = Eigen::Vector3d(s->geom_xpos + 3 * g.geom);
+      d.prox_rot[i] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s->geom_xmat + 9 * g.geom);
+    }
+  }
+  for (const auto& pr : k.prox_pairs) {
+    const size_t a = static_cast<size_t>(pr.first), b = static_cast<size_t>(pr.second);
+    if (proxDistance(k.prox[a], d.prox_pos[a], d.prox_rot[a], k.prox[b], d.prox_pos[b], d.prox_rot[b]) < margin_m)
+      return true;
+  }
+  return false;
+}
 
 void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
   d.stalled = false;
@@ -432,7 +602,9 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
 
   // ---- stage 3: collision check of the whole step (§3.4) on the scratch data
   if (s.check_collisions && q != q0) {
-    if (ikForbiddenContacts(k, d, q.data(), d.cand_contacts) > 0) {
+    const bool close = !s.proximity_prefilter || ikMayCollide(k, d, q.data());
+    if (!close) ++d.prefilter_skips;
+    if (close && ikForbiddenContacts(k, d, q.data(), d.cand_contacts) > 0) {
       ikForbiddenContacts(k, d, q0.data(), d.base_contacts);
       if (newCollision(d.cand_contacts, d.base_contacts, s.penetration_slack_m)) {
         d.stalled = true;

@@ -43,6 +43,22 @@ struct IkSettings {
   int max_halvings = 4;          // step halvings when a step would raise the tip error
   bool check_collisions = true;  // §3.4 collision check on the scratch mjData
   double penetration_slack_m = 5e-4;  // an existing contact may deepen this much
+  bool proximity_prefilter = true;    // skip MuJoCo's collision pass when the conservative
+                                      // geometric prefilter proves no checked pair is close
+};
+
+// One geom for the proximity prefilter: a core (point, segment, box or plane) swept by
+// a radius, containing the geom (a cylinder is taken as the capsule around it).
+struct ProxGeom {
+  enum Kind { kPoint, kSegment, kBox, kPlane };
+  int geom = -1;
+  int node = -1;             // IK node carrying it, -1 = not moved by the IK (world,
+                             // objects, pedestal, torso): pose from the scratch data
+  Kind kind = kPoint;
+  double radius = 0;         // swept radius around the core, m
+  double half_len = 0;       // segment half-length along local z, m
+  Eigen::Vector3d box_half{0, 0, 0};
+  double bound = 0;          // bounding-sphere radius of the whole geom (planes: unused)
 };
 
 // The robot tree as flat arrays: nodes in topological order (parent before child).
@@ -71,6 +87,10 @@ struct IkModel {
   std::array<int, kVars> var_finger{};           // -1 arm/wrist
   std::array<double, kVars> lo{}, hi{}, vmax{};
   std::array<double, kVars> rest{};              // start pose = rest posture of the fingers
+  // Proximity prefilter: every geom the check model can collide, and the pairs MuJoCo
+  // would test that the §3.4 rule could forbid (after its parent and exclude filters).
+  std::vector<ProxGeom> prox;
+  std::vector<std::pair<int, int>> prox_pairs;   // indices into prox
 };
 
 // Builds the tree from a scene that holds the robot. Throws std::runtime_error if the
@@ -116,6 +136,9 @@ struct IkData {
   struct Contact { int g1, g2; double dist; };
   std::vector<Contact> base_contacts;            // forbidden contacts at the current q
   std::vector<Contact> cand_contacts;
+  std::vector<Eigen::Vector3d> prox_pos;         // prefilter scratch: geom centres, world
+  std::vector<Eigen::Matrix3d> prox_rot;
+  int prefilter_skips = 0;                       // collision passes the prefilter saved
 };
 
 IkData makeIkData(const IkModel& model);
@@ -138,6 +161,11 @@ void ikSyncWorld(const IkModel& model, IkData& d, const mjData* live);
 // and excluded pairs). Fills `out` and returns its size. Uses the scratch data.
 int ikForbiddenContacts(const IkModel& model, IkData& d, const double* vars,
                         std::vector<IkData::Contact>& out);
+
+// Conservative proximity test at vars: false only if no prefilter pair is within
+// margin_m (then MuJoCo's collision pass cannot report a forbidden contact). Needs the
+// scratch data's world geoms current (ikSyncWorld). Runs ikForward at vars.
+bool ikMayCollide(const IkModel& model, IkData& d, const double* vars, double margin_m = 1e-4);
 
 // One control step: moves d.q towards the active targets (inactive fingers towards rest),
 // at most vmax * dt_s per variable. Fills the outputs. Never produces NaN: non-finite

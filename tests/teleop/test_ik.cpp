@@ -323,3 +323,28 @@ TEST_CASE("a step that would make the hand hit the table is not taken; stall rep
     CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) > 0);
   }
 }
+
+TEST_CASE("the proximity prefilter never hides a forbidden contact", "[ik]") {
+  // Table and objects next to the hand; configurations from near the start pose to far
+  // from it. Whenever the prefilter says "clear", MuJoCo must find no forbidden contact.
+  SceneSpec spec;
+  spec.objects.push_back({"book", {0.85, -0.30, 0.66}, {1, 0, 0, 0}, false});
+  spec.objects.push_back({"cup", {0.80, -0.45, 0.66}, {1, 0, 0, 0}, false});
+  Context c = makeContext(spec);
+  std::mt19937 rng(99);
+  int clear = 0, forbidden = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double spread = trial < 1500 ? 0.15 : 0.8;
+    const auto q = randomVars(rng, *c.ik, spread, 1.0);
+    const bool may = ikMayCollide(*c.ik, *c.ikd, q.data());
+    const int n = ikForbiddenContacts(*c.ik, *c.ikd, q.data(), c.ikd->cand_contacts);
+    if (!may) {
+      ++clear;
+      INFO("trial " << trial);
+      CHECK(n == 0);
+    }
+    forbidden += n > 0 ? 1 : 0;
+  }
+  CHECK(clear > 100);      // it does skip passes...
+  CHECK(forbidden > 100);  // ...and the sample holds real collisions too
+}
