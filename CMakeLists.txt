@@ -34,6 +34,7 @@ add_subdirectory(src/touch)
 add_subdirectory(src/cloth)
 add_subdirectory(src/teleop)
 add_subdirectory(src/render)
+add_subdirectory(src/scenario)
 add_subdirectory(bench)
 add_subdirectory(src/app)
 

@@ -1,6 +1,7 @@
 // What is drawn over the simulated scene: touches, the capture or control region,
 // fingertip targets, cloth meshes and lines of text. All positions in the world
-// frame, metres. Plain data: the applications fill it, the renderer draws it.
+// frame, metres. Keep decor opaque (alpha 1) where a mesh may cover it: MuJoCo draws
+// transparent geoms without writing depth, so meshes drawn after would hide them. Plain data: the applications fill it, the renderer draws it.
 #pragma once
 
 #include <array>
@@ -22,13 +23,14 @@ struct MeshView {
   int n_triangles = 0;
   Rgba front{0.85f, 0.35f, 0.25f, 1.0f};
   Rgba back{0.55f, 0.20f, 0.15f, 1.0f};
+  float z_offset = 0;  // drawn this far above its positions (display layering), m
 };
 
 struct Overlay {
   struct Disk {       // a touch: a flat disk on the region plane
     Vec3 center{};
     double radius = 0.01;
-    Rgba rgba{0.1f, 0.6f, 1.0f, 0.6f};
+    Rgba rgba{0.1f, 0.6f, 1.0f, 1.0f};
   };
   struct Rect {       // a region: an outline in the plane z = center[2]
     Vec3 center{};
@@ -38,7 +40,7 @@ struct Overlay {
   struct Marker {     // a target: a small sphere
     Vec3 center{};
     double radius = 0.006;
-    Rgba rgba{0.1f, 1.0f, 0.3f, 0.8f};
+    Rgba rgba{0.1f, 1.0f, 0.3f, 1.0f};
   };
   std::vector<Disk> touches;
   std::vector<Rect> regions;

@@ -186,6 +186,8 @@ void SceneRenderer::drawMeshes(const Overlay& ov) {
     }
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mv.front.data());
     glMaterialfv(GL_BACK, GL_AMBIENT_AND_DIFFUSE, mv.back.data());
+    glPushMatrix();
+    glTranslatef(0, 0, mv.z_offset);
     glBegin(GL_TRIANGLES);
     for (int k = 0; k < mv.n_triangles; ++k) {
       const int* t = mv.tri + 3 * k;
@@ -198,6 +200,7 @@ void SceneRenderer::drawMeshes(const Overlay& ov) {
       }
     }
     glEnd();
+    glPopMatrix();
   }
   glMatrixMode(GL_MODELVIEW);
   glPopMatrix();

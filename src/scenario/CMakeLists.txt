@@ -1,0 +1,15 @@
+# Scenarios: files, the scripted operator, running a task and judging it.
+add_library(sticky_scenario STATIC
+  cloth_run.cpp
+  expression.cpp
+  render_scene.cpp
+  results.cpp
+  run.cpp
+  scenario_file.cpp
+  scripted_operator.cpp
+)
+target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sticky_scenario
+  PUBLIC sticky_touch sticky_render
+  PRIVATE sticky_touch_io sticky_cloth sticky_teleop nlohmann_json::nlohmann_json)
+sticky_target(sticky_scenario)

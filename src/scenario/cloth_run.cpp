@@ -1,0 +1,364 @@
+#include "scenario/cloth_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "cloth/cloth_app.h"
+#include "cloth/measures.h"
+#include "render/offscreen_context.h"
+#include "render/scene_renderer.h"
+#include "render/video_writer.h"
+#include "scenario/progress.h"
+#include "scenario/render_scene.h"
+#include "scenario/scripted_operator.h"
+#include "teleop/scene.h"
+#include "touch/track.h"
+
+namespace sticky::scenario {
+
+namespace {
+
+using cloth::ClothApp;
+
+// What the measures compare against: the world as the scenario started.
+struct Baseline {
+  std::vector<std::array<double, 3>> centroid;  // per cloth
+  std::vector<double> row_angle;                 // per cloth, rad
+  int cloths = 0;
+};
+
+// Angle (rad) of cloth c's middle row, from its first to its last particle, in xy.
+double rowAngle(const cloth::ClothWorld& w, int c) {
+  const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(c)];
+  const int r = ci.rows / 2;
+  const int a = ci.first_particle + r * ci.cols, b = a + ci.cols - 1;
+  const auto& x = w.state.x;
+  return std::atan2(x[3 * b + 1] - x[3 * a + 1], x[3 * b] - x[3 * a]);
+}
+
+double wrapPi(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+struct Counters {
+  int creations_rejected = 0;
+};
+
+double measure(const Criterion& k, const ClothApp& app, const Baseline& base, const Counters& counters) {
+  const cloth::ClothWorld& w = app.world();
+  const int c = k.cloth;
+  const cloth::Selection sel{c};
+  const bool one = c >= 0 && c < static_cast<int>(w.cloths.size());
+  if (c >= static_cast<int>(w.cloths.size()) && k.measure != "cloth_count" && k.measure != "creations_rejected")
+    return std::nan("");
+  const int cc = one ? c : 0;
+  auto particles = [&](auto&& fn) {  // fn(index) over the selection
+    for (size_t i = 0; i < w.model.cloth_of.size(); ++i)
+      if (c < 0 || w.model.cloth_of[i] == c) fn(i);
+  };
+  const std::string& m = k.measure;
+  if (m == "footprint_ratio") {
+    // Relative to the cloth's own rest footprint (its grid at the start).
+    double a0 = 0;
+    for (size_t i = 0; i < w.cloths.size(); ++i) {
+      if (c >= 0 && static_cast<int>(i) != c) continue;
+      const auto& ci = w.cloths[i];
+      a0 += (ci.cols - 1) * ci.spacing_u_m * (ci.rows - 1) * ci.spacing_v_m;
+    }
+    return a0 > 0 ? cloth::footprintArea(w.model, w.state, sel) / a0 : std::nan("");
+  }
+  if (m == "centroid_error") {
+    const auto now = cloth::centroid(w.model, w.state, sel);
+    const auto& b0 = base.centroid[static_cast<size_t>(cc)];
+    const double gx = k.goal[0], gy = k.goal[1];
+    const double g = std::hypot(gx, gy);
+    const double e = std::hypot(now[0] - b0[0] - gx, now[1] - b0[1] - gy);
+    return g > 0 ? e / g : e;
+  }
+  if (m == "rotation_deg") return wrapPi(rowAngle(w, cc) - base.row_angle[static_cast<size_t>(cc)]) * 180 / M_PI;
+  if (m == "pieces") return static_cast<double>(cloth::pieceSizes(w.model, w.state, sel).size());
+  if (m == "smallest_piece_fraction" || m == "second_piece_fraction") {
+    const auto sizes = cloth::pieceSizes(w.model, w.state, sel);
+    int total = 0;
+    for (int s : sizes) total += s;
+    if (sizes.size() < 2 || total == 0) return 0.0;
+    return static_cast<double>(sizes[1]) / total;  // the second largest: both halves big
+  }
+  if (m == "fold_fraction") {
+    // Half A = the columns left of the middle of cloth cc, half B the rest: the
+    // fraction of A's particles that now lie over B (inside B's xy bounding box).
+    // The cloth has no self-collision (thesis §2.4.3), so "over" is judged in xy.
+    const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(cc)];
+    double bx0 = 1e300, bx1 = -1e300, by0 = 1e300, by1 = -1e300;
+    for (int r = 0; r < ci.rows; ++r)
+      for (int col = ci.cols / 2; col < ci.cols; ++col) {
+        const size_t i = static_cast<size_t>(ci.first_particle + r * ci.cols + col);
+        bx0 = std::min(bx0, double(w.state.x[3 * i])), bx1 = std::max(bx1, double(w.state.x[3 * i]));
+        by0 = std::min(by0, double(w.state.x[3 * i + 1])), by1 = std::max(by1, double(w.state.x[3 * i + 1]));
+      }
+    int n = 0, over = 0;
+    for (int r = 0; r < ci.rows; ++r)
+      for (int col = 0; col < ci.cols / 2; ++col) {
+        const size_t i = static_cast<size_t>(ci.first_particle + r * ci.cols + col);
+        ++n;
+        const double x = w.state.x[3 * i], y = w.state.x[3 * i + 1];
+        if (x >= bx0 && x <= bx1 && y >= by0 && y <= by1) ++over;
+      }
+    return n ? static_cast<double>(over) / n : 0.0;
+  }
+  if (m == "layer_rank") {
+    // 0 = bottom: how many cloths lie under cloth cc in the layer order.
+    int below = 0;
+    for (const auto& ci : w.cloths) below += ci.layer < w.cloths[static_cast<size_t>(cc)].layer ? 1 : 0;
+    return below;
+  }
+  if (m == "max_height") {
+    double z = -1e300;
+    particles([&](size_t i) { z = std::max(z, static_cast<double>(w.state.x[3 * i + 2])); });
+    return z;
+  }
+  if (m == "min_corner_height") {
+    const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(cc)];
+    const int corners[4] = {0, ci.cols - 1, (ci.rows - 1) * ci.cols, ci.rows * ci.cols - 1};
+    double z = 1e300;
+    for (int k2 : corners) z = std::min(z, static_cast<double>(w.state.x[3 * static_cast<size_t>(ci.first_particle + k2) + 2]));
+    return z;
+  }
+  if (m == "particles_inside") {
+    int inside = 0;
+    particles([&](size_t i) {
+      for (const auto& col : w.colliders) {
+        std::array<float, 3> p{w.state.x[3 * i], w.state.x[3 * i + 1], w.state.x[3 * i + 2]}, n{};
+        // Deeper than 1 mm below the surface counts as inside (the resting offset is 2 mm out).
+        if (cloth::projectOut(col, -0.001f, p, n)) {
+          ++inside;
+          break;
+        }
+      }
+    });
+    return inside;
+  }
+  if (m == "cloth_count") return static_cast<double>(w.cloths.size());
+  if (m == "creations_rejected") return counters.creations_rejected;
+  if (m == "centroid_separation") {
+    if (w.cloths.size() < 2) return std::nan("");
+    const auto a = cloth::centroid(w.model, w.state, {0});
+    const auto b = cloth::centroid(w.model, w.state, {1});
+    return std::hypot(a[0] - b[0], a[1] - b[1]);
+  }
+  if (m == "centroid_x" || m == "centroid_y" || m == "centroid_z") {
+    const auto now = cloth::centroid(w.model, w.state, sel);
+    return now[m == "centroid_x" ? 0 : (m == "centroid_y" ? 1 : 2)];
+  }
+  if (m == "max_stretch") return cloth::stretchStats(w.model, w.state, cloth::ConstraintType::Stretch, sel).max;
+  if (m == "finite") return cloth::allFinite(w.state) ? 1.0 : 0.0;
+  throw std::logic_error("measure not handled: " + m);
+}
+
+render::Overlay clothOverlay(const ClothApp& app, const std::vector<std::vector<std::int32_t>>& tris) {
+  render::Overlay ov;
+  for (const auto& f : app.fingers()) {
+    render::Overlay::Disk d;
+    d.center = {f.p[0], f.p[1], std::max(0.0f, f.p[2]) + 0.008};  // drawn just above the cloth it holds
+    d.radius = f.radius;
+    d.rgba = f.pinched ? render::Rgba{1.0f, 0.4f, 0.9f, 1.0f} : render::Rgba{0.1f, 0.5f, 1.0f, 1.0f};
+    ov.touches.push_back(d);
+  }
+  for (const auto& p : app.pins()) {
+    render::Overlay::Marker mk;
+    mk.center = {p.p[0], p.p[1], p.p[2] + 0.01};
+    mk.radius = 0.008;
+    mk.rgba = {0.9f, 0.1f, 0.1f, 1.0f};
+    ov.markers.push_back(mk);
+  }
+  const auto& r = app.region();
+  ov.regions.push_back({{r.center[0], r.center[1], r.center[2]}, r.half_x, r.half_y, {1.0f, 0.85f, 0.1f, 1.0f}});
+  // One mesh per cloth, each lifted by a millimetre per layer for display only:
+  // stacked cloths share a height (there is no cloth-cloth collision) and would
+  // otherwise fight in the depth buffer.
+  static const render::Rgba kColors[] = {{0.85f, 0.35f, 0.25f, 1}, {0.25f, 0.55f, 0.85f, 1},
+                                         {0.35f, 0.7f, 0.35f, 1}, {0.85f, 0.7f, 0.25f, 1}};
+  const cloth::ClothWorld& w = app.world();
+  for (size_t c = 0; c < w.cloths.size(); ++c) {
+    render::MeshView mv;
+    mv.xyz = app.positions().data();
+    mv.n_vertices = static_cast<int>(app.positions().size() / 3);
+    mv.tri = tris[c].data();
+    mv.n_triangles = static_cast<int>(tris[c].size() / 3);
+    mv.front = kColors[c % 4];
+    mv.back = {mv.front[0] * 0.65f, mv.front[1] * 0.65f, mv.front[2] * 0.65f, 1};
+    mv.z_offset = 0.001f * static_cast<float>(w.cloths[c].layer);
+    ov.meshes.push_back(mv);
+  }
+  return ov;
+}
+
+}  // namespace
+
+RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  cloth::ClothAppSettings settings;
+  if (def.scene.region) settings.region = *def.scene.region;
+  ClothApp app(settings);
+  if (def.scene.region) app.setAspectOverride(def.scene.region->half_y / def.scene.region->half_x);
+  for (const ClothPiece& p : def.scene.cloths) {
+    cloth::GridDef g;
+    g.cols = p.particles[0];
+    g.rows = p.particles[1];
+    g.origin = {static_cast<float>(p.center[0] - p.size[0] / 2), static_cast<float>(p.center[1] - p.size[1] / 2),
+                static_cast<float>(p.z)};
+    g.edge_u = {static_cast<float>(p.size[0]), 0, 0};
+    g.edge_v = {0, static_cast<float>(p.size[1]), 0};
+    g.mass_kg = static_cast<float>(p.mass_kg);
+    if (p.tear_ratio)
+      for (int i = 0; i < 3; ++i) g.material.tear_ratio[static_cast<size_t>(i)] = static_cast<float>((*p.tear_ratio)[static_cast<size_t>(i)]);
+    if (p.stiffness)
+      for (int i = 0; i < 3; ++i) g.material.stiffness[static_cast<size_t>(i)] = static_cast<float>((*p.stiffness)[static_cast<size_t>(i)]);
+    if (!app.addCloth(g).valid()) throw std::runtime_error(def.file + ": a cloth could not be made");
+  }
+  for (const ShapePiece& s : def.scene.shapes) {
+    const std::array<float, 3> c{static_cast<float>(s.center[0]), static_cast<float>(s.center[1]), static_cast<float>(s.center[2])};
+    cloth::Collider col;
+    if (s.type == "sphere") col = cloth::sphereCollider(c, static_cast<float>(s.radius));
+    else if (s.type == "box")
+      col = cloth::boxCollider(c, {static_cast<float>(s.half[0]), static_cast<float>(s.half[1]), static_cast<float>(s.half[2])});
+    else
+      col = cloth::capsuleCollider(c, {static_cast<float>(s.end[0]), static_cast<float>(s.end[1]), static_cast<float>(s.end[2])},
+                                   static_cast<float>(s.radius));
+    col.friction = static_cast<float>(s.friction);
+    app.addCollider(col);
+  }
+
+  Baseline base;
+  for (size_t c = 0; c < app.world().cloths.size(); ++c) {
+    base.centroid.push_back(cloth::centroid(app.world().model, app.world().state, {static_cast<int>(c)}));
+    base.row_angle.push_back(rowAngle(app.world(), static_cast<int>(c)));
+  }
+  Counters counters;
+
+  ScriptedOperator op(def.steps, def.pad_rate_hz);
+  std::unique_ptr<touch::ScriptedTrack> track;
+  if (def.track) track = std::make_unique<touch::ScriptedTrack>(*def.track);
+
+  // Rendering, only when a video is asked for.
+  std::unique_ptr<render::OffscreenContext> gl;
+  teleop::ModelPtr render_model;
+  teleop::DataPtr render_data;
+  std::unique_ptr<render::SceneRenderer> renderer;
+  std::unique_ptr<render::VideoWriter> video;
+  std::vector<std::uint8_t> rgb;
+  if (!opt.video_path.empty()) {
+    gl = std::make_unique<render::OffscreenContext>(64, 64);
+    render_model = teleop::loadModelFromString(clothRenderXml(def.scene));
+    render_data.reset(mj_makeData(render_model.get()));
+    mj_forward(render_model.get(), render_data.get());
+    render::RendererSettings rs;
+    rs.width = opt.width;
+    rs.height = opt.height;
+    renderer = std::make_unique<render::SceneRenderer>(render_model.get(), rs);
+    renderer->setCamera(def.camera);
+    render::VideoSettings vs;
+    vs.width = opt.width;
+    vs.height = opt.height;
+    vs.fps = opt.fps;
+    video = std::make_unique<render::VideoWriter>(opt.video_path, vs);
+  }
+  std::unique_ptr<std::ofstream> trace;
+  if (!opt.trace_path.empty()) {
+    trace = std::make_unique<std::ofstream>(opt.trace_path);
+    if (!*trace) throw std::runtime_error("cannot write trace " + opt.trace_path);
+  }
+
+  RunResult result;
+  result.scenario = def.name;
+  result.file = def.file;
+  result.seed = def.seed;
+  result.values = def.values;
+  std::vector<std::optional<double>> at_values(def.criteria.size());
+  const double dt = app.settings().step.frame_dt_s;
+  const long n_frames = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
+  Progress progress(opt.progress);
+  double next_video_t = 0;
+  cloth::StrokeRect last_creation = app.lastCreation();
+  std::vector<std::vector<std::int32_t>> tris;  // visible triangles per cloth
+  for (long k = 0; k <= n_frames; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    // 1. input: the operator's events (or the raw track) up to this frame's time
+    if (track) {
+      for (const auto& f : track->take(t)) app.ingest(f);
+    } else {
+      for (const OperatorEvent& e : op.advance(t, app.region())) {
+        if (e.frame) {
+          app.ingest(*e.frame);
+        } else if (e.command.rfind("mode:", 0) == 0) {
+          const std::string mode = e.command.substr(5);
+          app.setMode(mode == "create" ? cloth::ClothMode::Create
+                      : mode == "pin"  ? cloth::ClothMode::Pin
+                      : mode == "delete_pin" ? cloth::ClothMode::DeletePin
+                                             : cloth::ClothMode::Manipulate);
+        } else if (e.command == "hotkey:lift") {
+          app.setLiftHotkey(e.on);
+        } else if (e.command == "hotkey:stick_to_top") {
+          app.setStickToTopOnly(e.on);
+        }
+      }
+    }
+    const cloth::StrokeRect& lc = app.lastCreation();
+    if (lc.reason != last_creation.reason || lc.u_min != last_creation.u_min || lc.ok != last_creation.ok) {
+      if (!lc.ok && !lc.reason.empty()) ++counters.creations_rejected;
+      last_creation = lc;
+    }
+    // 2. measures due at this time (before the step: the state at time t)
+    for (size_t i = 0; i < def.criteria.size(); ++i)
+      if (def.criteria[i].at_s && !at_values[i] && t >= *def.criteria[i].at_s - 1e-9)
+        at_values[i] = measure(def.criteria[i], app, base, counters);
+    if (trace) {
+      nlohmann::ordered_json j;
+      j["t"] = t;
+      for (const Criterion& c : def.criteria) {
+        const double v = measure(c, app, base, counters);
+        j[c.name] = v == v ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+      }
+      j["fingers"] = app.fingers().size();
+      *trace << j.dump() << '\n';
+    }
+    if (video && t >= next_video_t - 1e-9) {
+      const std::vector<std::int32_t> all = app.visibleTriangles();
+      tris.assign(app.world().cloths.size(), {});
+      for (size_t k3 = 0; k3 + 2 < all.size(); k3 += 3) {
+        const int c = app.world().model.cloth_of[static_cast<size_t>(all[k3])];
+        tris[static_cast<size_t>(c)].insert(tris[static_cast<size_t>(c)].end(), all.begin() + long(k3), all.begin() + long(k3) + 3);
+      }
+      renderer->render(render_data.get(), clothOverlay(app, tris));
+      renderer->readRgb(rgb);
+      video->write(rgb.data());
+      next_video_t += 1.0 / opt.fps;
+    }
+    if (k == n_frames) break;
+    // 3. simulate one frame
+    app.step();
+    progress.update(t + dt, def.time_limit_s);
+  }
+  for (size_t i = 0; i < def.criteria.size(); ++i) {
+    const double v = at_values[i] ? *at_values[i] : measure(def.criteria[i], app, base, counters);
+    result.criteria.push_back(judge(def.criteria[i], v));
+  }
+  result.success = true;
+  for (const auto& c : result.criteria) result.success = result.success && c.pass;
+  result.sim_time_s = static_cast<double>(n_frames) * dt;
+  if (video) {
+    video->close();
+    result.video_frames = video->frames();
+  }
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return result;
+}
+
+}  // namespace sticky::scenario

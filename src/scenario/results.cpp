@@ -1,0 +1,93 @@
+#include "scenario/results.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "touch/input_error.h"
+
+namespace sticky::scenario {
+
+using json = nlohmann::ordered_json;
+
+CriterionResult judge(const Criterion& c, double value) {
+  CriterionResult r;
+  r.name = c.name;
+  r.value = value;
+  r.min = c.min;
+  r.max = c.max;
+  const bool lo_ok = !c.min || value >= *c.min;
+  const bool hi_ok = !c.max || value <= *c.max;
+  r.pass = lo_ok && hi_ok && value == value;  // NaN never passes
+  r.limit = !lo_ok ? *c.min : (c.max ? *c.max : *c.min);
+  return r;
+}
+
+std::string resultsToJson(const RunResult& r, bool with_wall_time) {
+  json j;
+  j["scenario"] = r.scenario;
+  j["seed"] = r.seed;
+  j["success"] = r.success;
+  json cs = json::array();
+  for (const CriterionResult& c : r.criteria) {
+    json o;
+    o["name"] = c.name;
+    o["value"] = c.value == c.value ? json(c.value) : json(nullptr);
+    o["limit"] = c.limit;
+    o["pass"] = c.pass;
+    if (c.min) o["min"] = *c.min;
+    if (c.max) o["max"] = *c.max;
+    cs.push_back(o);
+  }
+  j["criteria"] = cs;
+  j["sim_time_s"] = r.sim_time_s;
+  j["wall_time_s"] = with_wall_time ? r.wall_time_s : 0.0;
+  j["file"] = r.file;
+  j["values"] = r.values;
+  return j.dump(1);
+}
+
+RunResult resultsFromJson(const std::string& text, const std::string& file) {
+  try {
+    const json j = json::parse(text);
+    RunResult r;
+    r.scenario = j.at("scenario").get<std::string>();
+    r.seed = j.at("seed").get<long>();
+    r.success = j.at("success").get<bool>();
+    for (const json& o : j.at("criteria")) {
+      CriterionResult c;
+      c.name = o.at("name").get<std::string>();
+      c.value = o.at("value").is_null() ? std::nan("") : o["value"].get<double>();
+      c.limit = o.at("limit").get<double>();
+      c.pass = o.at("pass").get<bool>();
+      r.criteria.push_back(c);
+    }
+    r.sim_time_s = j.at("sim_time_s").get<double>();
+    r.wall_time_s = j.at("wall_time_s").get<double>();
+    r.file = j.value("file", "");
+    return r;
+  } catch (const json::exception& e) {
+    throw InputError(file, 0, "", std::string("not a results file: ") + e.what());
+  }
+}
+
+std::string verdictLine(const RunResult& r) {
+  std::string s = std::string(r.success ? "PASS " : "FAIL ") + r.scenario + " seed " + std::to_string(r.seed) + ":";
+  char buf[160];
+  for (size_t i = 0; i < r.criteria.size(); ++i) {
+    const CriterionResult& c = r.criteria[i];
+    const char* op = c.min && c.max ? "in" : (c.min ? ">=" : "<=");
+    if (c.min && c.max)
+      std::snprintf(buf, sizeof buf, "%s %s %.4g in [%.4g, %.4g]%s", i ? "," : "", c.name.c_str(), c.value, *c.min,
+                    *c.max, c.pass ? "" : " (FAIL)");
+    else
+      std::snprintf(buf, sizeof buf, "%s %s %.4g %s %.4g%s", i ? "," : "", c.name.c_str(), c.value, op, c.limit,
+                    c.pass ? "" : " (FAIL)");
+    s += buf;
+  }
+  std::snprintf(buf, sizeof buf, " [%.2f s simulated in %.2f s]", r.sim_time_s, r.wall_time_s);
+  return s + buf;
+}
+
+}  // namespace sticky::scenario

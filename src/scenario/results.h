@@ -1,0 +1,40 @@
+// A scenario's outcome: the DESIGN.md results object and the one-line verdict.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario/scenario_def.h"
+
+namespace sticky::scenario {
+
+struct CriterionResult {
+  std::string name;
+  double value = 0;
+  double limit = 0;       // the bound checked (the violated one when failing)
+  std::optional<double> min, max;
+  bool pass = false;
+};
+
+struct RunResult {
+  std::string scenario;   // the scenario's name
+  std::string file;
+  long seed = 0;
+  bool success = false;
+  std::vector<CriterionResult> criteria;
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+  std::map<std::string, double> values;  // the random values drawn from the seed
+  int video_frames = 0;
+};
+
+// Checks value against the criterion's bounds.
+CriterionResult judge(const Criterion& c, double value);
+// The DESIGN.md results object (plus "file", "values" and per-criterion min/max).
+// `with_wall_time` false leaves wall_time_s at 0 so two runs give identical bytes.
+std::string resultsToJson(const RunResult& r, bool with_wall_time = true);
+RunResult resultsFromJson(const std::string& text, const std::string& file = "");
+// "PASS cloth_translate seed 0: centroid_error 0.031 <= 0.1, ..."
+std::string verdictLine(const RunResult& r);
+
+}  // namespace sticky::scenario

@@ -1,0 +1,16 @@
+// How a scenario is run: outputs asked for on the command line.
+#pragma once
+
+#include <string>
+
+namespace sticky::scenario {
+
+struct RunOptions {
+  std::string video_path;     // --video: MP4 to write ("" = none)
+  int width = 1280, height = 720, fps = 30;
+  std::string trace_path;     // --trace: JSON lines, one per control step / cloth frame
+  std::string save_scene_path;  // --save-scene: the composed MJCF (teleop)
+  bool progress = false;      // a progress bar on stderr
+};
+
+}  // namespace sticky::scenario

@@ -1,0 +1,343 @@
+#include "scenario/scenario_file.h"
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <set>
+
+#include "scenario/expression.h"
+#include "touch/input_error.h"
+#include "touch/io/track_yaml.h"
+#include "touch/io/yaml_read.h"
+
+namespace sticky::scenario {
+
+using namespace sticky::yamlread;
+
+namespace {
+
+// Reads scenario numbers: plain numbers or expressions over the drawn values.
+struct Reader {
+  const std::map<std::string, double>& values;
+
+  double num(const Ctx& c, const YAML::Node& n) const {
+    if (!n.IsDefined() || !n.IsScalar()) fail(c, n, "expected a number");
+    double x = 0;
+    try {
+      x = n.as<double>();
+    } catch (const YAML::Exception&) {
+      try {
+        x = evaluate(n.Scalar(), values);
+      } catch (const std::invalid_argument& e) {
+        fail(c, n, e.what());
+      }
+    }
+    if (!std::isfinite(x)) fail(c, n, "must be finite");
+    return x;
+  }
+  double numIn(const Ctx& c, const YAML::Node& n, double lo, double hi) const {
+    const double x = num(c, n);
+    if (x < lo || x > hi)
+      fail(c, n, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+    return x;
+  }
+  double positive(const Ctx& c, const YAML::Node& n) const {
+    const double x = num(c, n);
+    if (!(x > 0)) fail(c, n, "must be > 0");
+    return x;
+  }
+  template <size_t N>
+  std::array<double, N> vec(const Ctx& c, const YAML::Node& n) const {
+    if (!n.IsDefined() || !n.IsSequence() || n.size() != N)
+      fail(c, n, "expected a list of " + std::to_string(N) + " numbers");
+    std::array<double, N> v{};
+    for (size_t i = 0; i < N; ++i) v[i] = num(c[i], n[i]);
+    return v;
+  }
+};
+
+const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node& n, const std::string& key) {
+  if (!n.IsDefined()) fail(c, parent, "missing required key '" + key + "'");
+  return n;
+}
+
+ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness"});
+  ClothPiece p;
+  if (n["center"]) p.center = r.vec<2>(c / "center", n["center"]);
+  if (n["size"]) {
+    p.size = r.vec<2>(c / "size", n["size"]);
+    if (!(p.size[0] > 0.01 && p.size[1] > 0.01 && p.size[0] <= 20 && p.size[1] <= 20))
+      fail(c / "size", n["size"], "sizes must be in (0.01, 20] m");
+  }
+  if (n["particles"]) {
+    const YAML::Node q = n["particles"];
+    if (!q.IsSequence() || q.size() != 2) fail(c / "particles", q, "expected [columns, rows]");
+    for (size_t i = 0; i < 2; ++i) {
+      const long k = integer((c / "particles")[i], q[i]);
+      if (k < 2 || k > 512) fail((c / "particles")[i], q[i], "must be in 2..512");
+      p.particles[i] = static_cast<int>(k);
+    }
+  }
+  if (n["z"]) p.z = r.numIn(c / "z", n["z"], 0, 10);
+  if (n["mass"]) p.mass_kg = r.positive(c / "mass", n["mass"]);
+  if (n["tear_ratio"]) p.tear_ratio = r.vec<3>(c / "tear_ratio", n["tear_ratio"]);
+  if (n["stiffness"]) {
+    p.stiffness = r.vec<3>(c / "stiffness", n["stiffness"]);
+    for (double s : *p.stiffness)
+      if (s < 0 || s > 1) fail(c / "stiffness", n["stiffness"], "each stiffness must be in [0, 1]");
+  }
+  return p;
+}
+
+ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  checkKeys(c, n, {"type", "center", "end", "half", "radius", "friction"});
+  ShapePiece s;
+  s.type = string(c / "type", need(c, n, n["type"], "type"));
+  if (s.type != "sphere" && s.type != "box" && s.type != "capsule")
+    fail(c / "type", n["type"], "must be sphere, box or capsule");
+  s.center = r.vec<3>(c / "center", need(c, n, n["center"], "center"));
+  if (s.type == "box") {
+    s.half = r.vec<3>(c / "half", need(c, n, n["half"], "half"));
+    for (double h : s.half)
+      if (!(h > 0)) fail(c / "half", n["half"], "half extents must be > 0");
+  } else {
+    s.radius = r.positive(c / "radius", need(c, n, n["radius"], "radius"));
+  }
+  if (s.type == "capsule") s.end = r.vec<3>(c / "end", need(c, n, n["end"], "end"));
+  if (n["friction"]) s.friction = r.numIn(c / "friction", n["friction"], 0, 1);
+  return s;
+}
+
+// A map of finger name -> world xy.
+std::map<std::string, std::array<double, 2>> readPoints(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  if (!n.IsMap() || n.size() == 0) fail(c, n, "expected finger: [x, y] pairs");
+  std::map<std::string, std::array<double, 2>> out;
+  for (const auto& kv : n) {
+    const std::string f = kv.first.as<std::string>();
+    out[f] = r.vec<2>(c / f, kv.second);
+  }
+  return out;
+}
+
+std::vector<std::string> readFingers(const Ctx& c, const YAML::Node& n) {
+  std::vector<std::string> out;
+  if (n.IsScalar()) return {n.Scalar()};
+  if (!n.IsSequence() || n.size() == 0) fail(c, n, "expected a finger name or a list of them");
+  for (size_t i = 0; i < n.size(); ++i) out.push_back(string(c[i], n[i]));
+  return out;
+}
+
+Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  if (!n.IsMap() || n.size() != 1) fail(c, n, "a step is one 'kind: arguments' pair");
+  const std::string kind = n.begin()->first.as<std::string>();
+  const YAML::Node a = n.begin()->second;
+  const Ctx ca = c / kind;
+  Step s;
+  s.line = n.Mark().line + 1;
+  auto duration = [&](bool required) {
+    if (a["duration"]) s.duration_s = r.numIn(ca / "duration", a["duration"], 0, 3600);
+    else if (required) fail(ca, a, "missing required key 'duration'");
+  };
+  if (kind == "down") {
+    s.kind = Step::Down;
+    s.points = readPoints(r, ca, a);
+  } else if (kind == "move") {
+    s.kind = Step::Move;
+    checkKeys(ca, a, {"to", "duration"});
+    s.points = readPoints(r, ca / "to", need(ca, a, a["to"], "to"));
+    duration(true);
+  } else if (kind == "raise") {
+    s.kind = Step::Raise;
+    checkKeys(ca, a, {"fingers", "dz", "duration"});
+    s.fingers = readFingers(ca / "fingers", need(ca, a, a["fingers"], "fingers"));
+    s.dz_m = r.numIn(ca / "dz", need(ca, a, a["dz"], "dz"), -5, 5);
+    duration(true);
+  } else if (kind == "rotate") {
+    s.kind = Step::Rotate;
+    checkKeys(ca, a, {"fingers", "about", "angle_deg", "duration"});
+    s.fingers = readFingers(ca / "fingers", need(ca, a, a["fingers"], "fingers"));
+    s.about = r.vec<2>(ca / "about", need(ca, a, a["about"], "about"));
+    s.angle_rad = r.numIn(ca / "angle_deg", need(ca, a, a["angle_deg"], "angle_deg"), -720, 720) * M_PI / 180;
+    duration(true);
+  } else if (kind == "up") {
+    s.kind = Step::Up;
+    s.fingers = readFingers(ca, a);
+  } else if (kind == "wait") {
+    s.kind = Step::Wait;
+    s.duration_s = r.numIn(ca, a, 0, 3600);
+  } else if (kind == "tap") {
+    s.kind = Step::Tap;
+    s.path = {r.vec<2>(ca, a)};
+    s.duration_s = 0.1;
+  } else if (kind == "stroke") {
+    s.kind = Step::Stroke;
+    checkKeys(ca, a, {"path", "duration"});
+    const YAML::Node p = sequence(ca / "path", need(ca, a, a["path"], "path"));
+    if (p.size() < 2) fail(ca / "path", p, "a stroke needs at least two points");
+    for (size_t i = 0; i < p.size(); ++i) s.path.push_back(r.vec<2>((ca / "path")[i], p[i]));
+    duration(true);
+  } else if (kind == "mode") {
+    s.kind = Step::Mode;
+    s.mode = string(ca, a);
+    static const std::set<std::string> modes = {"create", "manipulate", "pin", "delete_pin"};
+    if (!modes.count(s.mode)) fail(ca, a, "must be create, manipulate, pin or delete_pin");
+  } else if (kind == "hotkey") {
+    s.kind = Step::Hotkey;
+    if (!a.IsMap() || a.size() != 1) fail(ca, a, "expected one 'name: true|false'");
+    s.hotkey = a.begin()->first.as<std::string>();
+    if (s.hotkey != "lift" && s.hotkey != "stick_to_top")
+      fail(ca / s.hotkey, a, "unknown hot-key (known: lift, stick_to_top)");
+    s.on = boolean(ca / s.hotkey, a.begin()->second);
+  } else if (kind == "tilt") {
+    s.kind = Step::Tilt;
+    checkKeys(ca, a, {"pitch_deg", "duration"});
+    s.pitch_rad = r.numIn(ca / "pitch_deg", need(ca, a, a["pitch_deg"], "pitch_deg"), -90, 90) * M_PI / 180;
+    duration(true);
+  } else {
+    fail(c / kind, n, "unknown step '" + kind +
+                          "' (known: down, move, raise, rotate, up, wait, tap, stroke, mode, hotkey, tilt)");
+  }
+  return s;
+}
+
+Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  checkKeys(c, n, {"measure", "min", "max", "at", "cloth", "goal", "name"});
+  Criterion k;
+  k.measure = string(c / "measure", need(c, n, n["measure"], "measure"));
+  static const std::set<std::string> measures = {
+      "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
+      "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
+      "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
+      "finite", "creations_rejected", "layer_rank"};
+  if (!measures.count(k.measure)) {
+    std::string list;
+    for (const auto& m : measures) list += (list.empty() ? "" : ", ") + m;
+    fail(c / "measure", n["measure"], "unknown measure '" + k.measure + "' (known: " + list + ")");
+  }
+  if (n["min"]) k.min = r.num(c / "min", n["min"]);
+  if (n["max"]) k.max = r.num(c / "max", n["max"]);
+  if (!k.min && !k.max) fail(c, n, "a criterion needs min or max");
+  if (k.min && k.max && *k.min > *k.max) fail(c / "min", n["min"], "min is larger than max");
+  if (n["at"]) k.at_s = r.numIn(c / "at", n["at"], 0, 3600);
+  if (n["cloth"]) k.cloth = static_cast<int>(integer(c / "cloth", n["cloth"]));
+  if (n["goal"]) k.goal = r.vec<2>(c / "goal", n["goal"]);
+  k.name = n["name"] ? string(c / "name", n["name"]) : k.measure;
+  return k;
+}
+
+// Uniform in [lo, hi] from a 64-bit draw: the same on every platform.
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+  return lo + (hi - lo) * u;
+}
+
+}  // namespace
+
+ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
+  const YAML::Node root = loadFile(path);
+  const Ctx c{path, ""};
+  checkKeys(c, root, {"name", "app", "description", "seed", "random", "time_limit", "scene",
+                      "operator", "track", "success", "camera", "pad_rate_hz"});
+  ScenarioDef d;
+  d.file = path;
+  d.name = string(c / "name", need(c, root, root["name"], "name"));
+  d.app = string(c / "app", need(c, root, root["app"], "app"));
+  if (d.app != "cloth" && d.app != "teleop") fail(c / "app", root["app"], "must be cloth or teleop");
+  if (root["description"]) d.description = string(c / "description", root["description"]);
+  if (root["seed"]) d.seed = integer(c / "seed", root["seed"]);
+  if (seed) d.seed = *seed;
+  if (d.seed < 0) fail(c / "seed", root["seed"], "must be >= 0");
+
+  // Random values first: everything after may refer to them.
+  if (root["random"]) {
+    const YAML::Node rn = root["random"];
+    if (!rn.IsMap()) fail(c / "random", rn, "expected name: [lo, hi] pairs");
+    std::mt19937_64 rng(static_cast<std::uint64_t>(d.seed));
+    for (const auto& kv : rn) {  // in file order: adding a value later keeps earlier draws
+      const std::string name = kv.first.as<std::string>();
+      const Ctx cv = c / "random" / name;
+      if (!kv.second.IsSequence() || kv.second.size() != 2) fail(cv, kv.second, "expected [lo, hi]");
+      const double lo = number(cv[0], kv.second[0]), hi = number(cv[1], kv.second[1]);
+      if (lo > hi) fail(cv, kv.second, "lo is larger than hi");
+      d.random[name] = {lo, hi};
+      d.values[name] = uniform(rng, lo, hi);
+    }
+  }
+  const Reader r{d.values};
+  if (root["time_limit"]) d.time_limit_s = r.numIn(c / "time_limit", root["time_limit"], 0.01, 36000);
+  if (root["pad_rate_hz"]) d.pad_rate_hz = r.numIn(c / "pad_rate_hz", root["pad_rate_hz"], 1, 1000);
+
+  if (root["scene"]) {
+    const YAML::Node s = root["scene"];
+    const Ctx cs = c / "scene";
+    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "region"});
+    if (s["cloths"]) {
+      const YAML::Node l = sequence(cs / "cloths", s["cloths"]);
+      for (size_t i = 0; i < l.size(); ++i) d.scene.cloths.push_back(readCloth(r, (cs / "cloths")[i], l[i]));
+    }
+    if (s["shapes"]) {
+      const YAML::Node l = sequence(cs / "shapes", s["shapes"]);
+      for (size_t i = 0; i < l.size(); ++i) d.scene.shapes.push_back(readShape(r, (cs / "shapes")[i], l[i]));
+    }
+    if (s["robot"]) d.scene.robot = boolean(cs / "robot", s["robot"]);
+    if (s["table"]) d.scene.table = boolean(cs / "table", s["table"]);
+    if (s["objects"]) {
+      const YAML::Node l = sequence(cs / "objects", s["objects"]);
+      for (size_t i = 0; i < l.size(); ++i) {
+        const Ctx co = (cs / "objects")[i];
+        checkKeys(co, l[i], {"name", "pos", "yaw_deg"});
+        ObjectPiece o;
+        o.name = string(co / "name", need(co, l[i], l[i]["name"], "name"));
+        if (l[i]["pos"]) o.pos = r.vec<3>(co / "pos", l[i]["pos"]);
+        if (l[i]["yaw_deg"]) o.yaw_rad = r.num(co / "yaw_deg", l[i]["yaw_deg"]) * M_PI / 180;
+        d.scene.objects.push_back(o);
+      }
+    }
+    if (s["region"]) {
+      const YAML::Node g = s["region"];
+      const Ctx cg = cs / "region";
+      checkKeys(cg, g, {"center", "half"});
+      touch::Region reg;
+      if (g["center"]) reg.center = r.vec<3>(cg / "center", g["center"]);
+      if (g["half"]) {
+        const auto h = r.vec<2>(cg / "half", g["half"]);
+        if (!(h[0] > 0 && h[1] > 0)) fail(cg / "half", g["half"], "half sizes must be > 0");
+        reg.half_x = h[0];
+        reg.half_y = h[1];
+      }
+      d.scene.region = reg;
+    }
+  }
+  if (d.app == "cloth" && d.scene.robot) fail(c / "scene" / "robot", root["scene"]["robot"], "a cloth scenario has no robot");
+  if (d.app == "teleop" && !d.scene.robot) fail(c / "scene", root["scene"], "a teleop scenario needs robot: true");
+
+  if (root["operator"]) {
+    const YAML::Node l = sequence(c / "operator", root["operator"]);
+    for (size_t i = 0; i < l.size(); ++i) d.steps.push_back(readStep(r, (c / "operator")[i], l[i]));
+  }
+  if (root["track"]) {
+    try {
+      d.track = touch::trackFromYaml(c / "track", root["track"]);
+    } catch (const std::invalid_argument& e) {
+      fail(c / "track", root["track"], e.what());
+    }
+  }
+  if (root["success"]) {
+    const YAML::Node l = sequence(c / "success", root["success"]);
+    for (size_t i = 0; i < l.size(); ++i) d.criteria.push_back(readCriterion(r, (c / "success")[i], l[i]));
+  }
+  if (d.criteria.empty()) fail(c / "success", root, "a scenario needs at least one success criterion");
+  if (root["camera"]) {
+    const YAML::Node g = root["camera"];
+    const Ctx cg = c / "camera";
+    checkKeys(cg, g, {"lookat", "distance", "azimuth", "elevation"});
+    if (g["lookat"]) d.camera.lookat = r.vec<3>(cg / "lookat", g["lookat"]);
+    if (g["distance"]) d.camera.distance = r.positive(cg / "distance", g["distance"]);
+    if (g["azimuth"]) d.camera.azimuth_deg = r.num(cg / "azimuth", g["azimuth"]);
+    if (g["elevation"]) d.camera.elevation_deg = r.numIn(cg / "elevation", g["elevation"], -90, 90);
+  }
+  return d;
+}
+
+}  // namespace sticky::scenario
