@@ -12,6 +12,11 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// AddressSanitizer replaces the allocation functions itself; counting is for plain
+// builds only (the case is then skipped with a warning).
+#ifndef __SANITIZE_ADDRESS__
+#define STICKY_COUNT_ALLOCATIONS 1
+
 void* operator new(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -22,10 +27,15 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 using namespace clothtest;
 
 TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, substeps)", "[cloth][step]") {
+#ifndef STICKY_COUNT_ALLOCATIONS
+  WARN("allocation counting is off under AddressSanitizer");
+  return;
+#endif
   ClothWorld w;
   GridDef d = flatCloth(0, 0, 0.4, 0.4);
   d.material.tear_ratio = {1.3f, 1.3f, 1.3f};
