@@ -6,7 +6,7 @@
 
 using namespace clothtest;
 
-TEST_CASE("pin mode: a tap adds a pin that holds the cloth; delete mode removes it", "[cloth][app][pins]") {
+TEST_CASE("pin mode: a tap adds a pin that holds the cloth, delete mode removes it", "[cloth][app][pins]") {
   ClothApp app;
   const ClothId id = app.addCloth(flatCloth(0, 0, 0.4, 0.4));
   app.setMode(ClothMode::Pin);
@@ -39,7 +39,7 @@ TEST_CASE("pin mode: a tap adds a pin that holds the cloth; delete mode removes 
   CHECK(a.world().state.n_stuck[held] == 0);
 }
 
-TEST_CASE("a long press in pin mode is not a tap; a tap on empty floor adds no pin", "[cloth][app][pins]") {
+TEST_CASE("a long press in pin mode is not a tap, a tap on empty floor adds no pin", "[cloth][app][pins]") {
   ClothApp app;
   app.addCloth(flatCloth(0, 0, 0.2, 0.2));
   app.setMode(ClothMode::Pin);

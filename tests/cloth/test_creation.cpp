@@ -48,7 +48,7 @@ TEST_CASE("unclosed, degenerate and short strokes are rejected with a reason", "
   CHECK_FALSE(nan.ok);
 }
 
-TEST_CASE("drawing in create mode makes cloths; a newer one lies on top", "[cloth][creation][app]") {
+TEST_CASE("drawing in create mode makes cloths, a newer one lies on top", "[cloth][creation][app]") {
   ClothApp app;
   app.setMode(ClothMode::Create);
   // World rectangle [-0.2, 0.2] x [-0.1, 0.1], drawn in 1 s.
