@@ -8,6 +8,11 @@
 // vertical motion and an 8 mm spread/pinch of each finger about the hand's centre.
 // error = mean over the control steps of the worst active fingertip error after the
 // step, metres. time_us = median wall time of one control step's solve.
+// Case "reach" (ours only, the damping sweep): the targets run away from the shoulder
+// at 0.15 m/s for 6 s, far past the arm's reach, so the arm stretches into its
+// singularity; there the damping schedule decides how close the tips get and how
+// calmly. Its settings column adds the largest per-step joint motion as a fraction of
+// the velocity bound.
 //
 // Differences the peer gets, stated so the numbers are read right:
 //  - KDL trees have no joint coupling: each J1/J2 pair is two free joints (31 vs 27
@@ -163,7 +168,11 @@ std::vector<Row> runIkBench(const SuiteOptions& opt) {
 
   std::vector<Setting> settings;
   if (opt.quick) {
-    settings = {{1, 0.02, false}, {2, 0.02, false}, {2, 0.02, true}};
+    // push_back, not assignment from a braced list: GCC 12 at -O2 warns falsely
+    // (-Wnonnull in the inlined memmove) on the latter.
+    settings.push_back({1, 0.02, false});
+    settings.push_back({2, 0.02, false});
+    settings.push_back({2, 0.02, true});
   } else {
     for (int it : {1, 2, 4})
       for (double lm : {0.005, 0.02, 0.05}) settings.push_back({it, lm, false});
@@ -199,12 +208,57 @@ std::vector<Row> runIkBench(const SuiteOptions& opt) {
       r.sim_s = kDt;
       r.error = mean(errs);
       r.error_unit = "m";
-      r.settings = "lambda_max=" + std::to_string(st.lambda_max) + " mu0=" + std::to_string(s.mu0_m) +
+      r.settings = "lambda_max=" + std::to_string(st.lambda_max) + " sigma0=" + std::to_string(s.sigma0_m) +
                    " collision=" + (st.collision ? "on" : "off") + " max_err=" +
                    std::to_string(*std::max_element(errs.begin(), errs.end())) +
                    " stalls=" + std::to_string(stalls);
       rows.push_back(r);
     }
+  }
+
+  // ---- damping near the singularity: targets running out of reach
+  {
+    const std::vector<int> reach_sizes = opt.quick ? std::vector<int>{5} : std::vector<int>{1, 3, 5};
+    const std::vector<double> lambdas = opt.quick ? std::vector<double>{0.0, 0.02} : std::vector<double>{0.0, 0.005, 0.02, 0.05};
+    const Eigen::Vector3d dir = Eigen::Vector3d(0.8, -0.6, 0.0).normalized();
+    for (int size : reach_sizes)
+      for (double lm : lambdas) {
+        IkSettings s;
+        s.lambda_max_m = lm;
+        s.check_collisions = false;
+        d.q = startPose();
+        std::vector<double> times, errs;
+        double max_ratio = 0, max_lambda = 0;
+        for (int i = 0; i < steps; ++i) {
+          const double travel = 0.15 * kDt * (i + 1) * (opt.quick ? 3.0 : 1.0);
+          for (size_t f = 0; f < kFingers; ++f) {
+            d.active[f] = static_cast<int>(f) < size;
+            d.target[f] = path.start[f] + travel * dir;
+          }
+          const auto before = d.q;
+          const auto t0 = Clock::now();
+          ikStep(k, d, s);
+          times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+          errs.push_back(d.error_m);
+          max_lambda = std::max(max_lambda, d.lambda_m);
+          for (size_t v = 0; v < kVars; ++v)
+            max_ratio = std::max(max_ratio, std::abs(d.q[v] - before[v]) / (k.vmax[v] * kDt));
+        }
+        Row r;
+        r.suite = "ik";
+        r.case_name = "reach";
+        r.impl = "sticky";
+        r.size = size;
+        r.iterations = s.iterations;
+        r.time_us = median(times);
+        r.sim_s = kDt;
+        r.error = mean(errs);
+        r.error_unit = "m";
+        r.settings = "lambda_max=" + std::to_string(lm) + " sigma0=" + std::to_string(s.sigma0_m) +
+                     " final_err=" + std::to_string(errs.back()) + " max_step/bound=" + std::to_string(max_ratio) +
+                     " max_lambda_used=" + std::to_string(max_lambda);
+        rows.push_back(r);
+      }
   }
 
   // ---- KDL peer

@@ -525,14 +525,23 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
         d.A.noalias() = d.Jfree * d.Jfree.transpose();
         d.A.diagonal().array() += s.lambda_min_m * s.lambda_min_m;
         d.llt.compute(d.A);
-        double logdet = 0;
-        for (Eigen::Index r = 0; r < m; ++r) logdet += std::log(d.llt.matrixLLT()(r, r));
-        const double mu = std::exp(logdet / static_cast<double>(m));
+        // Smallest singular value of Jfree: inverse iteration on A = J J^T + lmin^2 I.
+        VecR x = VecR::Constant(m, 1.0 / std::sqrt(static_cast<double>(m)));
+        double rho = 0;
+        for (int k_it = 0; k_it < 6; ++k_it) {
+          x = d.llt.solve(x);
+          rho = x.norm();
+          if (!(rho > 0) || !std::isfinite(rho)) break;
+          x /= rho;
+        }
+        const double lmin2 = s.lambda_min_m * s.lambda_min_m;
+        const double sigma2 = rho > 0 && std::isfinite(rho) ? std::max(0.0, 1.0 / rho - lmin2) : 0.0;
+        const double s02 = s.sigma0_m * s.sigma0_m;
         lambda = s.lambda_min_m;
-        if (mu < s.mu0_m) {
-          const double t = 1.0 - mu / s.mu0_m;
-          lambda = s.lambda_min_m + (s.lambda_max_m - s.lambda_min_m) * t * t;
-          d.A.diagonal().array() += lambda * lambda - s.lambda_min_m * s.lambda_min_m;
+        if (sigma2 < s02) {
+          const double lambda2 = lmin2 + (1.0 - sigma2 / s02) * (s.lambda_max_m * s.lambda_max_m - lmin2);
+          lambda = std::sqrt(lambda2);
+          d.A.diagonal().array() += lambda2 - lmin2;
           d.llt.compute(d.A);
         }
         d.y = d.llt.solve(e);

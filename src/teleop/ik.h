@@ -27,14 +27,17 @@ struct IkSettings {
   double dt_s = 0.02;            // control period (50 Hz, thesis §3.5.1); bounds each step
                                  // to vmax * dt_s per variable
   int iterations = 2;            // linearised solves per control step
-  // Damping schedule (manipulability-based, Nakamura & Hanafusa): with
-  // mu = det(J J^T)^(1/2m), the geometric mean of J's singular values (metres),
-  //   lambda = lambda_min + (lambda_max - lambda_min) * (1 - mu / mu0)^2  if mu < mu0,
-  //   lambda = lambda_min                                                otherwise,
-  // and the primary task is J^+ = J^T (J J^T + lambda^2 I)^-1.
+  // Damping schedule (singular-region damping, Maciejewski & Klein / Chiaverini): with
+  // sigma the smallest singular value of the free-joint Jacobian J (metres per radian,
+  // estimated by a few inverse iterations on the Cholesky factor of J J^T),
+  //   lambda^2 = lambda_min^2 + (1 - (sigma / sigma0)^2) (lambda_max^2 - lambda_min^2)
+  //                                                       if sigma < sigma0,
+  //   lambda^2 = lambda_min^2                             otherwise,
+  // and the primary task is J^+ = J^T (J J^T + lambda^2 I)^-1. Away from singularities
+  // this is an undamped pseudoinverse to ~1e-8; near them the damping grows smoothly.
   double lambda_min_m = 1e-4;
   double lambda_max_m = 0.02;
-  double mu0_m = 0.01;
+  double sigma0_m = 0.01;
   double max_task_step_m = 0.03; // per-tip error clipped to this per iteration (keeps
                                  // the linearisation honest far from a target)
   double roll_gain = 1.0;        // secondary task rate: x2_dot = -roll_gain * roll
