@@ -1,0 +1,12 @@
+sticky_add_test(test_scenario
+  SOURCES test_scenario_files.cpp test_operator.cpp test_scenario_runs.cpp
+  LIBS sticky_scenario sticky_touch_io)
+
+# Every scenario on its default seed, through the command line users run: exit 0
+# means the task succeeded. New scenario files are picked up at configure time.
+file(GLOB_RECURSE STICKY_SCENARIO_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(f ${STICKY_SCENARIO_FILES})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/scenarios ${f})
+  add_test(NAME "scenario: ${rel}" COMMAND sticky run ${f} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties("scenario: ${rel}" PROPERTIES TIMEOUT 600 LABELS scenario)
+endforeach()

@@ -1,0 +1,130 @@
+// Scenario files: expressions, seeded values, and malformed files rejected with the
+// file, line and field named.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+#include "scenario/expression.h"
+#include "scenario/scenario_file.h"
+#include "touch/input_error.h"
+
+using namespace sticky;
+using namespace sticky::scenario;
+
+namespace {
+std::string writeTemp(const std::string& text, const std::string& name = "test_scenario_tmp.yaml") {
+  std::ofstream(name) << text;
+  return name;
+}
+
+const char* kGood = R"(name: ok
+app: cloth
+random:
+  dx: [0.1, 0.2]
+time_limit: 2
+scene:
+  cloths:
+    - {center: [0, 0], size: [0.4, 0.4], particles: [10, 10]}
+operator:
+  - down: {a: [0.0, 0.0]}
+  - move: {to: {a: [$dx, 0]}, duration: 1}
+  - up: a
+success:
+  - {measure: centroid_error, goal: [$dx, 0], max: 0.2}
+)";
+}  // namespace
+
+TEST_CASE("expressions: arithmetic, functions and values", "[scenario]") {
+  const std::map<std::string, double> v = {{"a", 2.0}, {"b", 0.5}};
+  CHECK(evaluate("1 + 2 * 3", v) == 7);
+  CHECK(evaluate("(1 + 2) * 3", v) == 9);
+  CHECK(evaluate("-$a + $b", v) == -1.5);
+  CHECK(evaluate("$a / 4 - -1", v) == 1.5);
+  CHECK(evaluate("cos(0) + sin(deg(90))", v) == Approx(2.0));
+  CHECK(evaluate("sqrt(abs(-16))", v) == 4);
+  CHECK_THROWS_WITH(evaluate("$c + 1", v), Catch::Contains("unknown value '$c'"));
+  CHECK_THROWS_WITH(evaluate("1 +", v), Catch::Contains("expected a number"));
+  CHECK_THROWS_WITH(evaluate("(1", v), Catch::Contains("missing ')'"));
+  CHECK_THROWS_WITH(evaluate("1 / 0", v), Catch::Contains("division by zero"));
+  CHECK_THROWS_WITH(evaluate("foo(1)", v), Catch::Contains("unknown function"));
+}
+
+TEST_CASE("scenario files: values are drawn from the seed, reproducibly", "[scenario]") {
+  const auto path = writeTemp(kGood);
+  const ScenarioDef a = loadScenario(path), b = loadScenario(path);
+  const ScenarioDef c = loadScenario(path, 7);
+  CHECK(a.values.at("dx") == b.values.at("dx"));
+  CHECK(a.values.at("dx") != c.values.at("dx"));
+  CHECK(c.seed == 7);
+  for (long s = 0; s < 50; ++s) {
+    const double dx = loadScenario(path, s).values.at("dx");
+    CHECK(dx >= 0.1);
+    CHECK(dx <= 0.2);
+  }
+  // The value reaches the operator and the criterion alike.
+  REQUIRE(a.steps.size() == 3);
+  CHECK(a.steps[1].points.at("a")[0] == a.values.at("dx"));
+  CHECK(a.criteria[0].goal[0] == a.values.at("dx"));
+  std::remove(path.c_str());
+}
+
+TEST_CASE("scenario files: malformed files name file, line and field", "[scenario]") {
+  struct Bad {
+    const char* what;
+    std::string text;
+    int line;
+    const char* field;
+  };
+  const std::string head = "name: x\napp: cloth\n";
+  const std::string ok_success = "success:\n  - {measure: finite, min: 1}\n";
+  const Bad cases[] = {
+      {"unknown top-level key", head + "colour: red\n" + ok_success, 3, "colour"},
+      {"missing name", "app: cloth\n" + ok_success, 1, ""},
+      {"bad app", "name: x\napp: kitchen\n" + ok_success, 2, "app"},
+      {"time limit not a number", head + "time_limit: soon\n" + ok_success, 3, "time_limit"},
+      {"time limit negative", head + "time_limit: -1\n" + ok_success, 3, "time_limit"},
+      {"unknown scene key", head + "scene:\n  clothes: []\n" + ok_success, 4, "scene.clothes"},
+      {"cloth size wrong length", head + "scene:\n  cloths:\n    - {size: [0.4]}\n" + ok_success, 5, "scene.cloths[0].size"},
+      {"cloth particles too few", head + "scene:\n  cloths:\n    - {particles: [1, 10]}\n" + ok_success, 5,
+       "scene.cloths[0].particles[0]"},
+      {"shape of unknown type", head + "scene:\n  shapes:\n    - {type: cone, center: [0, 0, 0]}\n" + ok_success, 5,
+       "scene.shapes[0].type"},
+      {"box without half", head + "scene:\n  shapes:\n    - {type: box, center: [0, 0, 0]}\n" + ok_success, 5,
+       "scene.shapes[0]"},
+      {"unknown step", head + "operator:\n  - jump: 3\n" + ok_success, 4, "operator[0].jump"},
+      {"move without duration", head + "operator:\n  - move: {to: {a: [0, 0]}}\n" + ok_success, 4,
+       "operator[0].move"},
+      {"unknown random value", head + "operator:\n  - down: {a: [$nope, 0]}\n" + ok_success, 4,
+       "operator[0].down.a[0]"},
+      {"bad expression", head + "operator:\n  - wait: 1 +\n" + ok_success, 4, "operator[0].wait"},
+      {"random range reversed", head + "random:\n  a: [2, 1]\n" + ok_success, 4, "random.a"},
+      {"unknown measure", head + "success:\n  - {measure: happiness, min: 1}\n", 4, "success[0].measure"},
+      {"criterion without bounds", head + "success:\n  - {measure: finite}\n", 4, "success[0]"},
+      {"min above max", head + "success:\n  - {measure: finite, min: 2, max: 1}\n", 4, "success[0].min"},
+      {"no success criteria", head, 1, "success"},
+      {"unknown hot-key", head + "operator:\n  - hotkey: {jump: true}\n" + ok_success, 4, "operator[0].hotkey.jump"},
+      {"hot-key not boolean", head + "operator:\n  - hotkey: {lift: maybe}\n" + ok_success, 4, "operator[0].hotkey.lift"},
+      {"bad mode", head + "operator:\n  - mode: sleep\n" + ok_success, 4, "operator[0].mode"},
+      {"stroke of one point", head + "operator:\n  - stroke: {path: [[0, 0]], duration: 1}\n" + ok_success, 4,
+       "operator[0].stroke.path"},
+      {"camera elevation out of range", head + "camera: {elevation: 120}\n" + ok_success, 3, "camera.elevation"},
+      {"YAML syntax", head + "scene: [\n", 4, ""},
+      {"track with bad key time", head + "track:\n  touches:\n    - keys: [[0, 2, 0.5]]\n" + ok_success, 5,
+       "track.touches[0].keys[0].u"},
+  };
+  for (const Bad& b : cases) {
+    INFO(b.what);
+    const auto path = writeTemp(b.text);
+    try {
+      loadScenario(path);
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      INFO(e.what());
+      CHECK(e.file() == path);
+      CHECK(e.line() == b.line);
+      CHECK(e.field() == b.field);
+    }
+  }
+  std::remove("test_scenario_tmp.yaml");
+}

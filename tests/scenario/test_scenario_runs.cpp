@@ -1,0 +1,61 @@
+// Running scenarios: determinism by bytes, and real MP4s checked with ffprobe.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "scenario/run.h"
+#include "scenario/scenario_file.h"
+
+using namespace sticky::scenario;
+
+namespace {
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+const std::string kDir = std::string(STICKY_SOURCE_DIR) + "/scenarios/";
+}  // namespace
+
+TEST_CASE("runs: the same file and seed give byte-identical results and traces", "[scenario][determinism]") {
+  for (const char* f : {"cloth/translate.yaml", "cloth/tear.yaml"}) {
+    INFO(f);
+    const ScenarioDef def = loadScenario(kDir + f, 3);
+    RunOptions o;
+    o.trace_path = "test_trace_a.jsonl";
+    const RunResult a = runScenario(def, o);
+    o.trace_path = "test_trace_b.jsonl";
+    const RunResult b = runScenario(def, o);
+    CHECK(resultsToJson(a, false) == resultsToJson(b, false));
+    const std::string ta = slurp("test_trace_a.jsonl"), tb = slurp("test_trace_b.jsonl");
+    CHECK(ta.size() > 1000);
+    CHECK(ta == tb);
+  }
+  std::remove("test_trace_a.jsonl");
+  std::remove("test_trace_b.jsonl");
+}
+
+TEST_CASE("runs: a video has the right frame count and size (ffprobe)", "[scenario][video]") {
+  const ScenarioDef def = loadScenario(kDir + "cloth/pinch_lift.yaml");
+  RunOptions o;
+  o.video_path = "test_scenario_video.mp4";
+  o.width = 320;
+  o.height = 180;
+  o.fps = 10;
+  const RunResult r = runScenario(def, o);
+  // One frame at t = 0 and one every 1/fps up to the time limit.
+  const int expected = static_cast<int>(def.time_limit_s * o.fps + 1e-9) + 1;
+  CHECK(r.video_frames == expected);
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + o.video_path;
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  REQUIRE(p);
+  char line[256] = "";
+  REQUIRE(std::fgets(line, sizeof line, p.get()));
+  CHECK(std::string(line) == "h264,320,180," + std::to_string(expected) + "\n");
+  std::remove(o.video_path.c_str());
+}
