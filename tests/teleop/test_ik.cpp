@@ -348,3 +348,30 @@ TEST_CASE("the proximity prefilter never hides a forbidden contact", "[ik]") {
   CHECK(clear > 100);      // it does skip passes...
   CHECK(forbidden > 100);  // ...and the sample holds real collisions too
 }
+
+TEST_CASE("a released finger returns to its rest posture at its velocity limit", "[ik]") {
+  SceneSpec spec;
+  spec.table = false;
+  Context c = makeContext(spec);
+  const IkSettings s;
+  IkData& d = *c.ikd;
+  ikForward(*c.ik, d, d.q.data());
+  d.active.fill(false);
+  d.active[kIndex] = d.active[kMiddle] = true;  // the middle holds, so the index must move
+  d.target[kMiddle] = d.tip[kMiddle];
+  d.target[kIndex] = d.tip[kIndex] + Eigen::Vector3d(0.0, 0.012, -0.01);  // spread and down
+  for (int i = 0; i < 50; ++i) ikStep(*c.ik, d, s);
+  REQUIRE(d.error_m < kConverged_m);
+  const size_t ff0 = 14;  // FF J4, J3, J1=J2 are variables 14..16
+  double off = 0;
+  for (size_t v = ff0; v < ff0 + 3; ++v) off = std::max(off, std::abs(d.q[v] - c.ik->rest[v]));
+  REQUIRE(off > 0.05);
+  d.active[kIndex] = false;  // lifted; the middle keeps its target
+  const int need = static_cast<int>(std::ceil(off / (2.0 * s.dt_s)));  // finger joints: 2 rad/s
+  for (int i = 0; i < need; ++i) {
+    const auto before = d.q;
+    ikStep(*c.ik, d, s);
+    CHECK(maxStepRatio(*c.ik, before, d.q, s.dt_s) <= 1.0 + 1e-9);
+  }
+  for (size_t v = ff0; v < ff0 + 3; ++v) CHECK(d.q[v] == Approx(c.ik->rest[v]).margin(1e-12));
+}

@@ -255,3 +255,34 @@ TEST_CASE("start pose: palm level and down over the table, no contacts, and the 
   }
   WarningGuard::checkData(d.get());
 }
+
+TEST_CASE("every object rests on the table: no warnings, nothing sinks or flies off", "[models]") {
+  WarningGuard guard;
+  SceneSpec spec;
+  spec.robot = false;
+  const char* names[] = {"floppy_disk", "screwdriver", "pill_bottle", "spongy_ball", "book", "pen", "cup"};
+  for (const char* o : names) spec.objects.push_back({o});
+  ModelPtr m = loadScene(spec);
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  std::vector<Eigen::Vector3d> start;
+  for (const char* o : names) start.emplace_back(d->xpos + 3 * mj_name2id(m.get(), mjOBJ_BODY, o));
+  for (int i = 0; i < 1000; ++i) mj_step(m.get(), d.get());  // 2 s
+  for (size_t i = 0; i < start.size(); ++i) {
+    INFO(names[i]);
+    const Eigen::Vector3d p(d->xpos + 3 * mj_name2id(m.get(), mjOBJ_BODY, names[i]));
+    // Settles by at most the soft contact's penetration (the spongy ball squashes most).
+    CHECK((p - start[i]).norm() < 5e-3);
+  }
+  // The spongy ball is the softest contact: it sinks deeper than the book's box.
+  auto sink = [&](const char* body, const char* geom, double rest_z) {
+    (void)body;
+    const int g = mj_name2id(m.get(), mjOBJ_GEOM, geom);
+    return rest_z - d->geom_xpos[3 * g + 2];
+  };
+  CHECK(sink("spongy_ball", "spongy_ball", 0.66 + 0.035) > sink("book", "book", 0.66 + 0.015));
+  // The cup is hollow: its centre of mass sits low, and a point inside it is free space.
+  const int cup = mj_name2id(m.get(), mjOBJ_BODY, "cup");
+  CHECK(d->xipos[3 * cup + 2] - 0.66 < 0.04);
+  WarningGuard::checkData(d.get());
+}
