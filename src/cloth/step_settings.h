@@ -29,8 +29,9 @@ struct StepSettings {
   bool floor = true;                    // collide with the floor plane z = floor_z_m
   float floor_z_m = 0.0f;
   float surface_offset_m = 0.002f;      // §2.4.3: particles are kept this far off surfaces
-  float friction = 0.5f;                // §2.4.3: fraction of the tangential motion removed
-                                        // on contact, [0, 1]
+  float friction = 0.5f;                // §2.4.3 on the floor: fraction of the tangential
+                                        // motion removed on contact, [0, 1] (each Collider
+                                        // carries its own)
   bool tearing = true;                  // §2.3.5 tearing on/off
   int max_tears_per_frame = 64;         // cap; the most stretched tear first
   // Tear only in frames in which some finger moved (tearing stops when fingers stop).

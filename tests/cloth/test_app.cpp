@@ -68,8 +68,7 @@ TEST_CASE("lift hot-key: pad-y motion of a sticky finger moves it along +z", "[c
 
 TEST_CASE("pinch-lift: two fingers close together over cloth lift along +z", "[cloth][app][pinch]") {
   ClothApp app;
-  const ClothId id = app.addCloth(flatCloth(0, 0, 0.5, 0.5));
-  (void)id;
+  app.addCloth(flatCloth(0, 0, 0.5, 0.5));
   Script s(app);
   const double h = 0.2;
   // Two fingers 0.16 m apart slide together to 0.03 m (pinch), then up the pad by h.
@@ -110,7 +109,7 @@ TEST_CASE("stick to top only takes just the topmost layer under the finger", "[c
     const ClothId a = app.addCloth(flatCloth(0, 0, 0.3, 0.3));
     GridDef upper = flatCloth(0.1, 0, 0.3, 0.3);
     upper.origin[2] = 0.006f;
-    const ClothId b = app.addCloth(upper);
+    app.addCloth(upper);
     app.setStickToTopOnly(top_only);
     Script s(app);
     s.finger({{0.1, 0.05, 0}, {0.2, 0.05, 0}});
@@ -122,7 +121,6 @@ TEST_CASE("stick to top only takes just the topmost layer under the finger", "[c
     }
     CHECK(on_b > 0);
     CHECK((on_a > 0) == !top_only);
-    (void)b;
   }
 }
 
