@@ -272,3 +272,49 @@ TEST_CASE("tethers never move a stuck particle", "[cloth][constraints]") {
   stepWorld(w, s, s.frame_dt_s);
   CHECK(pos(w, p)[1] == Approx(0.5f));
 }
+
+TEST_CASE("a hanging chain approaches its catenary", "[cloth][constraints]") {
+  // 40 links of 2.5 cm (L = 1 m) hung between fixed ends D = 0.8 m apart.
+  const int links = 40;
+  const double L = 1.0, D = 0.8;
+  std::vector<std::array<float, 3>> p;
+  std::vector<Link> chain;
+  for (int k = 0; k <= links; ++k) {
+    p.push_back({static_cast<float>(-D / 2 + D * k / links), 0, 1.0f});
+    if (k > 0) chain.push_back({k - 1, k, static_cast<float>(L / links)});
+  }
+  ClothWorld w = customWorld(p, chain);
+  for (int end : {0, links}) {
+    w.model.inv_mass[end] = 0;
+    w.model.movable[end] = 0;
+    w.state.w[end] = 0;
+  }
+  StepSettings s;
+  s.floor = false;
+  s.tearing = false;
+  s.iterations = 50;
+  s.substeps = 10;    // converged: the links' stretch is checked below
+  s.air_drag = 3.0f;  // settle quickly
+  for (int f = 0; f < 600; ++f) stepWorld(w, s, s.frame_dt_s);
+  const double kConvergedStretch = 1e-3;  // the chain is inextensible to 0.1%
+  CHECK(stretchStats(w.model, w.state).max < kConvergedStretch);
+  // Catenary z = a cosh(x/a) + c with L = 2 a sinh(D / 2a): solve a by bisection.
+  double lo = 0.01, hi = 10;
+  for (int it = 0; it < 200; ++it) {
+    const double a = 0.5 * (lo + hi);
+    (2 * a * std::sinh(D / (2 * a)) > L ? lo : hi) = a;
+  }
+  const double a = 0.5 * (lo + hi);
+  const double sag = a * (std::cosh(D / (2 * a)) - 1);
+  const double sag_chain = 1.0 - pos(w, links / 2)[2];
+  // A 40-link polygon hangs within a fraction of a link of the smooth curve.
+  const double kDiscretisationM = 0.1 * L / links;
+  INFO("catenary sag " << sag << " m, chain " << sag_chain << " m, stretch " << stretchStats(w.model, w.state).max);
+  CHECK(std::fabs(sag_chain - sag) < kDiscretisationM);
+  // And along the chain, each particle is near the curve at its own x.
+  for (int k = 0; k <= links; k += 5) {
+    const auto q = pos(w, k);
+    const double z = 1.0 - sag + a * (std::cosh(q[0] / a) - 1);
+    CHECK(std::fabs(q[2] - z) < kDiscretisationM);
+  }
+}
