@@ -48,6 +48,9 @@ void solveConstraints(const ClothModel& model, ClothState& state, int iterations
 }
 
 void applyTethers(const ClothModel& model, ClothState& state) {
+  // A torn-off piece must be free to fall: tethers are rest-shape distances and would
+  // keep holding it, so they switch off for good once anything has torn.
+  if (state.tears > 0) return;
   const int k = static_cast<int>(model.tether_p.size());
   float* x = state.x.data();
   for (int t = 0; t < k; ++t) {

@@ -19,7 +19,8 @@ void projectConstraint(const ClothModel& model, ClothState& state, int c, float 
 void solveConstraints(const ClothModel& model, ClothState& state, int iterations, float relaxation);
 
 // Tether pass: moves every free, unstuck tethered particle back onto the sphere of
-// radius tether_len about its anchor when it is outside. O(k).
+// radius tether_len about its anchor when it is outside. O(k). Does nothing once any
+// constraint has torn (state.tears > 0): a torn-off piece must be free to fall.
 void applyTethers(const ClothModel& model, ClothState& state);
 
 }  // namespace sticky::cloth

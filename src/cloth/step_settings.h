@@ -24,7 +24,8 @@ struct StepSettings {
   // Long-range attachments to fixed particles (inv_mass 0), applied after each
   // substep's constraint passes: a hanging cloth then cannot stretch beyond its rest
   // length however few the iterations (plain Gauss-Seidel needs O(side^2) passes).
-  // Off by default: the thesis's solver. Stuck particles are never moved by one.
+  // Off by default: the thesis's solver. Stuck particles are never moved by one; all
+  // tethers switch off once anything has torn.
   bool tethers = false;
   bool floor = true;                    // collide with the floor plane z = floor_z_m
   float floor_z_m = 0.0f;

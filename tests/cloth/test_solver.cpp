@@ -4,6 +4,7 @@
 #include "cloth/anchors.h"
 #include "cloth/constraints.h"
 #include "cloth/integrate.h"
+#include "cloth/tear.h"
 #include "cloth_test_context.h"
 
 using namespace clothtest;
@@ -256,6 +257,32 @@ TEST_CASE("tethers: a hanging curtain stays within its rest length at few iterat
   CHECK(plain > 1.1);               // 5 Gauss-Seidel passes leave it >10% long
   CHECK(tethered <= 1.0 + 1e-5);    // tethers cap it at the rest length (float rounding)
   CHECK(tethered > 0.95);           // and it still hangs
+}
+
+TEST_CASE("tethers let a torn-off piece fall", "[cloth][constraints]") {
+  ClothWorld w;
+  GridDef d;
+  d.cols = d.rows = 16;
+  d.origin = {-0.5f, 0, 1.2f};
+  d.edge_u = {1, 0, 0};
+  d.edge_v = {0, 0, -1};
+  d.fix_first_row = true;
+  const ClothId id = addGridCloth(w, d);
+  StepSettings s;
+  s.floor = false;
+  s.tethers = true;
+  for (int f = 0; f < 60; ++f) stepWorld(w, s, s.frame_dt_s);
+  // Cut every constraint between rows 7 and 8 (and every one crossing them).
+  for (int c = 0; c < w.model.constraints(); ++c) {
+    const int ri = (w.model.ci[c] - w.cloths[0].first_particle) / d.cols;
+    const int rj = (w.model.cj[c] - w.cloths[0].first_particle) / d.cols;
+    if (std::min(ri, rj) <= 7 && std::max(ri, rj) >= 8) removeConstraint(w.state, c);
+  }
+  const int bottom = gridParticle(w, id, 15, 8);
+  const float z0 = pos(w, bottom)[2];
+  for (int f = 0; f < 30; ++f) stepWorld(w, s, s.frame_dt_s);
+  // Free fall for 0.5 s with air drag 0.5/s: about 1.2 m; far more than any stretch.
+  CHECK(z0 - pos(w, bottom)[2] > 0.8);
 }
 
 TEST_CASE("tethers never move a stuck particle", "[cloth][constraints]") {
