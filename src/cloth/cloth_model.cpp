@@ -57,6 +57,18 @@ int colorConstraints(ClothModel& m, int first, int first_tri) {
     remap(m.span_b[c]);
   }
   for (size_t e = static_cast<size_t>(first_tri) * 3; e < m.tri_edges.size(); ++e) remap(m.tri_edges[e]);
+  // Batches: one per colour actually used (colour 63, the catch-all, may repeat
+  // particles: it is left unbatched, after the others).
+  if (m.batch_begin.empty()) m.batch_begin.push_back(first);
+  if (m.batch_begin.back() != first) return n_colors;  // a gap: leave the range unbatched
+  for (int k = 0; k < count;) {
+    const int col = color[order[k]];
+    if (col == 63) break;
+    int e = k;
+    while (e < count && color[order[e]] == col) ++e;
+    m.batch_begin.push_back(first + e);
+    k = e;
+  }
   return n_colors;
 }
 

@@ -41,6 +41,10 @@ struct ClothModel {
   std::vector<std::uint8_t> type;      // (m) ConstraintType
   std::vector<float> stiffness;        // (m) stiffness of the constraint's type and cloth
   std::vector<float> tear_ratio;       // (m) tear ratio of the constraint's type and cloth
+  // Colour batches: constraint index where each batch starts, then the end of the
+  // last one. No particle appears twice within a batch (the solver projects four at a
+  // time there). Constraints from batch_begin.back() on are not batched.
+  std::vector<std::int32_t> batch_begin;
   // (m) for a bend constraint: the two stretch constraints it spans (torn with them);
   // -1 for other types.
   std::vector<std::int32_t> span_a, span_b;
@@ -66,7 +70,8 @@ struct ClothModel {
 // particle (greedy colouring, colours in increasing order). Gauss-Seidel over that
 // order converges like the natural order but consecutive projections are
 // independent, so the CPU overlaps them. Remaps span_a/span_b and tri_edges that point
-// into the range. Returns the number of colours used.
+// into the range, and appends the range's colours to batch_begin (the range must start
+// where the batches end). Returns the number of colours used.
 int colorConstraints(ClothModel& model, int first, int first_tri);
 
 }  // namespace sticky::cloth

@@ -1,6 +1,8 @@
 // Unit tests of the solver: eq. 2.1-2.6, seeding, substeps, iterations, anchors.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "cloth/anchors.h"
 #include "cloth/constraints.h"
 #include "cloth/integrate.h"
@@ -344,4 +346,25 @@ TEST_CASE("a hanging chain approaches its catenary", "[cloth][constraints]") {
     const double z = 1.0 - sag + a * (std::cosh(q[0] / a) - 1);
     CHECK(std::fabs(q[2] - z) < kDiscretisationM);
   }
+}
+
+TEST_CASE("the batched (four-wide) solver is bit-identical to one projection at a time", "[cloth][constraints]") {
+  ClothWorld w;
+  addGridCloth(w, flatCloth(0, 0, 0.4, 0.3));
+  addGridCloth(w, flatCloth(0.1f, 0, 0.2, 0.2));
+  // Every constraint is in a batch, batches tile the list in order.
+  const auto& b = w.model.batch_begin;
+  REQUIRE(b.size() >= 2);
+  CHECK(b.front() == 0);
+  CHECK(b.back() == w.model.constraints());
+  CHECK(std::is_sorted(b.begin(), b.end()));
+  // Scramble positions, tear a few, stick one: then compare the two solvers.
+  for (size_t i = 0; i < w.state.x.size(); ++i) w.state.x[i] += 0.004f * static_cast<float>((i * 7919) % 11) - 0.02f;
+  for (int c = 0; c < w.model.constraints(); c += 37) removeConstraint(w.state, c);
+  w.state.w[5] = 0;
+  ClothState scalar = w.state;
+  solveConstraints(w.model, w.state, 3, 1.0f);
+  for (int it = 0; it < 3; ++it)
+    for (int c = 0; c < w.model.constraints(); ++c) projectConstraint(w.model, scalar, c, 1.0f);
+  CHECK(stateHash(w.state) == stateHash(scalar));
 }
