@@ -450,6 +450,7 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
       d.fixed[i] = true;
     }
   }
+  const std::array<double, kVars> q_stage1 = q;
   ikForward(k, d, q.data());
   double worst = 0;
   double E = tipErrorSq(d, act, &worst);
@@ -609,16 +610,33 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
     worst = worst_c;
   }
 
-  // ---- stage 3: collision check of the whole step (§3.4) on the scratch data
+  // ---- stage 3: collision check of the whole step (§3.4) on the scratch data. A step
+  // that makes a forbidden contact (new, or deeper than at q0 by the slack) is not
+  // taken; we then try half of the solver's step, then only stage 1 (limit recovery,
+  // released fingers going to rest), so a robot that starts in contact can still back
+  // out; failing all three it holds q0. Any rejection reports a stall.
   if (s.check_collisions && q != q0) {
-    const bool close = !s.proximity_prefilter || ikMayCollide(k, d, q.data());
-    if (!close) ++d.prefilter_skips;
-    if (close && ikForbiddenContacts(k, d, q.data(), d.cand_contacts) > 0) {
-      ikForbiddenContacts(k, d, q0.data(), d.base_contacts);
-      if (newCollision(d.cand_contacts, d.base_contacts, s.penetration_slack_m)) {
-        d.stalled = true;
-        q = q0;
+    bool base_ready = false;
+    auto collides = [&](const std::array<double, kVars>& cand) {
+      const bool close = !s.proximity_prefilter || ikMayCollide(k, d, cand.data());
+      if (!close) {
+        ++d.prefilter_skips;
+        return false;
       }
+      if (ikForbiddenContacts(k, d, cand.data(), d.cand_contacts) == 0) return false;
+      if (!base_ready) {
+        ikForbiddenContacts(k, d, q0.data(), d.base_contacts);
+        base_ready = true;
+      }
+      return newCollision(d.cand_contacts, d.base_contacts, s.penetration_slack_m);
+    };
+    if (collides(q)) {
+      d.stalled = true;
+      std::array<double, kVars> half{};
+      for (size_t i = 0; i < kVars; ++i) half[i] = q_stage1[i] + 0.5 * (q[i] - q_stage1[i]);
+      if (!collides(half)) q = half;
+      else if (q_stage1 != q0 && !collides(q_stage1)) q = q_stage1;
+      else q = q0;
     }
   }
   d.q = q;

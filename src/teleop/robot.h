@@ -64,7 +64,7 @@ RobotView makeRobotView(const mjModel* m);
 bool isForbiddenContact(const mjModel* m, const RobotView& v, int geom1, int geom2);
 
 // The hand-set start pose (thesis §3.4): palm level and down, fingers forward (+x),
-// thumb towards +y, palm 9 cm over the table top, fingertip sites 2.6 cm above it,
+// thumb towards +y, palm 9 cm over the table top, fingertip sites 1.4 to 2.6 cm above it,
 // arm clear of its limits. Found once with an offline palm-pose IK; values in varDefs order.
 const std::array<double, kVars>& startPose();
 // Rest posture of each finger's variables (the start pose's finger values).

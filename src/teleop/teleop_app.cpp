@@ -50,6 +50,10 @@ void TeleopApp::step(const touch::TouchFrame* frame) {
   varsToCtrl(ik_->view, ik.q.data(), d_->ctrl);
   // 6. physics until the next control step
   for (int i = 0; i < substeps_; ++i) stepPhysics(m_, d_.get(), ik_->view);
+  // mj_step leaves positions (xpos, site_xpos) computed for the qpos before its last
+  // integration: recompute them, so the trace's tips, the measures and the next IK
+  // sync all see the state the qpos describes (DESIGN.md trace contract).
+  mj_kinematics(m_, d_.get());
   t_s_ += dt;
 }
 

@@ -209,10 +209,12 @@ TEST_CASE("TeleopApp: touches drive the registered fingertips onto their targets
   CHECK_FALSE(app.ik().stalled);
   // Physics: the simulated fingertip sites within 5 mm of their targets on the table
   // top (compliant fingers pressing on the table; the site is the point that meets it).
-  // The thumb gets 1 cm: its outer-side site is not its lowest point in this pose, so
-  // its capsule end lands first (a known weakness of the thumb contact point).
   for (int f = 0; f < 3; ++f) {
     const size_t fi = static_cast<size_t>(f);
+    // The thumb gets 1 cm: in this pose its outer-side site is not its lowest point
+    // (the distal axis points 35 deg down), so its capsule end lands first. A rest
+    // posture with the side facing down put the thumb beside the index's middle
+    // phalanx, where every step collided (IK stall); see the issue note.
     const double tol = f == kThumb ? 1e-2 : 5e-3;
     const Eigen::Vector3d sim(app.data()->site_xpos + 3 * app.ikModel().view.tip_site[fi]);
     INFO(fingerName(f) << " sim " << sim.transpose() << " target " << app.ik().target[fi].transpose());

@@ -232,28 +232,53 @@ TEST_CASE("a start outside a joint limit recovers at the velocity limit", "[ik]"
   Context c = makeContext();
   const IkSettings s;
   IkData& d = *c.ikd;
-  const size_t U = 3, FF3 = 15;
+  const size_t B = 5, WRJ1 = 8, FF3 = 15;
   d.q = startPose();
   ikForward(*c.ik, d, d.q.data());
   for (size_t f = 0; f < kFingers; ++f) {
     d.active[f] = true;
     d.target[f] = d.tip[f];
   }
-  d.q[U] = c.ik->lo[U] - 0.25;    // 0.25 rad below U's lower limit
-  d.q[FF3] = c.ik->hi[FF3] + 0.1; // index J3 beyond full flexion
-  const double stepU = c.ik->vmax[U] * s.dt_s;
+  d.q[B] = c.ik->hi[B] + 0.25;      // arm joint B 0.25 rad past its upper limit
+  d.q[WRJ1] = c.ik->hi[WRJ1] + 0.2; // wrist past its limit
+  d.q[FF3] = c.ik->hi[FF3] + 0.1;   // index J3 beyond full flexion
+  const double stepB = c.ik->vmax[B] * s.dt_s;
   int steps = 0;
-  while (d.q[U] < c.ik->lo[U] && steps < 100) {
-    const double before = d.q[U];
+  while (d.q[B] > c.ik->hi[B] && steps < 100) {
+    const double before = d.q[B];
     ikStep(*c.ik, d, s);
     ++steps;
     REQUIRE(allFinite(d));
-    CHECK(d.q[U] - before == Approx(std::min(stepU, c.ik->lo[U] - before)).margin(1e-12));
+    // Back towards the range at full speed, never overshooting into it.
+    CHECK(before - d.q[B] == Approx(std::min(stepB, before - c.ik->hi[B])).margin(1e-12));
   }
-  CHECK(steps == static_cast<int>(std::ceil(0.25 / stepU)));
-  CHECK(d.q[FF3] <= c.ik->hi[FF3]);
+  CHECK(steps == static_cast<int>(std::ceil(0.25 / stepB)));
   for (int i = 0; i < 60; ++i) ikStep(*c.ik, d, s);
+  CHECK(d.q[WRJ1] <= c.ik->hi[WRJ1]);
+  CHECK(d.q[FF3] <= c.ik->hi[FF3]);
   CHECK(d.error_m < kConverged_m);  // then tracks its targets again
+}
+
+TEST_CASE("a start in self-collision outside a limit still backs out", "[ik]") {
+  // Elbow folded 0.25 rad past U's limit: links L and U/R overlap. The step that only
+  // recovers the limit is taken even when the solver's full step is rejected.
+  Context c = makeContext();
+  const IkSettings s;
+  IkData& d = *c.ikd;
+  const size_t U = 3;
+  d.q = startPose();
+  ikForward(*c.ik, d, d.q.data());
+  for (size_t f = 0; f < kFingers; ++f) {
+    d.active[f] = true;
+    d.target[f] = d.tip[f];
+  }
+  d.q[U] = c.ik->lo[U] - 0.25;
+  REQUIRE(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) > 0);
+  for (int i = 0; i < 10; ++i) {
+    ikStep(*c.ik, d, s);
+    REQUIRE(allFinite(d));
+  }
+  CHECK(d.q[U] >= c.ik->lo[U]);
 }
 
 TEST_CASE("joints clamp at their limits and the others take over", "[ik]") {

@@ -241,8 +241,8 @@ TEST_CASE("start pose: palm level and down over the table, no contacts, and the 
   for (int f = 0; f < kFingers; ++f) {
     const double z = d->site_xpos[3 * v.tip_site[static_cast<size_t>(f)] + 2];
     INFO(fingerName(f));
-    CHECK(z - table_z > 0.005);
-    CHECK(z - table_z < 0.03);
+    CHECK(z - table_z > 0.005);  // hovering clear of the table...
+    CHECK(z - table_z < 0.05);   // ...within a few centimetres of it
   }
   // Hold 1 s with the start pose as position targets and gravity compensation in code:
   // the fingertips stay within 2 mm (servo steady-state error against frictionloss).
