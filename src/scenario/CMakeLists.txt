@@ -1,12 +1,14 @@
 # Scenarios: files, the scripted operator, running a task and judging it.
 add_library(sticky_scenario STATIC
   cloth_run.cpp
+  criteria_eval.cpp
   expression.cpp
   render_scene.cpp
   results.cpp
   run.cpp
   scenario_file.cpp
   scripted_operator.cpp
+  teleop_run.cpp
 )
 target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_scenario

@@ -13,6 +13,7 @@
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
 #include "scenario/render_scene.h"
 #include "scenario/scripted_operator.h"
@@ -281,7 +282,8 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   result.file = def.file;
   result.seed = def.seed;
   result.values = def.values;
-  std::vector<std::optional<double>> at_values(def.criteria.size());
+  CriteriaEval eval(def.criteria);
+  const MeasureFn measure_now = [&](const Criterion& c) { return measure(c, app, base, counters); };
   const double dt = app.settings().step.frame_dt_s;
   const long n_frames = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
   Progress progress(opt.progress);
@@ -316,9 +318,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
       last_creation = lc;
     }
     // 2. measures due at this time (before the step: the state at time t)
-    for (size_t i = 0; i < def.criteria.size(); ++i)
-      if (def.criteria[i].at_s && !at_values[i] && t >= *def.criteria[i].at_s - 1e-9)
-        at_values[i] = measure(def.criteria[i], app, base, counters);
+    eval.sample(t, measure_now);
     if (trace) {
       nlohmann::ordered_json j;
       j["t"] = t;
@@ -346,10 +346,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     app.step();
     progress.update(t + dt, def.time_limit_s);
   }
-  for (size_t i = 0; i < def.criteria.size(); ++i) {
-    const double v = at_values[i] ? *at_values[i] : measure(def.criteria[i], app, base, counters);
-    result.criteria.push_back(judge(def.criteria[i], v));
-  }
+  result.criteria = eval.finish(measure_now);
   result.success = true;
   for (const auto& c : result.criteria) result.success = result.success && c.pass;
   result.sim_time_s = static_cast<double>(n_frames) * dt;

@@ -78,6 +78,9 @@ struct Step {
   } kind = Wait;
   double duration_s = 0;
   std::map<std::string, std::array<double, 2>> points;  // Down: at; Move: to (world xy)
+  // Points given relative to an object ({on: NAME, offset: [dx, dy]}): finger -> object;
+  // the finger's entry in `points` is then the offset, resolved when the step starts.
+  std::map<std::string, std::string> on_object;
   std::vector<std::string> fingers;                     // Raise, Rotate, Up
   double dz_m = 0;                                      // Raise
   std::array<double, 2> about{0, 0};                    // Rotate centre (world xy)
@@ -95,6 +98,10 @@ struct Criterion {
   std::string measure;             // see docs/scenarios.md for the list
   std::optional<double> min, max;  // pass if min <= value <= max
   std::optional<double> at_s;      // evaluate at this time (default: the end)
+  // Evaluate over a time window: the worst value in it (the smallest if min is
+  // given, else the largest), e.g. "lifted above 5 cm for the whole transport".
+  std::optional<std::array<double, 2>> during_s;
+  std::string object;              // teleop object measures: which object
   int cloth = -1;                  // cloth measures: which cloth (-1 all)
   std::array<double, 2> goal{0, 0};  // centroid_error: the commanded displacement
   std::string name;                // label in results (default: measure)

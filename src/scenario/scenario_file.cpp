@@ -109,15 +109,19 @@ ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
   return s;
 }
 
-// A map of finger name -> world xy.
-std::map<std::string, std::array<double, 2>> readPoints(const Reader& r, const Ctx& c, const YAML::Node& n) {
+// A map of finger name -> world xy, or -> {on: OBJECT, offset: [dx, dy]}.
+void readPoints(const Reader& r, const Ctx& c, const YAML::Node& n, Step& s) {
   if (!n.IsMap() || n.size() == 0) fail(c, n, "expected finger: [x, y] pairs");
-  std::map<std::string, std::array<double, 2>> out;
   for (const auto& kv : n) {
     const std::string f = kv.first.as<std::string>();
-    out[f] = r.vec<2>(c / f, kv.second);
+    if (kv.second.IsMap()) {
+      checkKeys(c / f, kv.second, {"on", "offset"});
+      s.on_object[f] = string(c / f / "on", need(c / f, kv.second, kv.second["on"], "on"));
+      s.points[f] = kv.second["offset"] ? r.vec<2>(c / f / "offset", kv.second["offset"]) : std::array<double, 2>{0, 0};
+    } else {
+      s.points[f] = r.vec<2>(c / f, kv.second);
+    }
   }
-  return out;
 }
 
 std::vector<std::string> readFingers(const Ctx& c, const YAML::Node& n) {
@@ -141,11 +145,11 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   };
   if (kind == "down") {
     s.kind = Step::Down;
-    s.points = readPoints(r, ca, a);
+    readPoints(r, ca, a, s);
   } else if (kind == "move") {
     s.kind = Step::Move;
     checkKeys(ca, a, {"to", "duration"});
-    s.points = readPoints(r, ca / "to", need(ca, a, a["to"], "to"));
+    readPoints(r, ca / "to", need(ca, a, a["to"], "to"), s);
     duration(true);
   } else if (kind == "raise") {
     s.kind = Step::Raise;
@@ -202,14 +206,17 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
 }
 
 Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"measure", "min", "max", "at", "cloth", "goal", "name"});
+  checkKeys(c, n, {"measure", "min", "max", "at", "during", "cloth", "object", "goal", "name"});
   Criterion k;
   k.measure = string(c / "measure", need(c, n, n["measure"], "measure"));
   static const std::set<std::string> measures = {
       "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
       "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
       "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
-      "finite", "creations_rejected", "layer_rank"};
+      "finite", "creations_rejected", "layer_rank",
+      // teleop
+      "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
+      "longest_stall_s", "ik_error", "tip_object_distance"};
   if (!measures.count(k.measure)) {
     std::string list;
     for (const auto& m : measures) list += (list.empty() ? "" : ", ") + m;
@@ -220,6 +227,13 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (!k.min && !k.max) fail(c, n, "a criterion needs min or max");
   if (k.min && k.max && *k.min > *k.max) fail(c / "min", n["min"], "min is larger than max");
   if (n["at"]) k.at_s = r.numIn(c / "at", n["at"], 0, 3600);
+  if (n["during"]) {
+    k.during_s = r.vec<2>(c / "during", n["during"]);
+    if ((*k.during_s)[0] > (*k.during_s)[1]) fail(c / "during", n["during"], "the window ends before it starts");
+    if (k.at_s) fail(c / "during", n["during"], "give at or during, not both");
+  }
+  if (n["object"]) k.object = string(c / "object", n["object"]);
+  if (k.measure.rfind("object_", 0) == 0 && k.object.empty()) fail(c, n, "an object measure needs object: NAME");
   if (n["cloth"]) k.cloth = static_cast<int>(integer(c / "cloth", n["cloth"]));
   if (n["goal"]) k.goal = r.vec<2>(c / "goal", n["goal"]);
   k.name = n["name"] ? string(c / "name", n["name"]) : k.measure;
@@ -316,6 +330,15 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     const YAML::Node l = sequence(c / "operator", root["operator"]);
     for (size_t i = 0; i < l.size(); ++i) d.steps.push_back(readStep(r, (c / "operator")[i], l[i]));
   }
+  for (size_t i = 0; i < d.steps.size(); ++i)
+    for (const auto& [finger, obj] : d.steps[i].on_object) {
+      bool found = false;
+      for (const auto& o : d.scene.objects) found = found || o.name == obj;
+      if (!found)
+        throw InputError(path, d.steps[i].line, "operator[" + std::to_string(i) + "]." + finger + ".on",
+                         "no object '" + obj + "' in the scene");
+    }
+  if (root["track"] && root["operator"]) fail(c / "track", root["track"], "give track or operator, not both");
   if (root["track"]) {
     try {
       d.track = touch::trackFromYaml(c / "track", root["track"]);
@@ -328,6 +351,13 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     for (size_t i = 0; i < l.size(); ++i) d.criteria.push_back(readCriterion(r, (c / "success")[i], l[i]));
   }
   if (d.criteria.empty()) fail(c / "success", root, "a scenario needs at least one success criterion");
+  for (size_t i = 0; i < d.criteria.size(); ++i) {
+    const std::string& obj = d.criteria[i].object;
+    bool found = obj.empty();
+    for (const auto& o : d.scene.objects) found = found || o.name == obj;
+    if (!found) fail((c / "success")[i] / "object", root["success"][i]["object"], "no object '" + obj + "' in the scene");
+  }
+
   if (root["camera"]) {
     const YAML::Node g = root["camera"];
     const Ctx cg = c / "camera";

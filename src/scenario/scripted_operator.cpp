@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "touch/region.h"
 
@@ -13,8 +14,9 @@ const char* kStrokeFinger = "__stroke";
 const char* kTapFinger = "__tap";
 }  // namespace
 
-ScriptedOperator::ScriptedOperator(const std::vector<Step>& steps, double rate_hz, double tilt_alpha)
-    : steps_(steps), dt_s_(1.0 / rate_hz), tilt_filter_(tilt_alpha) {}
+ScriptedOperator::ScriptedOperator(const std::vector<Step>& steps, double rate_hz, double tilt_alpha,
+                                   ObjectLocator locate)
+    : steps_(steps), locate_(std::move(locate)), dt_s_(1.0 / rate_hz), tilt_filter_(tilt_alpha) {}
 
 void ScriptedOperator::press(const std::string& name, double u, double v) {
   Finger f;
@@ -34,6 +36,14 @@ void ScriptedOperator::press(const std::string& name, double u, double v) {
 void ScriptedOperator::begin(const Step& s, double t, const touch::Region& region,
                              std::vector<OperatorEvent>& out) {
   motion_ = Motion{};
+  // World xy of a step point: as given, or relative to where its object is now.
+  auto world = [&](const std::string& finger, const std::array<double, 2>& p) {
+    auto on = s.on_object.find(finger);
+    if (on == s.on_object.end()) return p;
+    const auto at = locate_ ? locate_(on->second) : std::nullopt;
+    if (!at) throw std::runtime_error("the operator cannot find object '" + on->second + "'");
+    return std::array<double, 2>{(*at)[0] + p[0], (*at)[1] + p[1]};
+  };
   auto pad = [&](const std::array<double, 2>& w) {
     const auto p = touch::worldToPad(region, w[0], w[1]);
     return std::array<double, 2>{clamp01(p[0]), clamp01(p[1])};
@@ -41,7 +51,7 @@ void ScriptedOperator::begin(const Step& s, double t, const touch::Region& regio
   switch (s.kind) {
     case Step::Down:
       for (const auto& [name, w] : s.points) {
-        const auto p = pad(w);
+        const auto p = pad(world(name, w));
         press(name, p[0], p[1]);
       }
       break;
@@ -55,7 +65,7 @@ void ScriptedOperator::begin(const Step& s, double t, const touch::Region& regio
         motion_.from[name] = {it->second.u, it->second.v};
         // A lifted finger stays lifted: the world target is on the floor plane, the
         // height the finger was raised to is kept as the same pad-v offset.
-        const auto p = pad(w);
+        const auto p = pad(world(name, w));
         motion_.to[name] = {p[0], clamp01(p[1] + it->second.raise_dv)};
       }
       break;

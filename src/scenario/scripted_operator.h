@@ -6,6 +6,7 @@
 // frames, so the application sees them between the right two frames.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -24,9 +25,13 @@ struct OperatorEvent {
   bool on = true;
 };
 
+// Where an object is now (world xy), for steps that touch or drag relative to one.
+using ObjectLocator = std::function<std::optional<std::array<double, 2>>(const std::string&)>;
+
 class ScriptedOperator {
  public:
-  ScriptedOperator(const std::vector<Step>& steps, double rate_hz, double tilt_alpha = 0.1);
+  ScriptedOperator(const std::vector<Step>& steps, double rate_hz, double tilt_alpha = 0.1,
+                   ObjectLocator locate = nullptr);
 
   // Events of every pad sample at times <= t_s not yet taken, oldest first.
   std::vector<OperatorEvent> advance(double t_s, const touch::Region& region);
@@ -51,6 +56,7 @@ class ScriptedOperator {
   touch::TouchFrame snapshot(double t) const;
 
   std::vector<Step> steps_;
+  ObjectLocator locate_;
   double dt_s_;
   size_t step_ = 0;
   bool step_started_ = false;

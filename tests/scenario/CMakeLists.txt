@@ -1,6 +1,6 @@
 sticky_add_test(test_scenario
   SOURCES test_scenario_files.cpp test_operator.cpp test_scenario_runs.cpp
-  LIBS sticky_scenario sticky_touch_io)
+  LIBS sticky_scenario sticky_touch_io nlohmann_json::nlohmann_json mujoco::mujoco)
 
 # Every scenario on its default seed, through the command line users run: exit 0
 # means the task succeeded. New scenario files are picked up at configure time.

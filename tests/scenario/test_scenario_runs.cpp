@@ -1,10 +1,15 @@
 // Running scenarios: determinism by bytes, and real MP4s checked with ffprobe.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <fstream>
 #include <memory>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <mujoco/mujoco.h>
 
 #include "scenario/run.h"
 #include "scenario/scenario_file.h"
@@ -58,4 +63,43 @@ TEST_CASE("runs: a video has the right frame count and size (ffprobe)", "[scenar
   REQUIRE(std::fgets(line, sizeof line, p.get()));
   CHECK(std::string(line) == "h264,320,180," + std::to_string(expected) + "\n");
   std::remove(o.video_path.c_str());
+}
+
+TEST_CASE("runs: teleop trace tips are MuJoCo's sites for the trace's qpos in the saved scene",
+          "[scenario][teleop]") {
+  ScenarioDef def = loadScenario(kDir + "teleop/gather_push_book.yaml");
+  def.time_limit_s = 1.5;  // enough for the fingers to come down
+  RunOptions o;
+  o.trace_path = "test_teleop_trace.jsonl";
+  o.save_scene_path = "test_teleop_scene.xml";
+  runScenario(def, o);
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(o.save_scene_path.c_str(), nullptr, err, sizeof err);
+  REQUIRE(m);
+  mjData* d = mj_makeData(m);
+  std::ifstream in(o.trace_path);
+  std::string line;
+  int lines = 0;
+  double worst = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    const auto q = j.at("qpos").get<std::vector<double>>();
+    REQUIRE(static_cast<int>(q.size()) == m->nq);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = q[static_cast<size_t>(i)];
+    mj_kinematics(m, d);
+    for (const auto& [finger, p] : j.at("tips").items()) {
+      static const std::map<std::string, std::string> kSite = {
+          {"thumb", "rh_thtip"}, {"index", "rh_fftip"}, {"middle", "rh_mftip"}, {"ring", "rh_rftip"}, {"little", "rh_lftip"}};
+      const int site = mj_name2id(m, mjOBJ_SITE, kSite.at(finger).c_str());
+      REQUIRE(site >= 0);
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(d->site_xpos[3 * site + k] - p[static_cast<size_t>(k)].get<double>()));
+    }
+    ++lines;
+  }
+  CHECK(lines == 75);  // one per 50 Hz control step
+  CHECK(worst < 1e-9);  // the same computation on the same numbers, through a text file
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  std::remove(o.trace_path.c_str());
+  std::remove(o.save_scene_path.c_str());
 }

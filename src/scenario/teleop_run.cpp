@@ -1,0 +1,228 @@
+#include "scenario/teleop_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "render/offscreen_context.h"
+#include "render/scene_renderer.h"
+#include "render/video_writer.h"
+#include "scenario/criteria_eval.h"
+#include "scenario/progress.h"
+#include "scenario/scripted_operator.h"
+#include "teleop/teleop_app.h"
+
+namespace sticky::scenario {
+
+namespace {
+
+using teleop::TeleopApp;
+
+struct ObjectStart {
+  int body = -1;
+  std::array<double, 3> pos{};
+  double yaw = 0;
+};
+
+double yawOf(const mjData* d, int body) {
+  const double* q = d->xquat + 4 * body;
+  return std::atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3]));
+}
+
+double wrapPi(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+struct Tracker {  // run-long bookkeeping the measures need
+  double stall_run_s = 0, longest_stall_s = 0;
+  double max_ik_error = 0;
+};
+
+render::Overlay teleopOverlay(const TeleopApp& app, const touch::TouchFrame& frame) {
+  render::Overlay ov;
+  const auto& r = app.region().region;
+  ov.regions.push_back({{r.center[0], r.center[1], r.center[2]}, r.half_x, r.half_y, {1.0f, 0.85f, 0.1f, 1.0f}});
+  for (const auto& t : frame.touches) {
+    render::Overlay::Disk disk;
+    const auto p = touch::padToWorld(r, t.u, t.v);
+    disk.center = {p[0], p[1], p[2]};
+    disk.radius = 0.008;
+    ov.touches.push_back(disk);
+  }
+  const auto& ik = app.ik();
+  for (int f = 0; f < teleop::kFingers; ++f) {
+    if (!ik.active[static_cast<size_t>(f)]) continue;
+    render::Overlay::Marker mk;
+    const auto& p = ik.target[static_cast<size_t>(f)];
+    mk.center = {p.x(), p.y(), p.z()};
+    mk.radius = 0.005;
+    ov.markers.push_back(mk);
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "t\nIK error\nfingers\nstalled");
+  ov.text_left = buf;
+  int active = 0;
+  for (bool a : ik.active) active += a ? 1 : 0;
+  std::snprintf(buf, sizeof buf, "%.2f s\n%.2f mm\n%d\n%s", app.time(), ik.error_m * 1000, active,
+                ik.stalled ? "yes" : "no");
+  ov.text_right = buf;
+  return ov;
+}
+
+}  // namespace
+
+RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  teleop::TeleopSettings s;
+  s.scene.robot = true;
+  s.scene.table = def.scene.table;
+  for (const ObjectPiece& o : def.scene.objects) {
+    teleop::ObjectPlacement p;
+    p.name = o.name;
+    p.pos = o.pos;
+    p.quat = {std::cos(o.yaw_rad / 2), 0, 0, std::sin(o.yaw_rad / 2)};
+    p.at_home = false;
+    s.scene.objects.push_back(p);
+  }
+  if (def.scene.region) {
+    s.region.center = def.scene.region->center;
+    s.region.half_x_m = def.scene.region->half_x;
+    s.region.half_y_m = def.scene.region->half_y;
+    s.region.clamp_to_pad = false;
+  }
+  TeleopApp app(s);
+  const mjModel* m = app.model();
+  if (!opt.save_scene_path.empty()) {
+    std::string err;
+    if (!app.saveScene(opt.save_scene_path, &err)) throw std::runtime_error("cannot save scene: " + err);
+  }
+  mj_forward(m, app.data());
+  std::map<std::string, ObjectStart> start;
+  for (const ObjectPiece& o : def.scene.objects) {
+    ObjectStart st;
+    st.body = mj_name2id(m, mjOBJ_BODY, o.name.c_str());
+    if (st.body < 0) throw std::runtime_error("object '" + o.name + "' has no body in the scene");
+    for (int i = 0; i < 3; ++i) st.pos[static_cast<size_t>(i)] = app.data()->xpos[3 * st.body + i];
+    st.yaw = yawOf(app.data(), st.body);
+    start[o.name] = st;
+  }
+  const ObjectLocator locate = [&](const std::string& name) -> std::optional<std::array<double, 2>> {
+    auto it = start.find(name);
+    if (it == start.end()) return std::nullopt;
+    const double* p = app.data()->xpos + 3 * it->second.body;
+    return std::array<double, 2>{p[0], p[1]};
+  };
+  ScriptedOperator op(def.steps, def.pad_rate_hz, 0.1, locate);
+  std::unique_ptr<touch::ScriptedTrack> track;
+  if (def.track) track = std::make_unique<touch::ScriptedTrack>(*def.track);
+
+  Tracker tracker;
+  const MeasureFn measure = [&](const Criterion& c) -> double {
+    const mjData* d = app.data();
+    const std::string& k = c.measure;
+    if (k == "longest_stall_s") return tracker.longest_stall_s;
+    if (k == "ik_error") return c.at_s || c.during_s ? app.ik().error_m : tracker.max_ik_error;
+    if (k == "finite") {
+      for (int i = 0; i < m->nq; ++i)
+        if (!std::isfinite(d->qpos[i])) return 0.0;
+      return 1.0;
+    }
+    const ObjectStart& o = start.at(c.object);
+    const double* p = d->xpos + 3 * o.body;
+    if (k == "object_goal_distance") return std::hypot(p[0] - c.goal[0], p[1] - c.goal[1]);
+    if (k == "object_displacement") return std::hypot(p[0] - o.pos[0], p[1] - o.pos[1]);
+    if (k == "object_rise") return p[2] - o.pos[2];
+    if (k == "object_yaw_deg") return wrapPi(yawOf(d, o.body) - o.yaw) * 180 / M_PI;
+    if (k == "tip_object_distance") {  // the nearest fingertip site to the object's origin
+      double best = 1e300;
+      for (int f = 0; f < teleop::kFingers; ++f) {
+        const double* t = d->site_xpos + 3 * app.ikModel().view.tip_site[static_cast<size_t>(f)];
+        best = std::min(best, std::sqrt((t[0] - p[0]) * (t[0] - p[0]) + (t[1] - p[1]) * (t[1] - p[1]) +
+                                        (t[2] - p[2]) * (t[2] - p[2])));
+      }
+      return best;
+    }
+    return std::nan("");  // a cloth measure in a teleop scenario
+  };
+  CriteriaEval eval(def.criteria);
+
+  std::unique_ptr<render::OffscreenContext> gl;
+  std::unique_ptr<render::SceneRenderer> renderer;
+  std::unique_ptr<render::VideoWriter> video;
+  std::vector<std::uint8_t> rgb;
+  if (!opt.video_path.empty()) {
+    gl = std::make_unique<render::OffscreenContext>(64, 64);
+    render::RendererSettings rs;
+    rs.width = opt.width;
+    rs.height = opt.height;
+    // The renderer raises the model's offscreen buffer size: a visual field only,
+    // which no physics reads, so the app's model may be written here.
+    renderer = std::make_unique<render::SceneRenderer>(const_cast<mjModel*>(m), rs);
+    renderer->setCamera(def.camera);
+    render::VideoSettings vs;
+    vs.width = opt.width;
+    vs.height = opt.height;
+    vs.fps = opt.fps;
+    video = std::make_unique<render::VideoWriter>(opt.video_path, vs);
+  }
+  std::unique_ptr<std::ofstream> trace;
+  if (!opt.trace_path.empty()) {
+    trace = std::make_unique<std::ofstream>(opt.trace_path);
+    if (!*trace) throw std::runtime_error("cannot write trace " + opt.trace_path);
+  }
+
+  const double dt = s.ik.dt_s;
+  const long n_steps = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
+  Progress progress(opt.progress);
+  double next_video_t = 0;
+  touch::TouchFrame latest;
+  for (long k = 0; k <= n_steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    eval.sample(t, measure);
+    if (video && t >= next_video_t - 1e-9) {
+      renderer->render(app.data(), teleopOverlay(app, latest));
+      renderer->readRgb(rgb);
+      video->write(rgb.data());
+      next_video_t += 1.0 / opt.fps;
+    }
+    if (k == n_steps) break;
+    // Input: every frame up to now; the control step sees the latest.
+    bool fresh = false;
+    if (track) {
+      for (auto& f : track->take(t)) latest = f, fresh = true;
+    } else {
+      for (auto& e : op.advance(t, app.region().region))
+        if (e.frame) latest = *e.frame, fresh = true;
+    }
+    app.step(fresh ? &latest : nullptr);
+    if (trace) *trace << app.traceLine() << '\n';
+    const auto& ik = app.ik();
+    tracker.stall_run_s = ik.stalled ? tracker.stall_run_s + dt : 0.0;
+    tracker.longest_stall_s = std::max(tracker.longest_stall_s, tracker.stall_run_s);
+    bool any = false;
+    for (bool a : ik.active) any = any || a;
+    if (any) tracker.max_ik_error = std::max(tracker.max_ik_error, ik.error_m);
+    progress.update(t + dt, def.time_limit_s);
+  }
+  RunResult result;
+  result.scenario = def.name;
+  result.file = def.file;
+  result.seed = def.seed;
+  result.values = def.values;
+  result.criteria = eval.finish(measure);
+  result.success = true;
+  for (const auto& c : result.criteria) result.success = result.success && c.pass;
+  result.sim_time_s = static_cast<double>(n_steps) * dt;
+  if (video) {
+    video->close();
+    result.video_frames = video->frames();
+  }
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return result;
+}
+
+}  // namespace sticky::scenario
