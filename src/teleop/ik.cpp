@@ -454,6 +454,7 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
   ikForward(k, d, q.data());
   double worst = 0;
   double E = tipErrorSq(d, act, &worst);
+  const double E_stage1 = E;
   const Eigen::Index m = 3 * nact;
 
   // ---- stage 2: damped least squares with the palm-roll task in the nullspace
@@ -634,7 +635,9 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
       d.stalled = true;
       std::array<double, kVars> half{};
       for (size_t i = 0; i < kVars; ++i) half[i] = q_stage1[i] + 0.5 * (q[i] - q_stage1[i]);
-      if (!collides(half)) q = half;
+      ikForward(k, d, half.data());
+      const bool half_ok = tipErrorSq(d, act, nullptr) <= E_stage1;  // keep the error monotone
+      if (half_ok && !collides(half)) q = half;
       else if (q_stage1 != q0 && !collides(q_stage1)) q = q_stage1;
       else q = q0;
     }
