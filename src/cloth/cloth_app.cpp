@@ -106,7 +106,13 @@ void ClothApp::touchDown(const touch::Touch& t, double t_s) {
       stroke_valid_ = false;  // a second finger: not a single continuous stroke
     }
   } else if (mode_ == ClothMode::Manipulate) {
-    f.anchor = createAnchor(world_.anchors, AnchorKind::Finger, toFloat(f.p), finger_radius_m_);
+    float radius = finger_radius_m_;
+    if (settings_.radius_from_touch_area && t.area && std::isfinite(*t.area) && *t.area > 0) {
+      const double region_area = 4.0 * region_.half_x * region_.half_y;
+      radius = std::clamp(static_cast<float>(std::sqrt(*t.area * region_area / M_PI)),
+                          0.25f * finger_radius_m_, 4.0f * finger_radius_m_);
+    }
+    f.anchor = createAnchor(world_.anchors, AnchorKind::Finger, toFloat(f.p), radius);
     stickParticles(world_.model, world_.state, world_.anchors, f.anchor,
                    top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers);
   }
@@ -273,8 +279,8 @@ std::vector<FingerView> ClothApp::fingers() const {
     FingerView v;
     v.uid = f.uid;
     v.p = toFloat(f.p);
-    v.radius = finger_radius_m_;
     const Anchor* a = findAnchor(world_.anchors, f.anchor);
+    v.radius = a ? a->radius : finger_radius_m_;
     v.stuck = a ? a->stuck : 0;
     v.lifting = f.lifting;
     v.pinched = f.pinched;

@@ -33,6 +33,11 @@ struct ClothAppSettings {
   float cloth_density_kg_m2 = 0.2f;   // areal density of drawn cloths
   float layer_gap_m = 0.003f;         // a drawn cloth starts this far above cloth under it
   float finger_radius_m = 0.03f;      // sticky finger capture radius (a few particles wide)
+  // When a touch reports its contact area (Touch::area, fraction of the pad), use the
+  // radius of a disc of that area in the capture region instead (§2.4.1's "more
+  // accurate" option), clamped to [0.25, 4] x finger_radius_m. Off: the thesis's
+  // adjustable fixed radius.
+  bool radius_from_touch_area = false;
   float pin_radius_m = 0.015f;        // pin capture radius
   // Two or more fingers over cloth closer than this (xy, m) pinch-lift (§2.2.3); the
   // group holds until they part past pinch_release_factor times it.

@@ -193,3 +193,27 @@ TEST_CASE("determinism: the same touches give the identical state hash", "[cloth
   const auto h1 = run();
   CHECK(h1 == run());
 }
+
+TEST_CASE("finger radius from the touch's contact area, when enabled", "[cloth][app]") {
+  auto stuckWith = [](bool from_area, double area) {
+    ClothAppSettings st;
+    st.radius_from_touch_area = from_area;
+    ClothApp app(st);
+    app.addCloth(flatCloth(0, 0, 0.4, 0.4));
+    touch::TouchFrame f;
+    touch::Touch t;
+    t.uid = 1;
+    t.u = t.v = 0.5;
+    t.area = area;
+    f.touches.push_back(t);
+    app.ingest(f);
+    return app.fingers()[0];
+  };
+  const FingerView fixed = stuckWith(false, 0.02);
+  CHECK(fixed.radius == Approx(0.03f));
+  // 2% of a 1 m x 0.75 m region: a disc of 0.015 m^2, radius 0.069 m.
+  const FingerView big = stuckWith(true, 0.02);
+  CHECK(big.radius == Approx(std::sqrt(0.02 * 0.75 / M_PI)).epsilon(1e-5));
+  CHECK(big.stuck > 3 * fixed.stuck);
+  CHECK(stuckWith(true, 1e-9).radius == Approx(0.25f * 0.03f));  // clamped
+}
