@@ -5,6 +5,7 @@ add_library(sticky_bench STATIC
   touch_bench.cpp
   cloth_bench.cpp
   ik_bench.cpp
+  render_bench.cpp
 )
 target_include_directories(sticky_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sticky_bench
@@ -13,4 +14,5 @@ target_link_libraries(sticky_bench
 target_link_libraries(sticky_bench PRIVATE sticky_cloth mujoco::mujoco)
 find_package(orocos_kdl REQUIRED)  # Debian liborocos-kdl-dev: the IK suite's peer
 target_link_libraries(sticky_bench PRIVATE sticky_teleop ${orocos_kdl_LIBRARIES})
+target_link_libraries(sticky_bench PRIVATE sticky_render)
 sticky_target(sticky_bench)

@@ -6,13 +6,14 @@ namespace sticky::bench {
 std::vector<Row> runTouchBench(const SuiteOptions&);  // touch_bench.cpp
 std::vector<Row> runClothBench(const SuiteOptions&);  // cloth_bench.cpp
 std::vector<Row> runIkBench(const SuiteOptions&);     // ik_bench.cpp
-// Suites of later modules are added here as they land (cloth_bench.cpp, ik_bench.cpp).
+std::vector<Row> runRenderBench(const SuiteOptions&); // render_bench.cpp
 
 const std::vector<Suite>& suites() {
   static const std::vector<Suite> all = {
       {"touch", runTouchBench},
       {"cloth", runClothBench},
       {"ik", runIkBench},
+      {"render", runRenderBench},
   };
   return all;
 }

@@ -1,10 +1,11 @@
-// The default demo. Until scenarios exist it replays the bundled touch recording
-// (a two-finger pinch and a tilt, recorded from a TUIO sender) and prints its frames.
+// The default demo: the default teleop scenario rendered to out/demo.mp4. Until a
+// pick-and-place scenario lands, the demo is the gather-push of a book.
 #include <cstdio>
+#include <filesystem>
 
 #include "app/commands.h"
-#include "app/monitor.h"
-#include "touch/tuio/replay.h"
+#include "scenario/run.h"
+#include "scenario/scenario_file.h"
 
 #ifndef STICKY_SOURCE_DIR
 #define STICKY_SOURCE_DIR "."
@@ -13,15 +14,17 @@
 namespace sticky::app {
 
 int runDefaultDemo() {
-  const std::string path = std::string(STICKY_SOURCE_DIR) + "/scenarios/recordings/demo_pinch.osc";
-  std::printf("sticky demo: replaying %s (scenarios and video are not built yet)\n", path.c_str());
-  const touch::tuio::ReplayResult r = touch::tuio::replayFile(path, {});
-  Monitor monitor("", true);
-  for (const auto& f : r.frames) monitor.onFrame(f);
-  monitor.flush();
-  std::printf("sticky demo: %zu frames over %.2f s; %s\n", r.frames.size(), r.end_s,
-              r.stats.summary().c_str());
-  return 0;
+  const std::string path = std::string(STICKY_SOURCE_DIR) + "/scenarios/teleop/gather_push_book.yaml";
+  std::filesystem::create_directories("out");
+  scenario::RunOptions opt;
+  opt.video_path = "out/demo.mp4";
+  std::printf("sticky demo: %s -> %s\n", path.c_str(), opt.video_path.c_str());
+  std::fflush(stdout);
+  const scenario::RunResult r = scenario::runScenario(scenario::loadScenario(path), opt);
+  std::printf("%s\n", scenario::verdictLine(r).c_str());
+  std::printf("sticky demo: wrote %s (%d frames); try `tools/sticky run --help`\n", opt.video_path.c_str(),
+              r.video_frames);
+  return r.success ? 0 : 1;
 }
 
 }  // namespace sticky::app
