@@ -6,6 +6,11 @@ include(Catch)
 add_library(sticky_catch_main STATIC catch_main.cpp)
 target_link_libraries(sticky_catch_main PUBLIC Catch2::Catch2)
 sticky_target(sticky_catch_main)
+# GCC 12 reports a false maybe-uninitialized inside <regex> (used by Catch2's main)
+# when the sanitizers are on; that is Catch2's code, not ours.
+if(STICKY_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(sticky_catch_main PRIVATE -Wno-maybe-uninitialized)
+endif()
 
 # sticky_add_test(NAME SOURCES... LIBS libs...): one test program of Catch2 cases.
 function(sticky_add_test name)
