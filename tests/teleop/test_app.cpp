@@ -221,8 +221,17 @@ TEST_CASE("TeleopApp: touches drive the registered fingertips onto their targets
     CHECK((sim - app.ik().target[fi]).norm() < tol);
   }
   WarningGuard::checkData(app.data());
-  // Trace line: the DESIGN.md fields.
+  // Trace line: the DESIGN.md fields; its tips are MuJoCo's sites for its qpos.
   const auto j = nlohmann::json::parse(app.traceLine());
+  {
+    DataPtr check(mj_makeData(app.model()));
+    const auto qpos = j["qpos"].get<std::vector<double>>();
+    std::copy(qpos.begin(), qpos.end(), check->qpos);
+    mj_kinematics(app.model(), check.get());
+    const auto thumb = j["tips"]["thumb"].get<std::vector<double>>();
+    const double* p = check->site_xpos + 3 * app.ikModel().view.tip_site[kThumb];
+    for (int i = 0; i < 3; ++i) CHECK(thumb[static_cast<size_t>(i)] == Approx(p[i]).margin(1e-9));
+  }
   CHECK(j["qpos"].size() == static_cast<size_t>(app.model()->nq));
   CHECK(j["targets"].size() == 3);
   CHECK(j["tips"].size() == 5);
