@@ -281,3 +281,27 @@ TEST_CASE("TeleopApp runs a scripted track and writes one trace line per control
   CHECK(m->nq == app.model()->nq);
   mj_deleteModel(m);
 }
+
+TEST_CASE("TeleopApp is deterministic: the same track gives the same trace, byte for byte", "[app]") {
+  sticky::touch::TrackDef def;
+  sticky::touch::TrackTouch a;
+  a.id = 1;
+  a.keys = {{0.0, 0.40, 0.60}, {0.6, 0.50, 0.50}, {1.2, 0.99, 0.50}};  // ends in the margin
+  sticky::touch::TrackTouch b;
+  b.id = 2;
+  b.keys = {{0.2, 0.60, 0.40}, {1.6, 0.70, 0.35}};
+  def.touches = {a, b};
+  def.tilt = {{0.0, 0.0}, {1.0, 0.4}};
+  auto once = [&] {
+    sticky::touch::ScriptedTrack track(def);
+    TeleopSettings s;
+    s.scene.objects.push_back({"pill_bottle"});
+    TeleopApp app(s);
+    std::ostringstream trace;
+    app.run(track, 2.5, &trace);
+    return trace.str();
+  };
+  const std::string first = once();
+  CHECK(first.size() > 1000);
+  CHECK(first == once());
+}
