@@ -419,14 +419,19 @@ bool ikMayCollide(const IkModel& k, IkData& d, const double* vars, double margin
   return false;
 }
 
-void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
+namespace {
+
+// One control step. Fingers in `hold` keep their pose and their targets are dropped
+// (the collision fallback's re-solve); allow_resolve is false inside that re-solve.
+void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const std::array<bool, kFingers>& hold,
+              bool allow_resolve) {
   d.stalled = false;
   d.clamped = 0;
   d.iterations_used = 0;
   std::array<bool, kFingers> act{};
   int nact = 0;
   for (size_t f = 0; f < kFingers; ++f) {
-    act[f] = d.active[f] && finite3(d.target[f]);
+    act[f] = d.active[f] && finite3(d.target[f]) && !hold[f];
     nact += act[f] ? 1 : 0;
   }
   std::array<double, kVars> q0 = d.q, step{};
@@ -444,6 +449,8 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
       d.fixed[i] = true;
     } else if (q0[i] > k.hi[i]) {
       q[i] = std::max(k.hi[i], q0[i] - step[i]);
+      d.fixed[i] = true;
+    } else if (f >= 0 && hold[static_cast<size_t>(f)]) {  // held where it is
       d.fixed[i] = true;
     } else if (f >= 0 && !act[static_cast<size_t>(f)]) {  // inactive finger: back to rest
       q[i] = q0[i] + std::max(-step[i], std::min(step[i], k.rest[i] - q0[i]));
@@ -613,9 +620,11 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
 
   // ---- stage 3: collision check of the whole step (§3.4) on the scratch data. A step
   // that makes a forbidden contact (new, or deeper than at q0 by the slack) is not
-  // taken; we then try half of the solver's step, then only stage 1 (limit recovery,
-  // released fingers going to rest), so a robot that starts in contact can still back
-  // out; failing all three it holds q0. Any rejection reports a stall.
+  // taken; we then try a re-solve with the fingers in the new contacts held (their
+  // targets dropped), the step with those fingers held, half of the solver's step, and
+  // only stage 1 (limit recovery, released fingers going to rest), so the free fingers
+  // carry on and a robot that starts in contact can still back out; failing all it
+  // holds q0. Any rejection reports a stall.
   if (s.check_collisions && q != q0) {
     bool base_ready = false;
     auto collides = [&](const std::array<double, kVars>& cand) {
@@ -633,11 +642,42 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
     };
     if (collides(q)) {
       d.stalled = true;
+      // Fingers in the new forbidden contacts keep their pose; the rest takes the step.
+      std::array<bool, kFingers> frozen{};
+      bool any_frozen = false;
+      for (const auto& c : d.cand_contacts) {
+        bool known = false;
+        for (const auto& b : d.base_contacts)
+          if ((b.g1 == c.g1 && b.g2 == c.g2) || (b.g1 == c.g2 && b.g2 == c.g1)) known = c.dist >= b.dist - s.penetration_slack_m;
+        if (known) continue;
+        for (int g : {c.g1, c.g2}) {
+          const int f = k.view.geom_finger[static_cast<size_t>(g)];
+          if (f >= 0) frozen[static_cast<size_t>(f)] = any_frozen = true;
+        }
+      }
+      std::array<double, kVars> part = q;
+      for (size_t i = 0; i < kVars; ++i) {
+        const int f = k.var_finger[i];
+        if (f >= 0 && frozen[static_cast<size_t>(f)]) part[i] = q_stage1[i];
+      }
+      ikForward(k, d, part.data());
+      const bool part_ok = any_frozen && tipErrorSq(d, act, nullptr) <= E_stage1;
       std::array<double, kVars> half{};
       for (size_t i = 0; i < kVars; ++i) half[i] = q_stage1[i] + 0.5 * (q[i] - q_stage1[i]);
       ikForward(k, d, half.data());
       const bool half_ok = tipErrorSq(d, act, nullptr) <= E_stage1;  // keep the error monotone
-      if (half_ok && !collides(half)) q = half;
+      bool resolved = false;
+      if (any_frozen && allow_resolve) {
+        // Re-solve without the stalled fingers' targets, those fingers held.
+        d.q = q0;
+        stepImpl(k, d, s, frozen, false);
+        resolved = !d.stalled && d.q != q0;
+        if (resolved) q = d.q;
+        d.stalled = true;
+      }
+      if (resolved) {
+      } else if (part_ok && !collides(part)) q = part;
+      else if (half_ok && !collides(half)) q = half;
       else if (q_stage1 != q0 && !collides(q_stage1)) q = q_stage1;
       else q = q0;
     }
@@ -648,6 +688,24 @@ void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
   d.error_m = worst;
   d.rms_error_m = nact > 0 ? std::sqrt(E / nact) : 0.0;
   d.roll_rad = ikPalmRoll(k, d);
+}
+
+}  // namespace
+
+void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
+  stepImpl(k, d, s, std::array<bool, kFingers>{}, true);
+  // Outputs over the caller's active set (a re-solve may have dropped fingers).
+  std::array<bool, kFingers> act{};
+  int nact = 0;
+  for (size_t f = 0; f < kFingers; ++f) {
+    act[f] = d.active[f] && finite3(d.target[f]);
+    nact += act[f] ? 1 : 0;
+  }
+  ikForward(k, d, d.q.data());
+  double worst = 0;
+  const double E = tipErrorSq(d, act, &worst);
+  d.error_m = worst;
+  d.rms_error_m = nact > 0 ? std::sqrt(E / nact) : 0.0;
 }
 
 }  // namespace sticky::teleop

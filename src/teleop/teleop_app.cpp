@@ -1,5 +1,6 @@
 #include "teleop/teleop_app.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,11 @@ void TeleopApp::init() {
   ikSyncWorld(*ik_, *ikd_, d_.get());
   region_ = makeControlRegion(s_.region);
   substeps_ = std::max(1, static_cast<int>(std::lround(s_.ik.dt_s / m_->opt.timestep)));
+}
+
+void TeleopApp::raiseRegion(double dz_m) {
+  double& z = region_.region.center[2];
+  z = std::min(s_.region.z_max_m, std::max(s_.region.z_min_m, z + dz_m));
 }
 
 void TeleopApp::step(const touch::TouchFrame* frame) {

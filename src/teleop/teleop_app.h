@@ -38,6 +38,12 @@ class TeleopApp {
   // max_time_s; writes one trace line per control step when trace is given.
   void run(touch::TouchSource& source, double max_time_s, std::ostream* trace = nullptr);
 
+  // Live hot-keys. reRegister: forget the finger assignment; the next step assigns
+  // the current touches afresh in uid order. raiseRegion: moves the control region
+  // along z by dz_m, kept within [region.z_min_m, region.z_max_m].
+  void reRegister() { reg_ = Registration{}; }
+  void raiseRegion(double dz_m);
+
   // The DESIGN.md teleop trace line of the current state (no newline).
   std::string traceLine() const;
   // Writes the scene as MJCF: the composed XML when the app built the scene, else

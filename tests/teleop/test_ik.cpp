@@ -215,7 +215,9 @@ TEST_CASE("outstretched (singular) arm and unreachable targets: bounded steps, n
     err.push_back(d.rms_error_m);
   }
   CHECK(err.back() <= e0);                               // moved towards the targets
-  CHECK(std::abs(err[249] - err[229]) < 1e-3);           // ...and stopped (settled to 1 mm)
+  // ...and nearly stopped: at most a creep along the reach boundary (fingers whose
+  // contact stalled held, the rest re-solved), under 0.25 mm per step at the end.
+  CHECK(std::abs(err[249] - err[229]) < 5e-3);
 }
 
 TEST_CASE("non-finite targets are ignored, never propagated", "[ik]") {
@@ -399,4 +401,28 @@ TEST_CASE("a released finger returns to its rest posture at its velocity limit",
     CHECK(maxStepRatio(*c.ik, before, d.q, s.dt_s) <= 1.0 + 1e-9);
   }
   for (size_t v = ff0; v < ff0 + 3; ++v) CHECK(d.q[v] == Approx(c.ik->rest[v]).margin(1e-12));
+}
+
+TEST_CASE("fingers in a stalled contact hold while the rest of the hand carries on", "[ik]") {
+  Context c = makeContext();  // with the table
+  const IkSettings s;
+  IkData& d = *c.ikd;
+  ikForward(*c.ik, d, d.q.data());
+  d.active.fill(false);
+  d.active[kThumb] = d.active[kIndex] = d.active[kRing] = true;
+  d.target[kIndex] = d.tip[kIndex];
+  // The thumb is sent 6 cm down, through the table top: its middle phalanx would hit
+  // the table (a forbidden contact), so the thumb stalls...
+  d.target[kThumb] = d.tip[kThumb] - Eigen::Vector3d(0, 0, 0.06);
+  // ...while the ring has a reachable target.
+  d.target[kRing] = d.tip[kRing] + Eigen::Vector3d(0.008, -0.006, 0.004);
+  bool stalled = false;
+  for (int step = 0; step < 60; ++step) {
+    ikStep(*c.ik, d, s);
+    stalled = stalled || d.stalled;
+    CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
+  }
+  CHECK(stalled);
+  CHECK((d.tip[kRing] - d.target[kRing]).norm() < kConverged_m);   // the ring got there
+  CHECK((d.tip[kThumb] - d.target[kThumb]).norm() > 0.01);         // the thumb did not
 }
