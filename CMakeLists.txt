@@ -29,12 +29,13 @@ pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 
-# ---- Modules: app -> scenario -> {teleop, cloth, render} -> touch -------------
+# ---- Modules: app -> live -> scenario -> {teleop, cloth, render} -> touch -------------
 add_subdirectory(src/touch)
 add_subdirectory(src/cloth)
 add_subdirectory(src/teleop)
 add_subdirectory(src/render)
 add_subdirectory(src/scenario)
+add_subdirectory(src/live)
 add_subdirectory(bench)
 add_subdirectory(src/app)
 

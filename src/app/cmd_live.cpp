@@ -1,14 +1,21 @@
-// `sticky live`: a live session from TUIO touches on UDP.
+// `sticky live`: a live session from TUIO touches on UDP: the monitor, or the cloth
+// or teleop application in a window (mouse and TUIO input, hot-keys), headless
+// without a display, optionally recorded to a video.
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 #include <thread>
 
 #include "app/commands.h"
 #include "app/input_options.h"
+#include "app/live_options.h"
 #include "app/monitor.h"
+#include "live/cloth_scene.h"
+#include "live/live_loop.h"
+#include "live/teleop_scene.h"
 #include "touch/tuio/tuio_receiver.h"
 
 namespace sticky::app {
@@ -20,27 +27,27 @@ void onSignal(int) { g_interrupted = true; }
 
 struct LiveOptions {
   InputOptions input;
+  SceneOptions scene;
+  bool no_window = false;
+  std::string stats_path, info_path;
   touch::tuio::ReceiverSettings receiver;
   std::string allow_csv;
   double duration_s = 0;  // 0 = until interrupted
 };
 
+int runApp(LiveOptions& o);
+
 int runLive(LiveOptions& o) {
-  if (o.input.app_name != "monitor") {
-    std::fprintf(stderr, "sticky live: --app %s is not available yet (use --app monitor)\n",
-                 o.input.app_name.c_str());
-    return 2;
-  }
-  if (!o.input.video_path.empty()) {
-    std::fprintf(stderr, "sticky live: --video is not available yet\n");
-    return 2;
-  }
   o.receiver.allow.clear();
   std::stringstream ss(o.allow_csv);
   for (std::string a; std::getline(ss, a, ',');)
     if (!a.empty()) o.receiver.allow.push_back(a);
   o.receiver.tuio = o.input.tuio;
-
+  if (o.input.app_name != "monitor") return runApp(o);
+  if (!o.input.video_path.empty()) {
+    std::fprintf(stderr, "sticky live: --video needs --app cloth or teleop\n");
+    return 2;
+  }
   Monitor monitor(o.input.frames_path, !o.input.quiet);
   touch::tuio::TuioReceiver rx(o.receiver);
   std::fprintf(stderr, "sticky live: listening for TUIO on %s:%d%s\n", o.receiver.bind_address.c_str(),
@@ -60,17 +67,54 @@ int runLive(LiveOptions& o) {
   return 0;
 }
 
+// The cloth or teleop application: the scene from --scene, a window when a display
+// exists, the mouse sent to our own receiver over loopback (so an allow list also
+// admits 127.0.0.1), the fixed-rate loop.
+int runApp(LiveOptions& o) {
+  const scenario::ScenarioDef def = loadLiveScene(o.scene, o.input.app_name);
+  std::unique_ptr<live::LiveScene> scene;
+  if (o.input.app_name == "cloth") scene = std::make_unique<live::ClothScene>(def);
+  else scene = std::make_unique<live::TeleopScene>(def);
+  if (!o.receiver.allow.empty() && !o.no_window) o.receiver.allow.push_back("127.0.0.1");
+  Monitor monitor(o.input.frames_path, false);
+  touch::tuio::TuioReceiver rx(o.receiver);
+  std::fprintf(stderr, "sticky live: %s, listening for TUIO on %s:%d%s\n", o.input.app_name.c_str(),
+               o.receiver.bind_address.c_str(), rx.port(), o.duration_s > 0 ? "" : " (Ctrl-C, q or Esc to stop)");
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  live::LoopSettings ls;
+  ls.width = o.scene.width, ls.height = o.scene.height;
+  ls.duration_s = o.duration_s;
+  ls.window = !o.no_window;
+  ls.video_path = o.input.video_path;
+  ls.video_fps = o.scene.fps;
+  ls.stats_path = o.stats_path;
+  ls.info_path = o.info_path;
+  ls.tilt = o.input.tuio.tilt;
+  const live::LoopStats st = live::runLiveLoop(
+      *scene, rx, ls, [&](const touch::TouchFrame& f) { monitor.onFrame(f); monitor.flush(); }, g_interrupted);
+  rx.stop();
+  for (const auto& f : rx.take(rx.now())) monitor.onFrame(f);
+  monitor.flush();
+  std::fprintf(stderr, "sticky live: %s\nsticky live: %s\n", st.summary().c_str(), rx.stats().summary().c_str());
+  return 0;
+}
+
 }  // namespace
 
 Runner addLive(CLI::App& app) {
   auto o = std::make_shared<LiveOptions>();
   addInputOptions(app, o->input);
+  addSceneOptions(app, o->scene);
+  app.add_flag("--no-window", o->no_window, "run headless even when a display exists");
+  app.add_option("--stats", o->stats_path, "write frame rate and input-to-photon latency to FILE.json at the end");
+  app.add_option("--info", o->info_path, "write the window size and the pad corners' pixels to FILE.json");
   app.add_option("--bind", o->receiver.bind_address, "IPv4 address to listen on")->capture_default_str();
   app.add_option("--port", o->receiver.port, "UDP port")->check(CLI::Range(0, 65535))->capture_default_str();
   app.add_option("--allow", o->allow_csv, "accept packets only from these sender IPs (comma-separated)");
   app.add_option("--duration", o->duration_s, "stop after S seconds (default: run until Ctrl-C)")
       ->check(CLI::Range(0.0, 1e7));
-  app.add_option("--record", o->receiver.record_path, "record every received OSC message to FILE.osc (oscdump text)");
+  app.add_option("--record", o->receiver.record_path, "record every received OSC message (TUIO, the mouse as TUIO source \"mouse\", hot-keys as /sticky/key) to FILE.osc (oscdump text)");
   app.add_option("--max-packet", o->receiver.max_packet_bytes, "drop UDP packets larger than N bytes")
       ->check(CLI::Range(64, 65536))
       ->capture_default_str();

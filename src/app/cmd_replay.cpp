@@ -1,9 +1,17 @@
-// `sticky replay FILE.osc`: a recorded session through the same input path.
+// `sticky replay FILE.osc`: a recorded session through the same input path: the
+// monitor, or the cloth or teleop application headless (with the session's hot-keys
+// from its /sticky/key markers), optionally rendered to a video.
 #include <cstdio>
+#include <memory>
 
 #include "app/commands.h"
 #include "app/input_options.h"
+#include "app/live_options.h"
 #include "app/monitor.h"
+#include "live/cloth_scene.h"
+#include "live/key_log.h"
+#include "live/replay_video.h"
+#include "live/teleop_scene.h"
 #include "touch/tuio/replay.h"
 
 namespace sticky::app {
@@ -12,17 +20,34 @@ namespace {
 
 struct ReplayOptions {
   InputOptions input;
+  SceneOptions scene;
   std::string path;
 };
 
-int runReplay(const ReplayOptions& o) {
-  if (o.input.app_name != "monitor") {
-    std::fprintf(stderr, "sticky replay: --app %s is not available yet (use --app monitor)\n",
-                 o.input.app_name.c_str());
-    return 2;
-  }
+int runReplayApp(ReplayOptions& o) {
+  const scenario::ScenarioDef def = loadLiveScene(o.scene, o.input.app_name);
+  std::unique_ptr<live::LiveScene> scene;
+  if (o.input.app_name == "cloth") scene = std::make_unique<live::ClothScene>(def);
+  else scene = std::make_unique<live::TeleopScene>(def);
+  const touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio);
+  const std::vector<live::KeyEvent> keys = live::readKeyEvents(o.path);
+  Monitor monitor(o.input.frames_path, false);
+  for (const auto& f : r.frames) monitor.onFrame(f);
+  monitor.flush();
+  live::ReplayVideoSettings vs;
+  vs.video_path = o.input.video_path;
+  vs.width = o.scene.width, vs.height = o.scene.height, vs.fps = o.scene.fps;
+  const live::ReplayVideoResult out = live::replayScene(*scene, r, keys, vs);
+  std::fprintf(stderr, "sticky replay: %s %.3f s, %ld steps, %zu frames, %zu hot-keys, %d video frames, %s\n",
+               o.input.app_name.c_str(), out.sim_s, out.steps, r.frames.size(), keys.size(), out.video_frames,
+               r.stats.summary().c_str());
+  return 0;
+}
+
+int runReplay(ReplayOptions& o) {
+  if (o.input.app_name != "monitor") return runReplayApp(o);
   if (!o.input.video_path.empty()) {
-    std::fprintf(stderr, "sticky replay: --video is not available yet\n");
+    std::fprintf(stderr, "sticky replay: --video needs --app cloth or teleop\n");
     return 2;
   }
   const touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio);
@@ -41,6 +66,7 @@ Runner addReplay(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   addInputOptions(app, o->input);
+  addSceneOptions(app, o->scene);
   return [o] { return runReplay(*o); };
 }
 

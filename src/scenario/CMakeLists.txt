@@ -1,5 +1,6 @@
 # Scenarios: files, the scripted operator, running a task and judging it.
 add_library(sticky_scenario STATIC
+  app_setup.cpp
   cloth_run.cpp
   criteria_eval.cpp
   expression.cpp
@@ -7,6 +8,7 @@ add_library(sticky_scenario STATIC
   results.cpp
   run.cpp
   scenario_file.cpp
+  scene_overlay.cpp
   scripted_operator.cpp
   teleop_run.cpp
 )

@@ -13,9 +13,11 @@
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "scenario/app_setup.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
 #include "scenario/render_scene.h"
+#include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
 #include "teleop/scene.h"
 #include "touch/track.h"
@@ -163,79 +165,12 @@ double measure(const Criterion& k, const ClothApp& app, const Baseline& base, co
   throw std::logic_error("measure not handled: " + m);
 }
 
-render::Overlay clothOverlay(const ClothApp& app, const std::vector<std::vector<std::int32_t>>& tris) {
-  render::Overlay ov;
-  for (const auto& f : app.fingers()) {
-    render::Overlay::Disk d;
-    d.center = {f.p[0], f.p[1], std::max(0.0f, f.p[2]) + 0.008};  // drawn just above the cloth it holds
-    d.radius = f.radius;
-    d.rgba = f.pinched ? render::Rgba{1.0f, 0.4f, 0.9f, 1.0f} : render::Rgba{0.1f, 0.5f, 1.0f, 1.0f};
-    ov.touches.push_back(d);
-  }
-  for (const auto& p : app.pins()) {
-    render::Overlay::Marker mk;
-    mk.center = {p.p[0], p.p[1], p.p[2] + 0.01};
-    mk.radius = 0.008;
-    mk.rgba = {0.9f, 0.1f, 0.1f, 1.0f};
-    ov.markers.push_back(mk);
-  }
-  const auto& r = app.region();
-  ov.regions.push_back({{r.center[0], r.center[1], r.center[2]}, r.half_x, r.half_y, {1.0f, 0.85f, 0.1f, 1.0f}});
-  // One mesh per cloth, each lifted by a millimetre per layer for display only:
-  // stacked cloths share a height (there is no cloth-cloth collision) and would
-  // otherwise fight in the depth buffer.
-  static const render::Rgba kColors[] = {{0.85f, 0.35f, 0.25f, 1}, {0.25f, 0.55f, 0.85f, 1},
-                                         {0.35f, 0.7f, 0.35f, 1}, {0.85f, 0.7f, 0.25f, 1}};
-  const cloth::ClothWorld& w = app.world();
-  for (size_t c = 0; c < w.cloths.size(); ++c) {
-    render::MeshView mv;
-    mv.xyz = app.positions().data();
-    mv.n_vertices = static_cast<int>(app.positions().size() / 3);
-    mv.tri = tris[c].data();
-    mv.n_triangles = static_cast<int>(tris[c].size() / 3);
-    mv.front = kColors[c % 4];
-    mv.back = {mv.front[0] * 0.65f, mv.front[1] * 0.65f, mv.front[2] * 0.65f, 1};
-    mv.z_offset = 0.001f * static_cast<float>(w.cloths[c].layer);
-    ov.meshes.push_back(mv);
-  }
-  return ov;
-}
-
 }  // namespace
 
 RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
-  cloth::ClothAppSettings settings;
-  if (def.scene.region) settings.region = *def.scene.region;
-  ClothApp app(settings);
-  if (def.scene.region) app.setAspectOverride(def.scene.region->half_y / def.scene.region->half_x);
-  for (const ClothPiece& p : def.scene.cloths) {
-    cloth::GridDef g;
-    g.cols = p.particles[0];
-    g.rows = p.particles[1];
-    g.origin = {static_cast<float>(p.center[0] - p.size[0] / 2), static_cast<float>(p.center[1] - p.size[1] / 2),
-                static_cast<float>(p.z)};
-    g.edge_u = {static_cast<float>(p.size[0]), 0, 0};
-    g.edge_v = {0, static_cast<float>(p.size[1]), 0};
-    g.mass_kg = static_cast<float>(p.mass_kg);
-    if (p.tear_ratio)
-      for (int i = 0; i < 3; ++i) g.material.tear_ratio[static_cast<size_t>(i)] = static_cast<float>((*p.tear_ratio)[static_cast<size_t>(i)]);
-    if (p.stiffness)
-      for (int i = 0; i < 3; ++i) g.material.stiffness[static_cast<size_t>(i)] = static_cast<float>((*p.stiffness)[static_cast<size_t>(i)]);
-    if (!app.addCloth(g).valid()) throw std::runtime_error(def.file + ": a cloth could not be made");
-  }
-  for (const ShapePiece& s : def.scene.shapes) {
-    const std::array<float, 3> c{static_cast<float>(s.center[0]), static_cast<float>(s.center[1]), static_cast<float>(s.center[2])};
-    cloth::Collider col;
-    if (s.type == "sphere") col = cloth::sphereCollider(c, static_cast<float>(s.radius));
-    else if (s.type == "box")
-      col = cloth::boxCollider(c, {static_cast<float>(s.half[0]), static_cast<float>(s.half[1]), static_cast<float>(s.half[2])});
-    else
-      col = cloth::capsuleCollider(c, {static_cast<float>(s.end[0]), static_cast<float>(s.end[1]), static_cast<float>(s.end[2])},
-                                   static_cast<float>(s.radius));
-    col.friction = static_cast<float>(s.friction);
-    app.addCollider(col);
-  }
+  std::unique_ptr<ClothApp> app_ptr = makeClothApp(def);
+  ClothApp& app = *app_ptr;
 
   Baseline base;
   for (size_t c = 0; c < app.world().cloths.size(); ++c) {
@@ -330,12 +265,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
       *trace << j.dump() << '\n';
     }
     if (video && t >= next_video_t - 1e-9) {
-      const std::vector<std::int32_t> all = app.visibleTriangles();
-      tris.assign(app.world().cloths.size(), {});
-      for (size_t k3 = 0; k3 + 2 < all.size(); k3 += 3) {
-        const int c = app.world().model.cloth_of[static_cast<size_t>(all[k3])];
-        tris[static_cast<size_t>(c)].insert(tris[static_cast<size_t>(c)].end(), all.begin() + long(k3), all.begin() + long(k3) + 3);
-      }
+      visibleTrianglesByCloth(app, tris);
       renderer->render(render_data.get(), clothOverlay(app, tris));
       renderer->readRgb(rgb);
       video->write(rgb.data());

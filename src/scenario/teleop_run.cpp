@@ -9,8 +9,10 @@
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "scenario/app_setup.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
+#include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
 #include "teleop/teleop_app.h"
 
@@ -42,58 +44,11 @@ struct Tracker {  // run-long bookkeeping the measures need
   double max_ik_error = 0;
 };
 
-render::Overlay teleopOverlay(const TeleopApp& app, const touch::TouchFrame& frame) {
-  render::Overlay ov;
-  const auto& r = app.region().region;
-  ov.regions.push_back({{r.center[0], r.center[1], r.center[2]}, r.half_x, r.half_y, {1.0f, 0.85f, 0.1f, 1.0f}});
-  for (const auto& t : frame.touches) {
-    render::Overlay::Disk disk;
-    const auto p = touch::padToWorld(r, t.u, t.v);
-    disk.center = {p[0], p[1], p[2]};
-    disk.radius = 0.008;
-    ov.touches.push_back(disk);
-  }
-  const auto& ik = app.ik();
-  for (int f = 0; f < teleop::kFingers; ++f) {
-    if (!ik.active[static_cast<size_t>(f)]) continue;
-    render::Overlay::Marker mk;
-    const auto& p = ik.target[static_cast<size_t>(f)];
-    mk.center = {p.x(), p.y(), p.z()};
-    mk.radius = 0.005;
-    ov.markers.push_back(mk);
-  }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "t\nIK error\nfingers\nstalled");
-  ov.text_left = buf;
-  int active = 0;
-  for (bool a : ik.active) active += a ? 1 : 0;
-  std::snprintf(buf, sizeof buf, "%.2f s\n%.2f mm\n%d\n%s", app.time(), ik.error_m * 1000, active,
-                ik.stalled ? "yes" : "no");
-  ov.text_right = buf;
-  return ov;
-}
-
 }  // namespace
 
 RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
-  teleop::TeleopSettings s;
-  s.scene.robot = true;
-  s.scene.table = def.scene.table;
-  for (const ObjectPiece& o : def.scene.objects) {
-    teleop::ObjectPlacement p;
-    p.name = o.name;
-    p.pos = o.pos;
-    p.quat = {std::cos(o.yaw_rad / 2), 0, 0, std::sin(o.yaw_rad / 2)};
-    p.at_home = false;
-    s.scene.objects.push_back(p);
-  }
-  if (def.scene.region) {
-    s.region.center = def.scene.region->center;
-    s.region.half_x_m = def.scene.region->half_x;
-    s.region.half_y_m = def.scene.region->half_y;
-    s.region.clamp_to_pad = false;
-  }
+  const teleop::TeleopSettings s = teleopSettings(def);
   TeleopApp app(s);
   const mjModel* m = app.model();
   if (!opt.save_scene_path.empty()) {

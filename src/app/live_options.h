@@ -1,0 +1,27 @@
+// Options shared by `live` and `replay` for the cloth and teleop applications: which
+// scene to load (a scenario file's scene and camera; its operator and criteria are
+// not used) and the picture size and video rate.
+#pragma once
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "scenario/scenario_def.h"
+
+namespace sticky::app {
+
+struct SceneOptions {
+  std::string scene_path;      // --scene FILE.yaml; empty = the app's default scenario
+  std::string size = "1280x720";
+  int fps = 30;                // video frames per second
+  int width = 1280, height = 720;  // parsed from size
+};
+
+void addSceneOptions(CLI::App& app, SceneOptions& o);
+
+// Parses --size and loads the scene for app "cloth" or "teleop". Throws
+// sticky::InputError naming the option or the file.
+scenario::ScenarioDef loadLiveScene(SceneOptions& o, const std::string& app_name);
+
+}  // namespace sticky::app

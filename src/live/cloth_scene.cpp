@@ -1,0 +1,152 @@
+#include "live/cloth_scene.h"
+
+#include <cstdio>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "scenario/app_setup.h"
+#include "scenario/render_scene.h"
+#include "scenario/scene_overlay.h"
+
+namespace sticky::live {
+
+namespace {
+
+constexpr double kRegionStepM = 0.02;   // arrow keys move the capture region this far
+constexpr double kRegionScale = 1.1;    // ] and [ scale it by this
+constexpr float kFingerScale = 1.2f;    // = and - scale the finger radius by this
+constexpr double kTearScale = 1.25;     // . and , scale the tear threshold by this
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+const char* modeName(cloth::ClothMode m) {
+  switch (m) {
+    case cloth::ClothMode::Create: return "create";
+    case cloth::ClothMode::Manipulate: return "manipulate";
+    case cloth::ClothMode::Pin: return "pin";
+    case cloth::ClothMode::DeletePin: return "delete pin";
+  }
+  return "?";
+}
+
+}  // namespace
+
+ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scenario::makeClothApp(def)) {
+  model_ = teleop::loadModelFromString(scenario::clothRenderXml(def.scene));
+  data_.reset(mj_makeData(model_.get()));
+  mj_forward(model_.get(), data_.get());
+  tear_scaled_ = app_->world().model.tear_ratio.size();
+  finger_radius_ = app_->settings().finger_radius_m;
+  auto add = [&](int key, const char* label, const char* action, const char* help, bool hold = false) {
+    KeyBinding b;
+    b.key = key, b.label = label, b.action = action, b.help = help, b.hold = hold;
+    keys_.push_back(b);
+  };
+  add(GLFW_KEY_C, "c", "mode_create", "mode: create (draw a closed stroke)");
+  add(GLFW_KEY_M, "m", "mode_manipulate", "mode: manipulate (sticky fingers)");
+  add(GLFW_KEY_P, "p", "mode_pin", "mode: pin (tap to pin)");
+  add(GLFW_KEY_D, "d", "mode_delete_pin", "mode: delete pin (tap a pin)");
+  add(GLFW_KEY_SPACE, "Space", "lift", "hold: lift hot-key (pad y lifts)", true);
+  add(GLFW_KEY_T, "t", "stick_to_top", "toggle stick to top only");
+  add(GLFW_KEY_EQUAL, "=", "finger_up", "finger size up");
+  add(GLFW_KEY_MINUS, "-", "finger_down", "finger size down");
+  add(GLFW_KEY_LEFT, "Left", "region_left", "capture region left");
+  add(GLFW_KEY_RIGHT, "Right", "region_right", "capture region right");
+  add(GLFW_KEY_UP, "Up", "region_up", "capture region away");
+  add(GLFW_KEY_DOWN, "Down", "region_down", "capture region nearer");
+  add(GLFW_KEY_RIGHT_BRACKET, "]", "region_grow", "capture region larger");
+  add(GLFW_KEY_LEFT_BRACKET, "[", "region_shrink", "capture region smaller");
+  add(GLFW_KEY_PERIOD, ".", "tear_up", "tear threshold up");
+  add(GLFW_KEY_COMMA, ",", "tear_down", "tear threshold down");
+  add(GLFW_KEY_R, "r", "reset", "reset the scene");
+}
+
+void ClothScene::ingest(const touch::TouchFrame& f) {
+  app_->ingest(f);
+  latest_ = f;
+}
+
+void ClothScene::step() {
+  app_->step();
+  scaleNewTearRatios();
+}
+
+void ClothScene::scaleNewTearRatios() {
+  auto& r = app_->world().model.tear_ratio;
+  for (; tear_scaled_ < r.size(); ++tear_scaled_) r[tear_scaled_] *= static_cast<float>(tear_scale_);
+}
+
+bool ClothScene::apply(const std::string& a, bool down) {
+  if (a == "lift") {
+    lift_ = down;
+    app_->setLiftHotkey(down);
+    return true;
+  }
+  if (!down) return true;
+  if (a == "mode_create") app_->setMode(cloth::ClothMode::Create);
+  else if (a == "mode_manipulate") app_->setMode(cloth::ClothMode::Manipulate);
+  else if (a == "mode_pin") app_->setMode(cloth::ClothMode::Pin);
+  else if (a == "mode_delete_pin") app_->setMode(cloth::ClothMode::DeletePin);
+  else if (a == "stick_to_top") app_->setStickToTopOnly(top_only_ = !top_only_);
+  else if (a == "finger_up") app_->setFingerRadius(finger_radius_ *= kFingerScale);
+  else if (a == "finger_down") app_->setFingerRadius(finger_radius_ /= kFingerScale);
+  else if (a == "region_left") app_->moveRegion(-kRegionStepM, 0);
+  else if (a == "region_right") app_->moveRegion(kRegionStepM, 0);
+  else if (a == "region_up") app_->moveRegion(0, kRegionStepM);
+  else if (a == "region_down") app_->moveRegion(0, -kRegionStepM);
+  else if (a == "region_grow") app_->scaleRegion(kRegionScale);
+  else if (a == "region_shrink") app_->scaleRegion(1 / kRegionScale);
+  else if (a == "tear_up" || a == "tear_down") {
+    const double f = a == "tear_up" ? kTearScale : 1 / kTearScale;
+    tear_scale_ *= f;
+    for (float& r : app_->world().model.tear_ratio) r *= static_cast<float>(f);
+  } else if (a == "reset") {
+    const cloth::ClothMode mode = app_->mode();
+    app_ = scenario::makeClothApp(def_);
+    app_->setMode(mode);
+    app_->setFingerRadius(finger_radius_);
+    app_->setLiftHotkey(lift_);
+    app_->setStickToTopOnly(top_only_);
+    tear_scaled_ = 0;
+    scaleNewTearRatios();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+render::Overlay ClothScene::overlay() {
+  scenario::visibleTrianglesByCloth(*app_, tris_);
+  render::Overlay ov = scenario::clothOverlay(*app_, tris_);
+  // Every live touch as a small white dot on the region plane (a create stroke, a
+  // tap that caught nothing): fingers that hold cloth are the larger disks.
+  const touch::Region& r = app_->region();
+  for (const touch::Touch& t : latest_.touches) {
+    render::Overlay::Marker m;
+    const auto p = touch::padToWorld(r, t.u, t.v);
+    m.center = {p[0], p[1], p[2] + 0.004};
+    m.radius = 0.005;
+    m.rgba = {1.0f, 1.0f, 1.0f, 1.0f};
+    ov.markers.push_back(m);
+  }
+  return ov;
+}
+
+std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
+  std::vector<std::pair<std::string, std::string>> s;
+  s.emplace_back("t", fmt("%.2f s", app_->time()));
+  s.emplace_back("mode", modeName(app_->mode()));
+  s.emplace_back("lift / top only", std::string(lift_ ? "on" : "off") + " / " + (top_only_ ? "on" : "off"));
+  s.emplace_back("finger radius", fmt("%.1f cm", finger_radius_ * 100.0));
+  s.emplace_back("tear threshold", fmt("x%.2f", tear_scale_));
+  s.emplace_back("touches / fingers", std::to_string(latest_.touches.size()) + " / " + std::to_string(app_->fingers().size()));
+  s.emplace_back("cloths / pins", std::to_string(app_->world().cloths.size()) + " / " + std::to_string(app_->pins().size()));
+  return s;
+}
+
+}  // namespace sticky::live

@@ -1,0 +1,22 @@
+// Hot-keys in a recording: a live window sends each hot-key action it applies as a
+// /sticky/key s ACTION i DOWN marker through its loopback sender, so `--record`
+// keeps it next to the touches; a replay reads them back with the same times as the
+// touch frames (from /sticky/start, as touch::tuio::replayFile does).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sticky::live {
+
+struct KeyEvent {
+  double t_s = 0;      // seconds from the session's start
+  std::string action;  // LiveScene action name
+  bool down = true;
+};
+
+// The /sticky/key markers of an oscdump recording, in order. Throws sticky::InputError
+// (file, line, field) on a malformed line or marker.
+std::vector<KeyEvent> readKeyEvents(const std::string& path);
+
+}  // namespace sticky::live

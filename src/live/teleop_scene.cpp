@@ -1,0 +1,93 @@
+#include "live/teleop_scene.h"
+
+#include <cstdio>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "scenario/app_setup.h"
+#include "scenario/scene_overlay.h"
+
+namespace sticky::live {
+
+namespace {
+
+constexpr double kRegionStepZ = 0.01;  // PageUp / PageDown move the control region this far, m
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+TeleopScene::TeleopScene(const scenario::ScenarioDef& def) : def_(def), settings_(scenario::teleopSettings(def)) {
+  owner_ = std::make_unique<teleop::TeleopApp>(settings_);
+  app_ = std::make_unique<teleop::TeleopApp>(settings_, owner_->model());
+  mj_forward(app_->model(), app_->data());
+  auto add = [&](int key, const char* label, const char* action, const char* help) {
+    KeyBinding b;
+    b.key = key, b.label = label, b.action = action, b.help = help;
+    keys_.push_back(b);
+  };
+  add(GLFW_KEY_G, "g", "reregister", "re-register fingers (uid order)");
+  add(GLFW_KEY_PAGE_UP, "PageUp", "region_raise", "control region up 1 cm");
+  add(GLFW_KEY_PAGE_DOWN, "PageDown", "region_lower", "control region down 1 cm");
+  add(GLFW_KEY_P, "p", "pause", "pause / resume");
+  add(GLFW_KEY_R, "r", "reset", "reset the scene");
+}
+
+// The renderer raises the model's offscreen buffer size: a visual field that no
+// physics reads, so the app's model may be written there.
+mjModel* TeleopScene::model() { return const_cast<mjModel*>(app_->model()); }
+
+void TeleopScene::ingest(const touch::TouchFrame& f) {
+  latest_ = f;
+  fresh_ = true;
+}
+
+void TeleopScene::step() {
+  if (paused_) return;
+  app_->step(fresh_ ? &latest_ : nullptr);
+  fresh_ = false;
+}
+
+bool TeleopScene::apply(const std::string& a, bool down) {
+  if (!down) return true;
+  if (a == "reregister") app_->reRegister();
+  else if (a == "region_raise") app_->raiseRegion(kRegionStepZ);
+  else if (a == "region_lower") app_->raiseRegion(-kRegionStepZ);
+  else if (a == "pause") paused_ = !paused_;
+  else if (a == "reset") {
+    app_ = std::make_unique<teleop::TeleopApp>(settings_, owner_->model());
+    mj_forward(app_->model(), app_->data());
+    fresh_ = true;  // the touches still down register again
+  } else {
+    return false;
+  }
+  return true;
+}
+
+render::Overlay TeleopScene::overlay() {
+  render::Overlay ov = scenario::teleopOverlay(*app_, latest_);
+  ov.text_left.clear();
+  ov.text_right.clear();
+  return ov;
+}
+
+std::vector<std::pair<std::string, std::string>> TeleopScene::status() const {
+  const auto& ik = app_->ik();
+  int active = 0;
+  for (bool a : ik.active) active += a ? 1 : 0;
+  std::vector<std::pair<std::string, std::string>> s;
+  s.emplace_back("t", fmt("%.2f s", app_->time()) + (paused_ ? " (paused)" : ""));
+  s.emplace_back("IK error", fmt("%.2f mm", ik.error_m * 1000));
+  s.emplace_back("touches / fingers", std::to_string(latest_.touches.size()) + " / " + std::to_string(active));
+  s.emplace_back("stalled", ik.stalled ? "yes" : "no");
+  s.emplace_back("region z", fmt("%.3f m", app_->region().region.center[2]));
+  s.emplace_back("tilt", latest_.tilt_rad ? fmt("%.2f rad", *latest_.tilt_rad) : std::string("-"));
+  return s;
+}
+
+}  // namespace sticky::live

@@ -1,0 +1,68 @@
+#include "scenario/app_setup.h"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "cloth/colliders.h"
+
+namespace sticky::scenario {
+
+std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
+  cloth::ClothAppSettings settings;
+  if (def.scene.region) settings.region = *def.scene.region;
+  auto app_ptr = std::make_unique<cloth::ClothApp>(settings);
+  cloth::ClothApp& app = *app_ptr;
+  if (def.scene.region) app.setAspectOverride(def.scene.region->half_y / def.scene.region->half_x);
+  for (const ClothPiece& p : def.scene.cloths) {
+    cloth::GridDef g;
+    g.cols = p.particles[0];
+    g.rows = p.particles[1];
+    g.origin = {static_cast<float>(p.center[0] - p.size[0] / 2), static_cast<float>(p.center[1] - p.size[1] / 2),
+                static_cast<float>(p.z)};
+    g.edge_u = {static_cast<float>(p.size[0]), 0, 0};
+    g.edge_v = {0, static_cast<float>(p.size[1]), 0};
+    g.mass_kg = static_cast<float>(p.mass_kg);
+    if (p.tear_ratio)
+      for (int i = 0; i < 3; ++i) g.material.tear_ratio[static_cast<size_t>(i)] = static_cast<float>((*p.tear_ratio)[static_cast<size_t>(i)]);
+    if (p.stiffness)
+      for (int i = 0; i < 3; ++i) g.material.stiffness[static_cast<size_t>(i)] = static_cast<float>((*p.stiffness)[static_cast<size_t>(i)]);
+    if (!app.addCloth(g).valid()) throw std::runtime_error(def.file + ": a cloth could not be made");
+  }
+  for (const ShapePiece& s : def.scene.shapes) {
+    const std::array<float, 3> c{static_cast<float>(s.center[0]), static_cast<float>(s.center[1]), static_cast<float>(s.center[2])};
+    cloth::Collider col;
+    if (s.type == "sphere") col = cloth::sphereCollider(c, static_cast<float>(s.radius));
+    else if (s.type == "box")
+      col = cloth::boxCollider(c, {static_cast<float>(s.half[0]), static_cast<float>(s.half[1]), static_cast<float>(s.half[2])});
+    else
+      col = cloth::capsuleCollider(c, {static_cast<float>(s.end[0]), static_cast<float>(s.end[1]), static_cast<float>(s.end[2])},
+                                   static_cast<float>(s.radius));
+    col.friction = static_cast<float>(s.friction);
+    app.addCollider(col);
+  }
+  return app_ptr;
+}
+
+teleop::TeleopSettings teleopSettings(const ScenarioDef& def) {
+  teleop::TeleopSettings s;
+  s.scene.robot = true;
+  s.scene.table = def.scene.table;
+  for (const ObjectPiece& o : def.scene.objects) {
+    teleop::ObjectPlacement p;
+    p.name = o.name;
+    p.pos = o.pos;
+    p.quat = {std::cos(o.yaw_rad / 2), 0, 0, std::sin(o.yaw_rad / 2)};
+    p.at_home = false;
+    s.scene.objects.push_back(p);
+  }
+  if (def.scene.region) {
+    s.region.center = def.scene.region->center;
+    s.region.half_x_m = def.scene.region->half_x;
+    s.region.half_y_m = def.scene.region->half_y;
+    s.region.clamp_to_pad = false;
+  }
+  return s;
+}
+
+}  // namespace sticky::scenario

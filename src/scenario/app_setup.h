@@ -1,0 +1,23 @@
+// Builds an application from a scenario's scene: the cloth app with the scene's
+// cloths and shapes, or the teleop settings for its robot scene. Shared by the
+// scenario runners and live sessions (which take a scene from a scenario file).
+#pragma once
+
+#include <memory>
+
+#include "cloth/cloth_app.h"
+#include "scenario/scenario_def.h"
+#include "teleop/teleop_app.h"
+
+namespace sticky::scenario {
+
+// A ClothApp holding the scene's cloths (oldest first) and shapes as colliders, the
+// capture region from the scene if given. Throws std::runtime_error naming the file
+// if a cloth cannot be made.
+std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def);
+
+// Teleop settings for the scene: robot, table, objects (not at home), the control
+// region from the scene if given.
+teleop::TeleopSettings teleopSettings(const ScenarioDef& def);
+
+}  // namespace sticky::scenario
