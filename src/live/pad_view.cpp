@@ -7,6 +7,7 @@
 namespace sticky::live {
 
 namespace {
+const double kPad[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};  // pad corners, in corners() order
 std::array<double, 2> apply(const std::array<double, 9>& h, double a, double b) {
   const double w = h[6] * a + h[7] * b + h[8];
   return {(h[0] * a + h[1] * b + h[2]) / w, (h[3] * a + h[4] * b + h[5]) / w};
@@ -14,12 +15,15 @@ std::array<double, 2> apply(const std::array<double, 9>& h, double a, double b) 
 }  // namespace
 
 bool PadView::update(const render::SceneRenderer& r, const touch::Region& region) {
-  static const double kPad[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   std::array<std::array<double, 2>, 4> px{};
   for (int i = 0; i < 4; ++i) {
     const auto p = touch::padToWorld(region, kPad[i][0], kPad[i][1]);
     if (!r.project({p[0], p[1], p[2]}, px[static_cast<size_t>(i)][0], px[static_cast<size_t>(i)][1])) return false;
   }
+  return fromCorners(px);
+}
+
+bool PadView::fromCorners(const std::array<std::array<double, 2>, 4>& px) {
   // x = (h0 u + h1 v + h2) / (h6 u + h7 v + 1), y likewise with h3..h5: 8 unknowns.
   Eigen::Matrix<double, 8, 8> a;
   Eigen::Matrix<double, 8, 1> b;

@@ -16,6 +16,8 @@ class PadView {
   // renderer's last render. False (and the view unchanged) if a corner is behind
   // the camera or the corners are degenerate.
   bool update(const render::SceneRenderer& r, const touch::Region& region);
+  // From the pixels of pad corners (0,0), (1,0), (1,1), (0,1) (as corners() gives).
+  bool fromCorners(const std::array<std::array<double, 2>, 4>& px);
   bool valid() const { return valid_; }
   // Window pixel (x right, y down) -> pad point; may fall outside [0, 1]^2.
   std::array<double, 2> toPad(double x_px, double y_px) const;

@@ -1,0 +1,5 @@
+sticky_add_test(test_live
+  SOURCES test_live_window.cpp test_mouse_touches.cpp test_live_scenes.cpp
+  LIBS sticky_live sticky_touch_tuio PkgConfig::LIBLO nlohmann_json::nlohmann_json)
+target_compile_definitions(test_live PRIVATE STICKY_BINARY="$<TARGET_FILE:sticky>")
+add_dependencies(test_live sticky)

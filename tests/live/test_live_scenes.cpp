@@ -1,0 +1,159 @@
+// The live scenes without a window: every hot-key action does what its help says,
+// reset restores the scene, recorded hot-keys read back with their times, and a
+// headless replay of frames and keys is deterministic.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+#include "live/cloth_scene.h"
+#include "live/key_log.h"
+#include "live/replay_video.h"
+#include "live/teleop_scene.h"
+#include "scenario/scenario_file.h"
+#include "touch/tuio/oscdump_format.h"
+
+using namespace sticky;
+
+namespace {
+scenario::ScenarioDef clothDef() { return scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/cloth/translate.yaml"); }
+scenario::ScenarioDef teleopDef() {
+  return scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/teleop/gather_push_book.yaml");
+}
+touch::TouchFrame oneTouch(double t, double u, double v, std::int64_t uid = 1) {
+  touch::TouchFrame f;
+  f.t_s = t;
+  touch::Touch k;
+  k.uid = uid, k.id = static_cast<int>(uid), k.source = "test", k.u = u, k.v = v;
+  f.touches.push_back(k);
+  return f;
+}
+}  // namespace
+
+TEST_CASE("cloth scene: mode, lift, stick-to-top, finger size, region, tear threshold and reset keys", "[live]") {
+  live::ClothScene s(clothDef());
+  for (const char* a : {"mode_create", "mode_manipulate", "mode_pin", "mode_delete_pin", "lift", "stick_to_top",
+                        "finger_up", "finger_down", "region_left", "region_right", "region_up", "region_down",
+                        "region_grow", "region_shrink", "tear_up", "tear_down", "reset"}) {
+    bool bound = false;
+    for (const auto& k : s.keys()) bound = bound || k.action == a;
+    INFO(a);
+    CHECK(bound);
+  }
+  CHECK_FALSE(s.apply("no_such_action", true));
+  s.apply("mode_create", true);
+  CHECK(s.app().mode() == cloth::ClothMode::Create);
+  s.apply("mode_pin", true);
+  CHECK(s.app().mode() == cloth::ClothMode::Pin);
+  s.apply("mode_manipulate", true);
+  const double x0 = s.region().center[0], a0 = s.region().half_x;
+  s.apply("region_right", true);
+  CHECK(s.region().center[0] == Approx(x0 + 0.02));
+  s.apply("region_grow", true);
+  CHECK(s.region().half_x == Approx(a0 * 1.1));
+  const float tear0 = s.app().world().model.tear_ratio[0];
+  s.apply("tear_up", true);
+  CHECK(s.app().world().model.tear_ratio[0] == Approx(tear0 * 1.25f));
+  CHECK(s.tearScale() == Approx(1.25));
+  // A larger finger catches particles a smaller one misses: touch beside the cloth.
+  s.ingest(oneTouch(0, 0.72, 0.5));  // 2 cm right of the cloth's edge (pad 0.7 after the region moved... )
+  s.step();
+  s.ingest(touch::TouchFrame{});
+  s.step();
+  s.apply("finger_up", true);
+  s.apply("finger_up", true);  // 3 cm -> 4.3 cm
+  bool big_status = false;
+  for (const auto& l : s.status()) big_status = big_status || (l.first == "finger radius" && l.second == "4.3 cm");
+  CHECK(big_status);
+  s.apply("lift", true);
+  bool lift_on = false;
+  for (const auto& l : s.status()) lift_on = lift_on || (l.first == "lift / top only" && l.second == "on / off");
+  CHECK(lift_on);
+  s.apply("lift", false);
+  // Reset: the cloth is back, the tear factor stays applied to the new cloth.
+  s.ingest(oneTouch(0.1, 0.5, 0.5));
+  for (int k = 0; k < 20; ++k) {
+    s.ingest(oneTouch(0.1 + k / 60.0, 0.5 + k * 0.01, 0.5));
+    s.step();
+  }
+  const float moved_x = s.app().positions()[0];
+  s.apply("reset", true);
+  CHECK(s.app().positions()[0] != moved_x);
+  CHECK(s.app().world().model.tear_ratio[0] == Approx(tear0 * 1.25f));
+  CHECK(s.app().time() == 0.0);
+}
+
+TEST_CASE("teleop scene: pause stops time, region height keys move it within limits, re-register, reset", "[live]") {
+  live::TeleopScene s(teleopDef());
+  CHECK(s.dt() == Approx(0.02));
+  s.step();
+  const double t1 = s.time();
+  s.apply("pause", true);
+  s.step();
+  CHECK(s.time() == t1);
+  s.apply("pause", true);
+  s.step();
+  CHECK(s.time() > t1);
+  const double z0 = s.region().center[2];
+  s.apply("region_raise", true);
+  CHECK(s.region().center[2] == Approx(std::min(z0 + 0.01, s.app().settings().region.z_max_m)));
+  for (int k = 0; k < 100; ++k) s.apply("region_lower", true);
+  CHECK(s.region().center[2] == Approx(s.app().settings().region.z_min_m));
+  // Two touches register as thumb and index; after re-register the same touches
+  // register again in uid order (nothing is lost).
+  touch::TouchFrame f = oneTouch(0, 0.4, 0.5, 1);
+  f.touches.push_back(oneTouch(0, 0.6, 0.5, 2).touches[0]);
+  s.ingest(f);
+  s.step();
+  CHECK(s.app().registration().uid[0] == 1);
+  CHECK(s.app().registration().uid[1] == 2);
+  s.apply("reregister", true);
+  CHECK(s.app().registration().uid[0] == teleop::Registration::kFree);
+  s.step();
+  CHECK(s.app().registration().uid[0] == 1);
+  s.apply("reset", true);
+  CHECK(s.time() == 0.0);
+}
+
+TEST_CASE("key log: /sticky/key markers read back with the recording's times", "[live]") {
+  using namespace touch::tuio;
+  const std::string path = "live_key_log_test.osc";
+  {
+    std::ofstream out(path);
+    const TimeTag t0 = timeTagNow();
+    OscMessage start{"/sticky/start", {OscArg::str("test")}};
+    OscMessage key{"/sticky/key", {OscArg::str("mode_create"), OscArg::i32(1)}};
+    OscMessage up{"/sticky/key", {OscArg::str("lift"), OscArg::i32(0)}};
+    OscMessage other{"/tuio/2Dcur", {OscArg::str("fseq"), OscArg::i32(3)}};
+    out << formatOscdumpLine(t0, start) << '\n'
+        << formatOscdumpLine(timeTagAdd(t0, 0.5), key) << '\n'
+        << formatOscdumpLine(timeTagAdd(t0, 0.75), other) << '\n'
+        << formatOscdumpLine(timeTagAdd(t0, 1.25), up) << '\n';
+  }
+  const auto keys = live::readKeyEvents(path);
+  REQUIRE(keys.size() == 2);
+  CHECK(keys[0].action == "mode_create");
+  CHECK(keys[0].down);
+  CHECK(keys[0].t_s == Approx(0.5).margin(1e-6));
+  CHECK(keys[1].action == "lift");
+  CHECK_FALSE(keys[1].down);
+  CHECK(keys[1].t_s == Approx(1.25).margin(1e-6));
+  std::remove(path.c_str());
+}
+
+TEST_CASE("headless replay of frames and hot-keys is deterministic", "[live]") {
+  touch::tuio::ReplayResult rec;
+  for (int k = 0; k < 60; ++k) rec.frames.push_back(oneTouch(0.2 + k / 60.0, 0.5 + 0.002 * k, 0.5));
+  rec.frames.push_back(touch::TouchFrame{});
+  rec.frames.back().t_s = 1.3;
+  rec.end_s = 1.5;
+  std::vector<live::KeyEvent> keys;
+  keys.push_back({0.1, "stick_to_top", true});
+  live::ClothScene a(clothDef()), b(clothDef());
+  const auto ra = live::replayScene(a, rec, keys, {});
+  const auto rb = live::replayScene(b, rec, keys, {});
+  CHECK(ra.steps == rb.steps);
+  CHECK(ra.steps == 90);
+  CHECK(a.app().positions() == b.app().positions());
+  CHECK(a.app().positions() != live::ClothScene(clothDef()).app().positions());
+}

@@ -1,0 +1,83 @@
+// Live windows on a private Xvfb: TUIO touches on loopback and synthetic mouse
+// events (xdotool) drag the cloth, checked on real window captures (xwd) against a
+// capture before the touch; the session's recording replays headless to a video
+// that ends the same way; teleop shows its touch and targets; headless --video.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "live/live_fixture.h"
+#include "touch/udp_helpers.h"
+
+using namespace sticky::test;
+
+namespace {
+
+// Four fingers around the cloth's middle (a diamond 0.1 m from it, as in the
+// translate scenario) moved by du pad units along +u over `moves` frames at 60 Hz,
+// then lifted. The translate scene's cloth spans pad u 0.3..0.7 (world x -0.2..0.2
+// in the default capture region, 1 m by 0.75 m).
+void tuioDrag(TuioSender& s, double du, int moves) {
+  int fseq = 1;
+  auto at = [&](float d) {
+    return std::vector<TuioSender::Cur>{{1, 0.4f + d, 0.5f}, {2, 0.6f + d, 0.5f}, {3, 0.5f + d, 0.3667f},
+                                        {4, 0.5f + d, 0.6333f}};
+  };
+  for (int k = 0; k < 10; ++k, sleepS(1.0 / 60)) s.frame(fseq++, at(0));
+  for (int k = 1; k <= moves; ++k, sleepS(1.0 / 60)) s.frame(fseq++, at(static_cast<float>(du * k / moves)));
+  for (int k = 0; k < 10; ++k, sleepS(1.0 / 60)) s.frame(fseq++, at(static_cast<float>(du)));
+  s.frame(fseq++, {});
+}
+
+// Checks a drag of the cloth by du (pad units, +u) on captures before and after:
+// the pad point just right of the cloth became cloth, the point at its left edge
+// became floor, and the cloth's pixel centroid moved right by about the drag.
+void checkDragged(const LiveSession& ls, const Image& before, const Image& after, double du) {
+  writePpm(before, ls.path("before.ppm"));
+  writePpm(after, ls.path("after.ppm"));
+  INFO("captures in " << ls.dir);
+  const auto a = ls.pixel(0.7 + du * 0.5, 0.5);  // right of the cloth before, under it after
+  const auto b = ls.pixel(0.32, 0.5);            // its left edge before, floor after
+  CHECK_FALSE(isCloth(before.at(a[0], a[1])));
+  CHECK(isCloth(after.at(a[0], a[1])));
+  CHECK(isCloth(before.at(b[0], b[1])));
+  CHECK_FALSE(isCloth(after.at(b[0], b[1])));
+  const Blob b0 = clothBlob(before), b1 = clothBlob(after);
+  const double expected = ls.pixel(0.5 + du, 0.5)[0] - ls.pixel(0.5, 0.5)[0];
+  INFO("cloth centroid x " << b0.x << " -> " << b1.x << ", the fingers moved " << expected << " px");
+  REQUIRE(b0.n > 10000);
+  CHECK(b1.x - b0.x > 0.6 * expected);
+  CHECK(b1.x - b0.x < 1.3 * expected);
+  CHECK(std::abs(b1.y - b0.y) < 0.25 * expected);
+}
+
+}  // namespace
+
+TEST_CASE("live cloth window: TUIO touches on loopback drag the cloth; latency and frame rate at 1280x720", "[live][xvfb]") {
+  REQUIRE(Xvfb::available());
+  Xvfb x;
+  LiveSession ls(x, "cloth");
+  sleepS(0.8);  // let the cloth settle and a frame be shown
+  const Image before = ls.capture();
+  REQUIRE(before.width == 1280);
+  REQUIRE(before.height == 720);
+  TuioSender s(ls.port);
+  tuioDrag(s, 0.15, 60);
+  sleepS(0.8);
+  const Image after = ls.capture();
+  checkDragged(ls, before, after, 0.15);
+  const auto st = ls.finish();
+  CHECK(st["windowed"].get<bool>());
+  CHECK(st["touch_frames"].get<int>() >= 60);  // one per changed state
+  REQUIRE(st["latency_ms"].size() >= 3);
+  const double p50 = st["latency_p50_ms"].get<double>(), p95 = st["latency_p95_ms"].get<double>();
+  std::printf("cloth window 1280x720 under Xvfb: %.1f fps presented, render %.1f ms, present %.1f ms, "
+              "input-to-photon p50 %.1f ms p95 %.1f ms (%zu samples), %d steps dropped\n",
+              st["present_fps"].get<double>(), st["render_ms_mean"].get<double>(), st["present_ms_mean"].get<double>(),
+              p50, p95, st["latency_ms"].size(), st["steps_dropped"].get<int>());
+  CHECK(p50 < 500);
+  CHECK(st["present_fps"].get<double>() > 2);
+  // Simulated time kept pace with the clock (within the start-up stall).
+  CHECK(st["sim_s"].get<double>() > st["wall_s"].get<double>() - 1.0);
+}
