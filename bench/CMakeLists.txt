@@ -6,6 +6,7 @@ add_library(sticky_bench STATIC
   cloth_bench.cpp
   ik_bench.cpp
   render_bench.cpp
+  scenario_bench.cpp
 )
 target_include_directories(sticky_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sticky_bench
@@ -14,5 +15,6 @@ target_link_libraries(sticky_bench
 target_link_libraries(sticky_bench PRIVATE sticky_cloth mujoco::mujoco)
 find_package(orocos_kdl REQUIRED)  # Debian liborocos-kdl-dev: the IK suite's peer
 target_link_libraries(sticky_bench PRIVATE sticky_teleop ${orocos_kdl_LIBRARIES})
-target_link_libraries(sticky_bench PRIVATE sticky_render)
+target_link_libraries(sticky_bench PRIVATE sticky_render sticky_scenario)
+target_compile_definitions(sticky_bench PRIVATE STICKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sticky_target(sticky_bench)

@@ -7,6 +7,7 @@ std::vector<Row> runTouchBench(const SuiteOptions&);  // touch_bench.cpp
 std::vector<Row> runClothBench(const SuiteOptions&);  // cloth_bench.cpp
 std::vector<Row> runIkBench(const SuiteOptions&);     // ik_bench.cpp
 std::vector<Row> runRenderBench(const SuiteOptions&); // render_bench.cpp
+std::vector<Row> runScenarioBench(const SuiteOptions&);  // scenario_bench.cpp
 
 const std::vector<Suite>& suites() {
   static const std::vector<Suite> all = {
@@ -14,6 +15,7 @@ const std::vector<Suite>& suites() {
       {"cloth", runClothBench},
       {"ik", runIkBench},
       {"render", runRenderBench},
+      {"scenarios", runScenarioBench},
   };
   return all;
 }

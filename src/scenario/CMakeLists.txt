@@ -1,6 +1,7 @@
 # Scenarios: files, the scripted operator, running a task and judging it.
 add_library(sticky_scenario STATIC
   app_setup.cpp
+  cloth_measures.cpp
   cloth_run.cpp
   criteria_eval.cpp
   expression.cpp
@@ -11,6 +12,7 @@ add_library(sticky_scenario STATIC
   scene_overlay.cpp
   scripted_operator.cpp
   teleop_run.cpp
+  towel.cpp
 )
 target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_scenario

@@ -14,6 +14,7 @@
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
 #include "scenario/app_setup.h"
+#include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
 #include "scenario/render_scene.h"
@@ -28,143 +29,6 @@ namespace {
 
 using cloth::ClothApp;
 
-// What the measures compare against: the world as the scenario started.
-struct Baseline {
-  std::vector<std::array<double, 3>> centroid;  // per cloth
-  std::vector<double> row_angle;                 // per cloth, rad
-  int cloths = 0;
-};
-
-// Angle (rad) of cloth c's middle row, from its first to its last particle, in xy.
-double rowAngle(const cloth::ClothWorld& w, int c) {
-  const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(c)];
-  const int r = ci.rows / 2;
-  const int a = ci.first_particle + r * ci.cols, b = a + ci.cols - 1;
-  const auto& x = w.state.x;
-  return std::atan2(x[3 * b + 1] - x[3 * a + 1], x[3 * b] - x[3 * a]);
-}
-
-double wrapPi(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
-
-struct Counters {
-  int creations_rejected = 0;
-};
-
-double measure(const Criterion& k, const ClothApp& app, const Baseline& base, const Counters& counters) {
-  const cloth::ClothWorld& w = app.world();
-  const int c = k.cloth;
-  const cloth::Selection sel{c};
-  const bool one = c >= 0 && c < static_cast<int>(w.cloths.size());
-  if (c >= static_cast<int>(w.cloths.size()) && k.measure != "cloth_count" && k.measure != "creations_rejected")
-    return std::nan("");
-  const int cc = one ? c : 0;
-  auto particles = [&](auto&& fn) {  // fn(index) over the selection
-    for (size_t i = 0; i < w.model.cloth_of.size(); ++i)
-      if (c < 0 || w.model.cloth_of[i] == c) fn(i);
-  };
-  const std::string& m = k.measure;
-  if (m == "footprint_ratio") {
-    // Relative to the cloth's own rest footprint (its grid at the start).
-    double a0 = 0;
-    for (size_t i = 0; i < w.cloths.size(); ++i) {
-      if (c >= 0 && static_cast<int>(i) != c) continue;
-      const auto& ci = w.cloths[i];
-      a0 += (ci.cols - 1) * ci.spacing_u_m * (ci.rows - 1) * ci.spacing_v_m;
-    }
-    return a0 > 0 ? cloth::footprintArea(w.model, w.state, sel) / a0 : std::nan("");
-  }
-  if (m == "centroid_error") {
-    const auto now = cloth::centroid(w.model, w.state, sel);
-    const auto& b0 = base.centroid[static_cast<size_t>(cc)];
-    const double gx = k.goal[0], gy = k.goal[1];
-    const double g = std::hypot(gx, gy);
-    const double e = std::hypot(now[0] - b0[0] - gx, now[1] - b0[1] - gy);
-    return g > 0 ? e / g : e;
-  }
-  if (m == "rotation_deg") return wrapPi(rowAngle(w, cc) - base.row_angle[static_cast<size_t>(cc)]) * 180 / M_PI;
-  if (m == "pieces") return static_cast<double>(cloth::pieceSizes(w.model, w.state, sel).size());
-  if (m == "smallest_piece_fraction" || m == "second_piece_fraction") {
-    const auto sizes = cloth::pieceSizes(w.model, w.state, sel);
-    int total = 0;
-    for (int s : sizes) total += s;
-    if (sizes.size() < 2 || total == 0) return 0.0;
-    return static_cast<double>(sizes[1]) / total;  // the second largest: both halves big
-  }
-  if (m == "fold_fraction") {
-    // Half A = the columns left of the middle of cloth cc, half B the rest: the
-    // fraction of A's particles that now lie over B (inside B's xy bounding box).
-    // The cloth has no self-collision (thesis §2.4.3), so "over" is judged in xy.
-    const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(cc)];
-    double bx0 = 1e300, bx1 = -1e300, by0 = 1e300, by1 = -1e300;
-    for (int r = 0; r < ci.rows; ++r)
-      for (int col = ci.cols / 2; col < ci.cols; ++col) {
-        const size_t i = static_cast<size_t>(ci.first_particle + r * ci.cols + col);
-        bx0 = std::min(bx0, double(w.state.x[3 * i])), bx1 = std::max(bx1, double(w.state.x[3 * i]));
-        by0 = std::min(by0, double(w.state.x[3 * i + 1])), by1 = std::max(by1, double(w.state.x[3 * i + 1]));
-      }
-    int n = 0, over = 0;
-    for (int r = 0; r < ci.rows; ++r)
-      for (int col = 0; col < ci.cols / 2; ++col) {
-        const size_t i = static_cast<size_t>(ci.first_particle + r * ci.cols + col);
-        ++n;
-        const double x = w.state.x[3 * i], y = w.state.x[3 * i + 1];
-        if (x >= bx0 && x <= bx1 && y >= by0 && y <= by1) ++over;
-      }
-    return n ? static_cast<double>(over) / n : 0.0;
-  }
-  if (m == "layer_rank") {
-    // 0 = bottom: how many cloths lie under cloth cc in the layer order.
-    int below = 0;
-    for (const auto& ci : w.cloths) below += ci.layer < w.cloths[static_cast<size_t>(cc)].layer ? 1 : 0;
-    return below;
-  }
-  if (m == "max_height") {
-    double z = -1e300;
-    particles([&](size_t i) { z = std::max(z, static_cast<double>(w.state.x[3 * i + 2])); });
-    return z;
-  }
-  if (m == "min_corner_height") {
-    const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(cc)];
-    const int corners[4] = {0, ci.cols - 1, (ci.rows - 1) * ci.cols, ci.rows * ci.cols - 1};
-    double z = 1e300;
-    for (int k2 : corners) z = std::min(z, static_cast<double>(w.state.x[3 * static_cast<size_t>(ci.first_particle + k2) + 2]));
-    return z;
-  }
-  if (m == "particles_inside") {
-    int inside = 0;
-    particles([&](size_t i) {
-      for (const auto& col : w.colliders) {
-        std::array<float, 3> p{w.state.x[3 * i], w.state.x[3 * i + 1], w.state.x[3 * i + 2]}, n{};
-        // Deeper than 1 mm below the surface counts as inside (the resting offset is 2 mm out).
-        if (cloth::projectOut(col, -0.001f, p, n)) {
-          ++inside;
-          break;
-        }
-      }
-    });
-    return inside;
-  }
-  if (m == "cloth_count") return static_cast<double>(w.cloths.size());
-  if (m == "creations_rejected") return counters.creations_rejected;
-  if (m == "centroid_separation") {
-    if (w.cloths.size() < 2) return std::nan("");
-    const auto a = cloth::centroid(w.model, w.state, {0});
-    const auto b = cloth::centroid(w.model, w.state, {1});
-    return std::hypot(a[0] - b[0], a[1] - b[1]);
-  }
-  if (m == "centroid_x" || m == "centroid_y" || m == "centroid_z") {
-    const auto now = cloth::centroid(w.model, w.state, sel);
-    return now[m == "centroid_x" ? 0 : (m == "centroid_y" ? 1 : 2)];
-  }
-  if (m == "max_stretch") return cloth::stretchStats(w.model, w.state, cloth::ConstraintType::Stretch, sel).max;
-  if (m == "finite") return cloth::allFinite(w.state) ? 1.0 : 0.0;
-  throw std::logic_error("measure not handled: " + m);
-}
-
 }  // namespace
 
 RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
@@ -172,12 +36,8 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   std::unique_ptr<ClothApp> app_ptr = makeClothApp(def);
   ClothApp& app = *app_ptr;
 
-  Baseline base;
-  for (size_t c = 0; c < app.world().cloths.size(); ++c) {
-    base.centroid.push_back(cloth::centroid(app.world().model, app.world().state, {static_cast<int>(c)}));
-    base.row_angle.push_back(rowAngle(app.world(), static_cast<int>(c)));
-  }
-  Counters counters;
+  const ClothBaseline base = clothBaseline(app.world());
+  ClothCounters counters;
 
   ScriptedOperator op(def.steps, def.pad_rate_hz);
   std::unique_ptr<touch::ScriptedTrack> track;
@@ -218,7 +78,10 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   result.seed = def.seed;
   result.values = def.values;
   CriteriaEval eval(def.criteria);
-  const MeasureFn measure_now = [&](const Criterion& c) { return measure(c, app, base, counters); };
+  const MeasureFn measure_now = [&](const Criterion& c) {
+    if (c.measure == "finite") return cloth::allFinite(app.world().state) ? 1.0 : 0.0;
+    return clothMeasure(c, app.world(), base, counters);
+  };
   const double dt = app.settings().step.frame_dt_s;
   const long n_frames = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
   Progress progress(opt.progress);
@@ -258,7 +121,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
       nlohmann::ordered_json j;
       j["t"] = t;
       for (const Criterion& c : def.criteria) {
-        const double v = measure(c, app, base, counters);
+        const double v = measure_now(c);
         j[c.name] = v == v ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
       }
       j["fingers"] = app.fingers().size();

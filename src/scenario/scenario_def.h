@@ -56,6 +56,7 @@ struct SceneDef {
   bool robot = false;                  // teleop: the SDA10 + Shadow Hand
   bool table = false;
   std::vector<ObjectPiece> objects;
+  std::optional<ClothPiece> towel;     // teleop: a Verlet towel on the table (towel.h)
   std::optional<touch::Region> region; // capture / control region (default: the app's)
 };
 

@@ -216,7 +216,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
       "finite", "creations_rejected", "layer_rank",
       // teleop
       "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
-      "longest_stall_s", "ik_error", "tip_object_distance"};
+      "longest_stall_s", "ik_error", "tip_object_distance", "held_particles"};
   if (!measures.count(k.measure)) {
     std::string list;
     for (const auto& m : measures) list += (list.empty() ? "" : ", ") + m;
@@ -285,7 +285,8 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
   if (root["scene"]) {
     const YAML::Node s = root["scene"];
     const Ctx cs = c / "scene";
-    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "region"});
+    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region"});
+    if (s["towel"]) d.scene.towel = readCloth(r, cs / "towel", s["towel"]);
     if (s["cloths"]) {
       const YAML::Node l = sequence(cs / "cloths", s["cloths"]);
       for (size_t i = 0; i < l.size(); ++i) d.scene.cloths.push_back(readCloth(r, (cs / "cloths")[i], l[i]));
@@ -325,6 +326,8 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
   }
   if (d.app == "cloth" && d.scene.robot) fail(c / "scene" / "robot", root["scene"]["robot"], "a cloth scenario has no robot");
   if (d.app == "teleop" && !d.scene.robot) fail(c / "scene", root["scene"], "a teleop scenario needs robot: true");
+  if (d.scene.towel && !(d.app == "teleop" && d.scene.table))
+    fail(c / "scene" / "towel", root["scene"]["towel"], "a towel lies on the table of a teleop scene (table: true)");
 
   if (root["operator"]) {
     const YAML::Node l = sequence(c / "operator", root["operator"]);

@@ -9,11 +9,14 @@
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "cloth/measures.h"
 #include "scenario/app_setup.h"
+#include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
+#include "scenario/towel.h"
 #include "teleop/teleop_app.h"
 
 namespace sticky::scenario {
@@ -51,6 +54,10 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const teleop::TeleopSettings s = teleopSettings(def);
   TeleopApp app(s);
   const mjModel* m = app.model();
+  // The towel, if the scene has one: a Verlet cloth stepped after each control step.
+  std::unique_ptr<Towel> towel;
+  if (def.scene.towel) towel = std::make_unique<Towel>(*def.scene.towel, m, app.ikModel().view, s.ik.dt_s);
+  const ClothBaseline towel_base = towel ? clothBaseline(towel->world()) : ClothBaseline{};
   if (!opt.save_scene_path.empty()) {
     std::string err;
     if (!app.saveScene(opt.save_scene_path, &err)) throw std::runtime_error("cannot save scene: " + err);
@@ -84,8 +91,11 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (k == "finite") {
       for (int i = 0; i < m->nq; ++i)
         if (!std::isfinite(d->qpos[i])) return 0.0;
-      return 1.0;
+      return towel && !cloth::allFinite(towel->world().state) ? 0.0 : 1.0;
     }
+    if (k == "held_particles") return towel ? towel->heldParticles() : 0.0;
+    if (c.object.empty())  // a cloth measure: of the towel (NaN, so failing, without one)
+      return towel ? clothMeasure(c, towel->world(), towel_base, {}) : std::nan("");
     const ObjectStart& o = start.at(c.object);
     const double* p = d->xpos + 3 * o.body;
     if (k == "object_goal_distance") return std::hypot(p[0] - c.goal[0], p[1] - c.goal[1]);
@@ -101,7 +111,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
       }
       return best;
     }
-    return std::nan("");  // a cloth measure in a teleop scenario
+    return std::nan("");
   };
   CriteriaEval eval(def.criteria);
 
@@ -139,7 +149,18 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     const double t = static_cast<double>(k) * dt;
     eval.sample(t, measure);
     if (video && t >= next_video_t - 1e-9) {
-      renderer->render(app.data(), teleopOverlay(app, latest));
+      render::Overlay ov = teleopOverlay(app, latest);
+      if (towel) {
+        render::MeshView mv;
+        mv.xyz = towel->world().state.x.data();
+        mv.n_vertices = static_cast<int>(towel->world().state.x.size() / 3);
+        mv.tri = towel->world().model.tris.data();
+        mv.n_triangles = towel->world().model.triangles();
+        mv.front = {0.25f, 0.55f, 0.85f, 1};
+        mv.back = {0.16f, 0.36f, 0.55f, 1};
+        ov.meshes.push_back(mv);
+      }
+      renderer->render(app.data(), ov);
       renderer->readRgb(rgb);
       video->write(rgb.data());
       next_video_t += 1.0 / opt.fps;
@@ -154,6 +175,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
         if (e.frame) latest = *e.frame, fresh = true;
     }
     app.step(fresh ? &latest : nullptr);
+    if (towel) towel->step(m, app.data());
     if (trace) *trace << app.traceLine() << '\n';
     const auto& ik = app.ik();
     tracker.stall_run_s = ik.stalled ? tracker.stall_run_s + dt : 0.0;

@@ -1,0 +1,57 @@
+// Scenarios suite: every scenario file, headless, over a few seeds: its real-time
+// factor (simulated seconds per wall second: sim_s / time_us) and failure rate.
+// time_us is the median wall time of one run; error the fraction of seeds that failed.
+#include <algorithm>
+#include <filesystem>
+
+#include "bench/bench.h"
+#include "scenario/run.h"
+#include "scenario/scenario_file.h"
+
+#ifndef STICKY_SOURCE_DIR
+#define STICKY_SOURCE_DIR "."
+#endif
+
+namespace sticky::bench {
+
+std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(STICKY_SOURCE_DIR) + "/scenarios"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  const int seeds = opt.quick ? 1 : 5;
+  std::vector<Row> rows;
+  for (const std::string& f : files) {
+    std::vector<double> wall;
+    int failed = 0;
+    double sim = 0;
+    std::string name;
+    for (int seed = 0; seed < seeds; ++seed) {
+      const auto def = scenario::loadScenario(f, seed);
+      const auto r = scenario::runScenario(def, {});
+      wall.push_back(r.wall_time_s * 1e6);
+      failed += r.success ? 0 : 1;
+      sim = r.sim_time_s;
+      name = r.scenario;
+    }
+    std::nth_element(wall.begin(), wall.begin() + static_cast<long>(wall.size() / 2), wall.end());
+    Row row;
+    row.suite = "scenarios";
+    row.case_name = name;
+    row.impl = "sticky";
+    row.size = 0;
+    row.iterations = seeds;
+    row.time_us = wall[wall.size() / 2];
+    row.sim_s = sim;
+    row.error = static_cast<double>(failed) / seeds;
+    row.error_unit = "failure rate";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "rtf=%.1f seeds=0..%d", sim / (row.time_us * 1e-6), seeds - 1);
+    row.settings = buf;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace sticky::bench

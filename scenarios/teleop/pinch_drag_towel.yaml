@@ -1,0 +1,28 @@
+# Pinch-and-drag a towel (thesis fig. 3.7): thumb and index press the towel's near
+# edge to the table and pull it towards the robot; the towel (our Verlet cloth beside MuJoCo) follows
+# the fingertips that squeeze it.
+name: teleop_pinch_drag_towel
+app: teleop
+description: Thumb and index squeeze the towel's near edge against the table and pull it 0.10-0.15 m.
+random:
+  dx: [-0.15, -0.10]
+  dy: [-0.05, 0.05]
+time_limit: 6.0
+scene:
+  robot: true
+  table: true
+  towel: {center: [0.90, -0.33], size: [0.3, 0.3], particles: [24, 24], mass: 0.06}
+  region: {center: [0.87, -0.33, 0.66], half: [0.26, 0.195]}
+operator:
+  - down: {thumb: [0.79, -0.30]}
+  - down: {index: [0.79, -0.36]}
+  - wait: 1.0
+  - move: {to: {thumb: [0.79 + $dx, -0.30 + $dy], index: [0.79 + $dx, -0.36 + $dy]}, duration: 3.0}
+  - up: [thumb, index]
+  - wait: 1.0
+success:
+  - {name: towel_follows, measure: centroid_error, goal: [$dx, $dy], max: 0.35}
+  - {name: squeezed_while_dragging, measure: held_particles, during: [1.5, 4.2], min: 1}
+  - {measure: longest_stall_s, max: 1.0}
+  - {measure: finite, min: 1}
+camera: {lookat: [0.88, -0.33, 0.7], distance: 1.1, azimuth: 200, elevation: -40}

@@ -1,0 +1,30 @@
+// Cloth measures of scenario criteria (docs/scenarios.md), on any ClothWorld: the
+// cloth application's, or the towel beside a robot scene.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "cloth/cloth_world.h"
+#include "scenario/scenario_def.h"
+
+namespace sticky::scenario {
+
+// The world as the scenario started, which some measures compare against.
+struct ClothBaseline {
+  std::vector<std::array<double, 3>> centroid;  // per cloth, world, m
+  std::vector<double> row_angle;                 // per cloth: middle row's xy angle, rad
+};
+ClothBaseline clothBaseline(const cloth::ClothWorld& w);
+
+struct ClothCounters {
+  int creations_rejected = 0;  // strokes rejected in creation mode
+};
+
+// The criterion's cloth measure now; NaN when it is not a cloth measure or does not
+// apply (a missing cloth).
+double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothBaseline& base,
+                    const ClothCounters& counters);
+
+}  // namespace sticky::scenario
