@@ -1,0 +1,75 @@
+// ikStep allocates nothing: every buffer is sized by makeIkData. Counted by interposing
+// malloc/calloc/realloc in this test program, so Eigen's and MuJoCo's allocations count
+// too (they do not go through operator new).
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstddef>
+
+#include "mujoco_fixture.h"
+
+#ifndef __SANITIZE_ADDRESS__
+#define STICKY_COUNT_MALLOC 1
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+}
+namespace {
+std::atomic<long> g_mallocs{0};
+}
+extern "C" void* malloc(std::size_t n) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t n, std::size_t s) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, s);
+}
+extern "C" void* realloc(void* p, std::size_t n) {
+  g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+#endif
+
+using namespace sticky::teleop;
+using sticky::teleop::test::Context;
+using sticky::teleop::test::makeContext;
+
+TEST_CASE("ikStep allocates nothing (solve, clamping, collision check, stalls)", "[ik][alloc]") {
+#ifndef STICKY_COUNT_MALLOC
+  WARN("allocation counting is off under AddressSanitizer");
+  return;
+#else
+  Context c = makeContext();  // with the table
+  IkData& d = *c.ikd;
+  ikForward(*c.ik, d, d.q.data());
+  const auto start = d.tip;
+  const IkSettings s;
+  IkSettings no_prefilter = s;
+  no_prefilter.proximity_prefilter = false;
+  // The counter sees allocations (of Eigen, MuJoCo and std alike): building data counts.
+  const long c0 = g_mallocs.load();
+  { IkData scratch = makeIkData(*c.ik); }
+  CHECK(g_mallocs.load() - c0 > 0);
+  long before = 0, after = 0;
+  bool stalled = false;
+  int clamped = 0;
+  before = g_mallocs.load();
+  for (int step = 0; step < 150; ++step) {
+    const double t = step * 0.02;
+    for (size_t f = 0; f < kFingers; ++f) {
+      d.active[f] = f < 4 || step > 50;                    // the little finger joins late
+      d.target[f] = start[f] + Eigen::Vector3d(0.03 * std::sin(2 * t), 0.02 * std::cos(3 * t),
+                                               step > 100 ? -0.06 : 0.0);  // then into the table
+    }
+    ikSyncWorld(*c.ik, d, c.d.get());
+    ikStep(*c.ik, d, step % 2 ? s : no_prefilter);
+    stalled = stalled || d.stalled;
+    clamped += d.clamped;
+  }
+  after = g_mallocs.load();
+  CHECK(stalled);  // the collision fallbacks ran too
+  CHECK(after - before == 0);
+#endif
+}
