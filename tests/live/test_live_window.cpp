@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "live/live_fixture.h"
 #include "touch/udp_helpers.h"
@@ -80,4 +81,80 @@ TEST_CASE("live cloth window: TUIO touches on loopback drag the cloth; latency a
   CHECK(st["present_fps"].get<double>() > 2);
   // Simulated time kept pace with the clock (within the start-up stall).
   CHECK(st["sim_s"].get<double>() > st["wall_s"].get<double>() - 1.0);
+}
+
+TEST_CASE("live cloth window: the mouse (xdotool) holds and drags fingers and presses hot-keys; the recording replays to a video",
+          "[live][xvfb]") {
+  REQUIRE(Xvfb::available());
+  REQUIRE(onPath("xdotool"));
+  Xvfb x;
+  LiveSession ls(x, "cloth");
+  sleepS(0.8);
+  const Image before = ls.capture();
+  auto px = [&](double u, double v) {
+    const auto p = ls.pixel(u, v);
+    return std::to_string(p[0]) + " " + std::to_string(p[1]);
+  };
+  // Larger fingers (6 x '=': 3 cm -> 9 cm), then Ctrl-click a finger that stays down on
+  // the floor, then drag the cloth's middle right by 0.15 pad units with the left button.
+  std::string cmd = "xdotool mousemove " + px(0.5, 0.9) + " sleep 0.1";
+  for (int k = 0; k < 6; ++k) cmd += " key equal";
+  cmd += " sleep 0.1 mousemove " + px(0.1, 0.1) + " keydown ctrl click 1 keyup ctrl sleep 0.2";
+  cmd += " mousemove " + px(0.5, 0.5) + " sleep 0.1 mousedown 1 sleep 0.2";
+  for (int k = 1; k <= 40; ++k) cmd += " mousemove " + px(0.5 + 0.15 * k / 40, 0.5) + " sleep 0.025";
+  cmd += " sleep 0.3 mouseup 1 sleep 0.2 mousemove " + px(0.1, 0.1) + " click 3";
+  REQUIRE(runCommand({"sh", "-c", cmd}, {x.env()}) == 0);
+  sleepS(0.8);
+  const Image after = ls.capture();
+  // One finger drags the middle and the cloth creases behind it: its right edge ends
+  // near pad u 0.76 rather than 0.85, so the point checked is just past the old edge.
+  const auto a = ls.pixel(0.73, 0.5), b = ls.pixel(0.32, 0.5);
+  writePpm(before, ls.path("before.ppm"));
+  writePpm(after, ls.path("after.ppm"));
+  INFO("captures in " << ls.dir);
+  CHECK_FALSE(isCloth(before.at(a[0], a[1])));
+  CHECK(isCloth(after.at(a[0], a[1])));
+  CHECK(isCloth(before.at(b[0], b[1])));
+  CHECK_FALSE(isCloth(after.at(b[0], b[1])));
+  const Blob b0 = clothBlob(before), b1 = clothBlob(after);
+  const double expected = ls.pixel(0.65, 0.5)[0] - ls.pixel(0.5, 0.5)[0];
+  INFO("cloth centroid x " << b0.x << " -> " << b1.x << ", the cursor moved " << expected << " px");
+  CHECK(b1.x - b0.x > 0.4 * expected);
+  ls.finish();
+
+  // The frames: mouse touches, at one time two of them (the held one and the drag).
+  const std::string frames = slurp(ls.path("frames.jsonl"));
+  CHECK(frames.find("\"source\":\"mouse\"") != std::string::npos);
+  bool two = false;
+  std::stringstream fs(frames);
+  for (std::string line; std::getline(fs, line);) {
+    const auto j = nlohmann::json::parse(line);
+    two = two || j["touches"].size() == 2;
+  }
+  CHECK(two);
+  const auto last = nlohmann::json::parse(frames.substr(frames.rfind('\n', frames.size() - 2) + 1));
+  CHECK(last["touches"].empty());  // the right click lifted the held finger
+  // The recording: TUIO from the "mouse" source and the hot-keys.
+  const std::string rec = slurp(ls.path("rec.osc"));
+  CHECK(rec.find("\"mouse\"") != std::string::npos);
+  CHECK(rec.find("/sticky/key ") != std::string::npos);
+  CHECK(rec.find("\"finger_up\"") != std::string::npos);
+
+  // Headless replay to a video: the same frames, and its last frame shows the cloth moved.
+  REQUIRE(runCommand({STICKY_BINARY, "replay", ls.path("rec.osc"), "--app", "cloth", "--video", ls.path("replay.mp4"),
+                      "--frames", ls.path("replay_frames.jsonl"), "--size", "640x360"},
+                     {"DISPLAY="}) == 0);
+  CHECK(slurp(ls.path("replay_frames.jsonl")) == frames);
+  REQUIRE(runCommand({"sh", "-c", "ffmpeg -loglevel error -y -sseof -0.2 -i " + ls.path("replay.mp4") +
+                                      " -update 1 -f image2 -vcodec ppm " + ls.path("replay_last.ppm")}) == 0);
+  const std::string ppm = slurp(ls.path("replay_last.ppm"));
+  REQUIRE(ppm.rfind("P6\n640 360\n255\n", 0) == 0);
+  Image last_frame;
+  last_frame.width = 640, last_frame.height = 360;
+  last_frame.rgb.assign(ppm.begin() + 15, ppm.end());
+  REQUIRE(last_frame.rgb.size() == 640u * 360u * 3u);
+  // Half size: the same picture at half the pixels. The replay steps at the frames'
+  // times (the live loop at its passes), so the crease may differ, not the move.
+  CHECK(isCloth(last_frame.at(a[0] / 2, a[1] / 2)));
+  CHECK_FALSE(isCloth(last_frame.at(b[0] / 2, b[1] / 2)));
 }
