@@ -86,7 +86,7 @@ TEST_CASE("operator: rotation turns finger positions about a point", "[scenario]
   CHECK(w[1] == Approx(0.2));
 }
 
-TEST_CASE("operator: commands come between the right frames; uids in arrival order", "[scenario][operator]") {
+TEST_CASE("operator: commands come between the right frames, uids in arrival order", "[scenario][operator]") {
   Step mode;
   mode.kind = Step::Mode;
   mode.mode = "pin";

@@ -319,7 +319,7 @@ TEST_CASE("joints clamp at their limits and the others take over", "[ik]") {
   CHECK((d.tip[kIndex] - target).norm() < 0.5 * j3_alone); // the other joints took over
 }
 
-TEST_CASE("a step that would make the hand hit the table is not taken; stall reported", "[ik]") {
+TEST_CASE("a step that would make the hand hit the table is not taken, stall reported", "[ik]") {
   WarningGuard guard;
   Context c = makeContext();  // with the table
   const IkSettings s;

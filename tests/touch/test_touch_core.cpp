@@ -90,7 +90,7 @@ TEST_CASE("track: linear interpolation at the sample rate, velocity of the segme
   CHECK(frames.size() == 12);  // 11 moving samples and the lift
 }
 
-TEST_CASE("track: frames only when the state changes; uids by first sighting", "[touch][track]") {
+TEST_CASE("track: frames only when the state changes, uids by first sighting", "[touch][track]") {
   TrackDef def;
   def.rate_hz = 60;
   def.touches.push_back({5, {{0.5, 0.3, 0.3}, {1.0, 0.3, 0.3}}, 0.01});  // still

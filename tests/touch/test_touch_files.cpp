@@ -38,7 +38,7 @@ TEST_CASE("osc: encode then decode gives the same message", "[touch][osc]") {
   CHECK(out[0] == m);
 }
 
-TEST_CASE("osc: nested bundles keep message order; bad sizes are malformed", "[touch][osc]") {
+TEST_CASE("osc: nested bundles keep message order, bad sizes are malformed", "[touch][osc]") {
   const auto a = encodeMessage(sample());
   auto be32 = [](std::vector<std::uint8_t>& v, std::uint32_t n) {
     for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<std::uint8_t>(n >> s));

@@ -233,7 +233,7 @@ TEST_CASE("tuio: malformed packets and messages are dropped and counted", "[tuio
   CHECK(r.last().touches.size() == 1);
 }
 
-TEST_CASE("tuio: numbers may be int, float or double; extra arguments are ignored", "[tuio][udp]") {
+TEST_CASE("tuio: numbers may be int, float or double, extra arguments are ignored", "[tuio][udp]") {
   LoopbackRx r;
   TuioSender s(r.rx.port());
   s.message("/tuio/2Dcur", "si", "alive", 4);
