@@ -88,6 +88,7 @@ int runApp(LiveOptions& o) {
   ls.window = !o.no_window;
   ls.video_path = o.input.video_path;
   ls.video_fps = o.scene.fps;
+  ls.shadows = !o.scene.no_shadows;
   ls.stats_path = o.stats_path;
   ls.info_path = o.info_path;
   ls.tilt = o.input.tuio.tilt;

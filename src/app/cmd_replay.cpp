@@ -37,6 +37,7 @@ int runReplayApp(ReplayOptions& o) {
   live::ReplayVideoSettings vs;
   vs.video_path = o.input.video_path;
   vs.width = o.scene.width, vs.height = o.scene.height, vs.fps = o.scene.fps;
+  vs.shadows = !o.scene.no_shadows;
   const live::ReplayVideoResult out = live::replayScene(*scene, r, keys, vs);
   std::fprintf(stderr, "sticky replay: %s %.3f s, %ld steps, %zu frames, %zu hot-keys, %d video frames, %s\n",
                o.input.app_name.c_str(), out.sim_s, out.steps, r.frames.size(), keys.size(), out.video_frames,

@@ -14,6 +14,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
       ->check(CLI::ExistingFile);
   app.add_option("--size", o.size, "window and video size WxH")->capture_default_str();
   app.add_option("--fps", o.fps, "video frames per second")->check(CLI::Range(1, 240))->capture_default_str();
+  app.add_flag("--no-shadows", o.no_shadows, "draw without shadows (faster on a software renderer)");
 }
 
 scenario::ScenarioDef loadLiveScene(SceneOptions& o, const std::string& app_name) {

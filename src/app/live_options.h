@@ -15,6 +15,7 @@ struct SceneOptions {
   std::string scene_path;      // --scene FILE.yaml; empty = the app's default scenario
   std::string size = "1280x720";
   int fps = 30;                // video frames per second
+  bool no_shadows = false;     // skip the shadow pass (faster frames on a software renderer)
   int width = 1280, height = 720;  // parsed from size
 };
 

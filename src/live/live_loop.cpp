@@ -123,7 +123,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
   if (draw) {
     gl = std::make_unique<render::OffscreenContext>(64, 64);
     render::RendererSettings rs;
-    rs.width = s.width, rs.height = s.height;
+    rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;
     drawn_model = scene.model();
     renderer = std::make_unique<render::SceneRenderer>(drawn_model, rs);
     renderer->setCamera(scene.camera());
@@ -232,7 +232,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
         drawn_model = scene.model();
         renderer.reset();
         render::RendererSettings rs;
-        rs.width = s.width, rs.height = s.height;
+        rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;
         renderer = std::make_unique<render::SceneRenderer>(drawn_model, rs);
         renderer->setCamera(scene.camera());
       }

@@ -21,6 +21,7 @@ namespace sticky::live {
 
 struct LoopSettings {
   int width = 1280, height = 720;  // window and video size, px
+  bool shadows = true;             // MuJoCo shadow pass (llvmpipe: a large part of a frame)
   double duration_s = 0;           // stop after this long (0 = until closed or interrupted)
   bool window = true;              // open a window when a display exists
   std::string video_path;          // record what the window shows (also headless)

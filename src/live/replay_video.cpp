@@ -18,7 +18,7 @@ ReplayVideoResult replayScene(LiveScene& scene, const touch::tuio::ReplayResult&
   mjModel* drawn_model = nullptr;
   std::vector<std::uint8_t> rgb;
   render::RendererSettings rs;
-  rs.width = s.width, rs.height = s.height;
+  rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;
   if (!s.video_path.empty()) {
     gl = std::make_unique<render::OffscreenContext>(64, 64);
     drawn_model = scene.model();

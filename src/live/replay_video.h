@@ -16,6 +16,7 @@ struct ReplayVideoSettings {
   std::string video_path;  // empty: simulate only
   int width = 1280, height = 720;
   int fps = 30;
+  bool shadows = true;
 };
 
 struct ReplayVideoResult {

@@ -158,3 +158,65 @@ TEST_CASE("live cloth window: the mouse (xdotool) holds and drags fingers and pr
   CHECK(isCloth(last_frame.at(a[0] / 2, a[1] / 2)));
   CHECK_FALSE(isCloth(last_frame.at(b[0] / 2, b[1] / 2)));
 }
+
+TEST_CASE("live teleop window: a TUIO touch shows on the control region with its fingertip target; IK error shown",
+          "[live][xvfb]") {
+  REQUIRE(Xvfb::available());
+  Xvfb x;
+  LiveSession ls(x, "teleop");
+  sleepS(0.5);
+  const Image before = ls.capture();
+  TuioSender s(ls.port);
+  for (int k = 0; k < 60; ++k, sleepS(1.0 / 60)) s.frame(k + 1, {{1, 0.5f, 0.5f}});
+  const Image during = ls.capture();
+  s.frame(100, {});
+  writePpm(before, ls.path("before.ppm"));
+  writePpm(during, ls.path("during.ppm"));
+  INFO("captures in " << ls.dir);
+  // The touch disk (light blue, unlike the book's darker blue) appears at the pad's
+  // middle, and the hand moves to put the thumb's tip on its target there.
+  const auto c = ls.pixel(0.5, 0.5);
+  auto count = [&](const Image& img, auto&& pred) {
+    int n = 0;
+    for (int y = std::max(0, c[1] - 80); y < std::min(img.height, c[1] + 80); ++y)
+      for (int xx = std::max(0, c[0] - 80); xx < std::min(img.width, c[0] + 80); ++xx) n += pred(xx, y) ? 1 : 0;
+    return n;
+  };
+  auto disk = [](const Image& img) {
+    return [&img](int xx, int y) {
+      const auto p = img.at(xx, y);
+      return p[0] < 110 && p[1] > 120 && p[2] > 200;
+    };
+  };
+  auto changed = [&](int xx, int y) {
+    const auto p = before.at(xx, y), q = during.at(xx, y);
+    return std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 60;
+  };
+  CHECK(count(before, disk(before)) < 5);
+  CHECK(count(during, disk(during)) > 5);
+  CHECK(count(during, changed) > 1000);
+  const auto st = ls.finish();
+  CHECK(st["touch_frames"].get<int>() >= 1);
+  CHECK(st["latency_ms"].size() >= 1);
+  std::printf("teleop window 1280x720 under Xvfb: %.1f fps presented, render %.1f ms, input-to-photon p50 %.1f ms\n",
+              st["present_fps"].get<double>(), st["render_ms_mean"].get<double>(),
+              st["latency_p50_ms"].is_null() ? -1.0 : st["latency_p50_ms"].get<double>());
+}
+
+TEST_CASE("live without a display runs headless and --video records what the window would show", "[live]") {
+  const std::string dir = tempDir();
+  const int port = freeUdpPort();
+  Child c({STICKY_BINARY, "live", "--app", "cloth", "--port", std::to_string(port), "--duration", "2", "--video",
+           dir + "/headless.mp4", "--size", "320x180", "--stats", dir + "/stats.json"},
+          {"DISPLAY="}, dir + "/stderr.txt");
+  REQUIRE(c.waitFor(30) == 0);
+  CHECK(slurp(dir + "/stderr.txt").find("running headless") != std::string::npos);
+  const auto st = nlohmann::json::parse(slurp(dir + "/stats.json"));
+  CHECK_FALSE(st["windowed"].get<bool>());
+  CHECK(st["frames_presented"].get<int>() == 0);
+  // 30 frames a second of wall time, a frame repeated when rendering is slow.
+  CHECK(st["video_frames"].get<int>() >= 55);
+  CHECK(st["video_frames"].get<int>() <= 62);
+  CHECK(st["sim_s"].get<double>() == Approx(2.0).margin(0.1));
+  CHECK(slurp(dir + "/headless.mp4").size() > 1000);
+}
