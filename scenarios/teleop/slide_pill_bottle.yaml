@@ -2,7 +2,8 @@
 # on an upright cylinder). The five fingers touch down behind the bottle in the hand's
 # rest spread (so the not-yet-active fingers do not sweep it), close into a concave
 # arc (index, middle, ring against the bottle's back, thumb and little trailing), and
-# push it 0.2 m in a direction drawn from the seed. Region z is raised to 0.675 so the
+# push it 0.2 m in a direction drawn from the seed (25-40 degrees to the right of +x,
+# so the goal stays >= 4 cm inside the table's far edge at x = 1.15). Region z is raised to 0.675 so the
 # fingertips meet the bottle's side, not the table.
 # Criteria: at_goal = bottle's xy distance from start + 0.2 m (cos a, sin a) <= 0.035 m;
 # upright = bottle origin never drops (object_rise, worst over the run, > -0.01 m: a
@@ -11,9 +12,9 @@ name: teleop_slide_pill_bottle
 app: teleop
 description: Three fingertips in an arc push an upright pill bottle 0.2 m across the table.
 random:
-  bx: [0.93, 0.95]
-  by: [-0.36, -0.30]
-  a: [-25, 25]
+  bx: [0.92, 0.93]
+  by: [-0.32, -0.27]
+  a: [-40, -25]
 time_limit: 8.0
 scene:
   robot: true
