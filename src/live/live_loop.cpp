@@ -136,6 +136,10 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
   std::unique_ptr<LoopbackSender> sender;
   if (window) sender = std::make_unique<LoopbackSender>(rx.port());
 
+  if (renderer) {  // warm up (shader compilation, shadow map) before the clock starts
+    renderer->render(scene.data(), scene.overlay());
+    renderer->readRgb(rgb);
+  }
   MouseTouches mouse;
   PadView pad;
   std::uint64_t sent_version = 0;

@@ -24,7 +24,7 @@ TEST_CASE("mouse: a left drag is one finger that lifts on release", "[live]") {
   CHECK(m.cursors().empty());
 }
 
-TEST_CASE("mouse: modifier clicks leave fingers down; each can be picked up and moved, or lifted", "[live]") {
+TEST_CASE("mouse: modifier clicks leave fingers down - each can be picked up and moved or lifted", "[live]") {
   MouseTouches m;
   m.press(0.2, 0.5, true, 0.0);
   m.release(0.05);
