@@ -4,6 +4,7 @@
 // that ends the same way; teleop shows its touch and targets; headless --video.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -20,7 +21,7 @@ namespace {
 // then lifted. The translate scene's cloth spans pad u 0.3..0.7 (world x -0.2..0.2
 // in the default capture region, 1 m by 0.75 m).
 void tuioDrag(TuioSender& s, double du, int moves) {
-  int fseq = 1;
+  int fseq = 10;
   auto at = [&](float d) {
     return std::vector<TuioSender::Cur>{{1, 0.4f + d, 0.5f}, {2, 0.6f + d, 0.5f}, {3, 0.5f + d, 0.3667f},
                                         {4, 0.5f + d, 0.6333f}};
@@ -64,6 +65,29 @@ TEST_CASE("live cloth window: TUIO touches on loopback drag the cloth - latency 
   REQUIRE(before.width == 1280);
   REQUIRE(before.height == 720);
   TuioSender s(ls.port);
+  // Input-to-photon from outside: one touch-down packet, then window captures until
+  // one shows the finger's disk (blue) where the touch is.
+  const auto f0 = ls.pixel(0.4, 0.5);
+  auto blue = [](const std::array<int, 3>& p) { return p[2] > p[0] + 80 && p[2] > p[1] + 30; };
+  REQUIRE_FALSE(blue(before.at(f0[0], f0[1])));
+  const auto t_send = std::chrono::steady_clock::now();
+  s.frame(1, {{1, 0.4f, 0.5f}});
+  double seen_ms = -1, capture_start_ms = -1;
+  while (seen_ms < 0) {
+    const auto c0 = std::chrono::steady_clock::now();
+    const Image img = ls.capture();
+    const auto c1 = std::chrono::steady_clock::now();
+    if (blue(img.at(f0[0], f0[1]))) {
+      capture_start_ms = std::chrono::duration<double, std::milli>(c0 - t_send).count();
+      seen_ms = std::chrono::duration<double, std::milli>(c1 - t_send).count();
+    }
+    if (std::chrono::duration<double>(c1 - t_send).count() > 3) break;
+  }
+  REQUIRE(seen_ms > 0);
+  std::printf("cloth window 1280x720 under Xvfb: external input-to-photon (packet sent -> xwd capture shows it): "
+              "between %.0f and %.0f ms\n", capture_start_ms, seen_ms);
+  s.frame(2, {});
+  sleepS(0.3);
   tuioDrag(s, 0.15, 60);
   sleepS(0.8);
   const Image after = ls.capture();
