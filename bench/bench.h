@@ -22,7 +22,12 @@ struct Row {
   double error = 0;        // the suite's error measure
   std::string error_unit;  // e.g. "fraction", "m"
   std::string settings;    // free text: the rest of the setting (substeps, damping...)
+  std::string machine;     // where it was measured (machineDescription(), set by the writers)
 };
+
+// CPU model, core count and load average at the time of the call: every row carries
+// it, so numbers from different machines (or a loaded one) are not compared blindly.
+std::string machineDescription();
 
 struct SuiteOptions {
   bool quick = false;      // a short run (CI): fewer sizes and repetitions

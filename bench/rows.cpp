@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,21 @@ double medianTimeUs(const std::function<void()>& fn, int reps, int warmup) {
   return us[us.size() / 2];
 }
 
+std::string machineDescription() {
+  std::string model = "unknown cpu";
+  std::ifstream cpu("/proc/cpuinfo");
+  for (std::string line; std::getline(cpu, line);)
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  double load = -1;
+  std::ifstream("/proc/loadavg") >> load;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s, %u cores, load %.2f", model.c_str(), std::thread::hardware_concurrency(), load);
+  return buf;
+}
+
 std::string rowToJson(const Row& r) {
   nlohmann::ordered_json j;
   j["suite"] = r.suite;
@@ -37,6 +53,7 @@ std::string rowToJson(const Row& r) {
   j["error"] = r.error;
   j["error_unit"] = r.error_unit;
   j["settings"] = r.settings;
+  j["machine"] = r.machine;
   return j.dump();
 }
 
@@ -56,11 +73,12 @@ static std::string csvField(const std::string& s) {
 void writeCsv(const std::string& path, const std::vector<Row>& rows) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "suite,case,impl,size,iterations,time_us,sim_s,error,error_unit,settings\n";
+  out << "suite,case,impl,size,iterations,time_us,sim_s,error,error_unit,settings,machine\n";
   for (const Row& r : rows) {
     out << csvField(r.suite) << ',' << csvField(r.case_name) << ',' << csvField(r.impl) << ','
         << r.size << ',' << r.iterations << ',' << r.time_us << ',' << r.sim_s << ','
-        << r.error << ',' << csvField(r.error_unit) << ',' << csvField(r.settings) << '\n';
+        << r.error << ',' << csvField(r.error_unit) << ',' << csvField(r.settings) << ','
+        << csvField(r.machine) << '\n';
   }
 }
 

@@ -32,6 +32,8 @@ int runBench(const BenchOptions& o) {
     std::fprintf(stderr, "sticky bench: running %s%s\n", s->name.c_str(),
                  o.suite_options.quick ? " (quick)" : "");
     std::vector<bench::Row> r = s->run(o.suite_options);
+    const std::string machine = bench::machineDescription();  // load as the suite ends
+    for (bench::Row& row : r) row.machine = machine;
     std::printf("%s", bench::formatTable(r).c_str());
     std::fflush(stdout);
     rows.insert(rows.end(), r.begin(), r.end());
