@@ -1,0 +1,46 @@
+# Folding a towel (thesis fig. 3.13: "a pinch, move-up, translate, move-down and
+# release sequence"). Thumb and index touch down 2 cm inside the towel's near edge
+# (its low-x side, the "left" half of fold_fraction), close to a pinch (the squeeze
+# rule then holds the particles while the two fingertips stay within 8 mm of each
+# other off the table), the device tilts up 18 degrees so the region (and the pinch)
+# rises ~6 cm, the pinch carries the edge 0.225 m across, the device tilts down to
+# lower it and the fingers release. The towel's place is drawn from the seed.
+# Criteria: folded = fold_fraction (share of the near half's particles lying over the
+# far half, in xy) >= 0.8; lifted = the highest particle at t = 3 s >= 4 cm above the
+# table (0.70 m); held = the pinch holds >= 1 particle throughout lift and carry;
+# centroid = the towel centroid moved about a quarter of the carry (+x 0.075 m):
+# |displacement - goal| / |goal| <= 0.5; longest_stall_s <= 1 s; finite state.
+name: teleop_fold_towel
+app: teleop
+description: Pinch the towel's near edge, lift it with a tilt, carry it across, lower and release.
+random:
+  tx: [0.94, 0.96]
+  ty: [-0.35, -0.31]
+time_limit: 9.0
+scene:
+  robot: true
+  table: true
+  towel: {center: [$tx, $ty], size: [0.3, 0.3], particles: [24, 24], mass: 0.06}
+  region: {center: [0.92, -0.33, 0.66], half: [0.26, 0.195]}
+operator:
+  - down: {thumb: [$tx - 0.135, $ty + 0.02]}
+  - down: {index: [$tx - 0.135, $ty - 0.02]}
+  - wait: 0.5
+  - move: {to: {thumb: [$tx - 0.135, $ty + 0.008], index: [$tx - 0.135, $ty - 0.008]}, duration: 0.5}
+  - tilt: {pitch_deg: 18, duration: 0.2}
+  - wait: 1.0
+  - tilt: {pitch_deg: 0, duration: 0.2}
+  - move: {to: {thumb: [$tx + 0.09, $ty + 0.008], index: [$tx + 0.09, $ty - 0.008]}, duration: 3.0}
+  - tilt: {pitch_deg: -18, duration: 0.2}
+  - wait: 1.0
+  - tilt: {pitch_deg: 0, duration: 0.2}
+  - up: [thumb, index]
+  - wait: 1.0
+success:
+  - {name: folded, measure: fold_fraction, min: 0.8}
+  - {name: lifted, measure: max_height, at: 3.0, min: 0.70}
+  - {name: held, measure: held_particles, during: [1.2, 5.0], min: 1}
+  - {name: centroid, measure: centroid_error, goal: [0.075, 0], max: 0.5}
+  - {measure: longest_stall_s, max: 1.0}
+  - {measure: finite, min: 1}
+camera: {lookat: [0.95, -0.33, 0.7], distance: 0.9, azimuth: 200, elevation: -35}
