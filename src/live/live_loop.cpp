@@ -139,6 +139,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
   if (renderer) {  // warm up (shader compilation, shadow map) before the clock starts
     renderer->render(scene.data(), scene.overlay());
     renderer->readRgb(rgb);
+    if (window) window->present(rgb.data(), s.width, s.height);  // not black until the first pass
   }
   MouseTouches mouse;
   PadView pad;

@@ -184,7 +184,7 @@ TEST_CASE("live cloth window: the mouse (xdotool) holds and drags fingers and pr
   CHECK_FALSE(isCloth(last_frame.at(b[0] / 2, b[1] / 2)));
 }
 
-TEST_CASE("live teleop window: a TUIO touch shows on the control region and the hand moves to it",
+TEST_CASE("live teleop window: a TUIO touch shows on the control region and the hand moves to it - h shows the help",
           "[live][xvfb]") {
   REQUIRE(Xvfb::available());
   Xvfb x;
@@ -220,6 +220,20 @@ TEST_CASE("live teleop window: a TUIO touch shows on the control region and the 
   CHECK(count(before, disk(before)) < 5);
   CHECK(count(during, disk(during)) > 5);
   CHECK(count(during, changed) > 1000);
+  // 'h' shows the help overlay: a wider text block over the top left of the picture.
+  if (onPath("xdotool")) {
+    const Image no_help = ls.capture();
+    REQUIRE(runCommand({"xdotool", "mousemove", "640", "600", "key", "h"}, {x.env()}) == 0);
+    sleepS(1.0);
+    const Image help = ls.capture();
+    int darker = 0;
+    for (int y = 40; y < 360; y += 2)
+      for (int xx = 320; xx < 460; xx += 2) {
+        const auto p = no_help.at(xx, y), q = help.at(xx, y);
+        darker += (q[0] + q[1] + q[2]) + 30 < (p[0] + p[1] + p[2]) || (q[0] > 200 && q[1] > 200 && q[2] > 200) ? 1 : 0;
+      }
+    CHECK(darker > 2000);  // of 11200 samples
+  }
   const auto st = ls.finish();
   CHECK(st["touch_frames"].get<int>() >= 1);
   CHECK(st["latency_ms"].size() >= 1);
