@@ -167,7 +167,7 @@ TEST_CASE("live cloth window: the mouse (xdotool) holds and drags fingers and pr
 
   // Headless replay to a video: the same frames, and its last frame shows the cloth moved.
   REQUIRE(runCommand({STICKY_BINARY, "replay", ls.path("rec.osc"), "--app", "cloth", "--video", ls.path("replay.mp4"),
-                      "--frames", ls.path("replay_frames.jsonl"), "--size", "640x360"},
+                      "--frames", ls.path("replay_frames.jsonl"), "--size", "640x360", "--fps", "10"},
                      {"DISPLAY="}) == 0);
   CHECK(slurp(ls.path("replay_frames.jsonl")) == frames);
   REQUIRE(runCommand({"sh", "-c", "ffmpeg -loglevel error -y -sseof -0.2 -i " + ls.path("replay.mp4") +
@@ -237,6 +237,12 @@ TEST_CASE("live teleop window: a TUIO touch shows on the control region and the 
   const auto st = ls.finish();
   CHECK(st["touch_frames"].get<int>() >= 1);
   CHECK(st["latency_ms"].size() >= 1);
+  // The recording replays headless through the teleop app to a video.
+  REQUIRE(runCommand({STICKY_BINARY, "replay", ls.path("rec.osc"), "--app", "teleop", "--video", ls.path("replay.mp4"),
+                      "--size", "320x180", "--fps", "10", "--no-shadows", "--frames", ls.path("replay_frames.jsonl")},
+                     {"DISPLAY="}) == 0);
+  CHECK(slurp(ls.path("replay_frames.jsonl")) == slurp(ls.path("frames.jsonl")));
+  CHECK(slurp(ls.path("replay.mp4")).size() > 1000);
   std::printf("teleop window 1280x720 under Xvfb: %.1f fps presented, render %.1f ms, input-to-photon p50 %.1f ms\n",
               st["present_fps"].get<double>(), st["render_ms_mean"].get<double>(),
               st["latency_p50_ms"].is_null() ? -1.0 : st["latency_p50_ms"].get<double>());
