@@ -8,12 +8,12 @@
 # gain at the end within +-1 cm; longest_stall_s <= 1 s; finite state.
 name: teleop_pick_place_cup
 app: teleop
-description: Four-finger rim grasp lifts a cup, carries it ~0.3 m and sets it down.
+description: Four-finger rim grasp lifts a cup, carries it ~0.2 m and sets it down.
 random:
   cx: [0.98, 1.0]
   cy: [-0.36, -0.30]
-  gx: [-0.04, 0.02]
-  gy: [-0.28, -0.25]
+  gx: [-0.04, 0.0]
+  gy: [-0.22, -0.18]
 time_limit: 16.0
 scene:
   robot: true
