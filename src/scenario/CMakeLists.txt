@@ -13,6 +13,7 @@ add_library(sticky_scenario STATIC
   scripted_operator.cpp
   teleop_run.cpp
   towel.cpp
+  video_out.cpp
 )
 target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_scenario

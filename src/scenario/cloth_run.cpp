@@ -10,9 +10,6 @@
 
 #include "cloth/cloth_app.h"
 #include "cloth/measures.h"
-#include "render/offscreen_context.h"
-#include "render/scene_renderer.h"
-#include "render/video_writer.h"
 #include "scenario/app_setup.h"
 #include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
@@ -20,6 +17,7 @@
 #include "scenario/render_scene.h"
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
+#include "scenario/video_out.h"
 #include "teleop/scene.h"
 #include "touch/track.h"
 
@@ -43,28 +41,16 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   std::unique_ptr<touch::ScriptedTrack> track;
   if (def.track) track = std::make_unique<touch::ScriptedTrack>(*def.track);
 
-  // Rendering, only when a video is asked for.
-  std::unique_ptr<render::OffscreenContext> gl;
+  // Rendering, only when a video is asked for: MuJoCo draws the floor and shapes,
+  // the cloth comes as meshes in the overlay.
   teleop::ModelPtr render_model;
   teleop::DataPtr render_data;
-  std::unique_ptr<render::SceneRenderer> renderer;
-  std::unique_ptr<render::VideoWriter> video;
-  std::vector<std::uint8_t> rgb;
+  std::unique_ptr<VideoOut> video;
   if (!opt.video_path.empty()) {
-    gl = std::make_unique<render::OffscreenContext>(64, 64);
     render_model = teleop::loadModelFromString(clothRenderXml(def.scene));
     render_data.reset(mj_makeData(render_model.get()));
     mj_forward(render_model.get(), render_data.get());
-    render::RendererSettings rs;
-    rs.width = opt.width;
-    rs.height = opt.height;
-    renderer = std::make_unique<render::SceneRenderer>(render_model.get(), rs);
-    renderer->setCamera(def.camera);
-    render::VideoSettings vs;
-    vs.width = opt.width;
-    vs.height = opt.height;
-    vs.fps = opt.fps;
-    video = std::make_unique<render::VideoWriter>(opt.video_path, vs);
+    video = std::make_unique<VideoOut>(render_model.get(), opt, def.camera);
   }
   std::unique_ptr<std::ofstream> trace;
   if (!opt.trace_path.empty()) {
@@ -72,11 +58,6 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (!*trace) throw std::runtime_error("cannot write trace " + opt.trace_path);
   }
 
-  RunResult result;
-  result.scenario = def.name;
-  result.file = def.file;
-  result.seed = def.seed;
-  result.values = def.values;
   CriteriaEval eval(def.criteria);
   const MeasureFn measure_now = [&](const Criterion& c) {
     if (c.measure == "finite") return cloth::allFinite(app.world().state) ? 1.0 : 0.0;
@@ -85,7 +66,6 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   const double dt = app.settings().step.frame_dt_s;
   const long n_frames = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
   Progress progress(opt.progress);
-  double next_video_t = 0;
   cloth::StrokeRect last_creation = app.lastCreation();
   std::vector<std::vector<std::int32_t>> tris;  // visible triangles per cloth
   for (long k = 0; k <= n_frames; ++k) {
@@ -127,28 +107,17 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
       j["fingers"] = app.fingers().size();
       *trace << j.dump() << '\n';
     }
-    if (video && t >= next_video_t - 1e-9) {
+    if (video && video->due(t)) {
       visibleTrianglesByCloth(app, tris);
-      renderer->render(render_data.get(), clothOverlay(app, tris));
-      renderer->readRgb(rgb);
-      video->write(rgb.data());
-      next_video_t += 1.0 / opt.fps;
+      video->frame(render_data.get(), clothOverlay(app, tris));
     }
     if (k == n_frames) break;
     // 3. simulate one frame
     app.step();
     progress.update(t + dt, def.time_limit_s);
   }
-  result.criteria = eval.finish(measure_now);
-  result.success = true;
-  for (const auto& c : result.criteria) result.success = result.success && c.pass;
-  result.sim_time_s = static_cast<double>(n_frames) * dt;
-  if (video) {
-    video->close();
-    result.video_frames = video->frames();
-  }
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return result;
+  const int frames = video ? video->close() : 0;
+  return finishRun(def, eval.finish(measure_now), static_cast<double>(n_frames) * dt, frames, wall0);
 }
 
 }  // namespace sticky::scenario

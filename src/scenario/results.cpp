@@ -11,6 +11,22 @@ namespace sticky::scenario {
 
 using json = nlohmann::ordered_json;
 
+RunResult finishRun(const ScenarioDef& def, std::vector<CriterionResult> criteria, double sim_time_s,
+                    int video_frames, std::chrono::steady_clock::time_point wall_start) {
+  RunResult r;
+  r.scenario = def.name;
+  r.file = def.file;
+  r.seed = def.seed;
+  r.values = def.values;
+  r.criteria = std::move(criteria);
+  r.success = true;
+  for (const CriterionResult& c : r.criteria) r.success = r.success && c.pass;
+  r.sim_time_s = sim_time_s;
+  r.video_frames = video_frames;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
 CriterionResult judge(const Criterion& c, double value) {
   CriterionResult r;
   r.name = c.name;

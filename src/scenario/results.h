@@ -1,6 +1,7 @@
 // A scenario's outcome: the DESIGN.md results object and the one-line verdict.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@ struct RunResult {
   int video_frames = 0;
 };
 
+// The result of a finished run: the scenario's identity, the judged criteria
+// (success = all pass), the simulated time, the video frame count and the wall time
+// since wall_start.
+RunResult finishRun(const ScenarioDef& def, std::vector<CriterionResult> criteria, double sim_time_s,
+                    int video_frames, std::chrono::steady_clock::time_point wall_start);
 // Checks value against the criterion's bounds.
 CriterionResult judge(const Criterion& c, double value);
 // The DESIGN.md results object (plus "file", "values" and per-criterion min/max).

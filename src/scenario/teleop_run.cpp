@@ -6,9 +6,6 @@
 #include <memory>
 #include <stdexcept>
 
-#include "render/offscreen_context.h"
-#include "render/scene_renderer.h"
-#include "render/video_writer.h"
 #include "cloth/measures.h"
 #include "scenario/app_setup.h"
 #include "scenario/cloth_measures.h"
@@ -17,6 +14,7 @@
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
 #include "scenario/towel.h"
+#include "scenario/video_out.h"
 #include "teleop/teleop_app.h"
 
 namespace sticky::scenario {
@@ -115,25 +113,8 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   };
   CriteriaEval eval(def.criteria);
 
-  std::unique_ptr<render::OffscreenContext> gl;
-  std::unique_ptr<render::SceneRenderer> renderer;
-  std::unique_ptr<render::VideoWriter> video;
-  std::vector<std::uint8_t> rgb;
-  if (!opt.video_path.empty()) {
-    gl = std::make_unique<render::OffscreenContext>(64, 64);
-    render::RendererSettings rs;
-    rs.width = opt.width;
-    rs.height = opt.height;
-    // The renderer raises the model's offscreen buffer size: a visual field only,
-    // which no physics reads, so the app's model may be written here.
-    renderer = std::make_unique<render::SceneRenderer>(const_cast<mjModel*>(m), rs);
-    renderer->setCamera(def.camera);
-    render::VideoSettings vs;
-    vs.width = opt.width;
-    vs.height = opt.height;
-    vs.fps = opt.fps;
-    video = std::make_unique<render::VideoWriter>(opt.video_path, vs);
-  }
+  std::unique_ptr<VideoOut> video;
+  if (!opt.video_path.empty()) video = std::make_unique<VideoOut>(const_cast<mjModel*>(m), opt, def.camera);
   std::unique_ptr<std::ofstream> trace;
   if (!opt.trace_path.empty()) {
     trace = std::make_unique<std::ofstream>(opt.trace_path);
@@ -143,12 +124,11 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const double dt = s.ik.dt_s;
   const long n_steps = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
   Progress progress(opt.progress);
-  double next_video_t = 0;
   touch::TouchFrame latest;
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * dt;
     eval.sample(t, measure);
-    if (video && t >= next_video_t - 1e-9) {
+    if (video && video->due(t)) {
       render::Overlay ov = teleopOverlay(app, latest);
       if (towel) {
         render::MeshView mv;
@@ -160,10 +140,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
         mv.back = {0.16f, 0.36f, 0.55f, 1};
         ov.meshes.push_back(mv);
       }
-      renderer->render(app.data(), ov);
-      renderer->readRgb(rgb);
-      video->write(rgb.data());
-      next_video_t += 1.0 / opt.fps;
+      video->frame(app.data(), ov);
     }
     if (k == n_steps) break;
     // Input: every frame up to now; the control step sees the latest.
@@ -185,21 +162,8 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (any) tracker.max_ik_error = std::max(tracker.max_ik_error, ik.error_m);
     progress.update(t + dt, def.time_limit_s);
   }
-  RunResult result;
-  result.scenario = def.name;
-  result.file = def.file;
-  result.seed = def.seed;
-  result.values = def.values;
-  result.criteria = eval.finish(measure);
-  result.success = true;
-  for (const auto& c : result.criteria) result.success = result.success && c.pass;
-  result.sim_time_s = static_cast<double>(n_steps) * dt;
-  if (video) {
-    video->close();
-    result.video_frames = video->frames();
-  }
-  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return result;
+  const int frames = video ? video->close() : 0;
+  return finishRun(def, eval.finish(measure), static_cast<double>(n_steps) * dt, frames, wall0);
 }
 
 }  // namespace sticky::scenario
