@@ -1,5 +1,5 @@
-// The default demo: the default teleop scenario rendered to out/demo.mp4. Until a
-// pick-and-place scenario lands, the demo is the gather-push of a book.
+// The default demo: a pick-and-place scenario (the spongy ball: three-finger grasp,
+// tilt to lift, carry, set down) rendered to out/demo.mp4.
 #include <cstdio>
 #include <filesystem>
 
@@ -14,7 +14,7 @@
 namespace sticky::app {
 
 int runDefaultDemo() {
-  const std::string path = std::string(STICKY_SOURCE_DIR) + "/scenarios/teleop/gather_push_book.yaml";
+  const std::string path = std::string(STICKY_SOURCE_DIR) + "/scenarios/teleop/pick_place_spongy_ball.yaml";
   std::filesystem::create_directories("out");
   scenario::RunOptions opt;
   opt.video_path = "out/demo.mp4";
