@@ -9,6 +9,7 @@
 #include "touch/io/track_yaml.h"
 #include "touch/tuio/osc.h"
 #include "touch/tuio/oscdump_format.h"
+#include "touch/tuio/tuio_tracker.h"
 
 using namespace sticky;
 using namespace sticky::touch;
@@ -184,4 +185,31 @@ TEST_CASE("track yaml: errors name the file, line and field", "[touch][track][ya
     }
     std::remove(path.c_str());
   }
+}
+
+TEST_CASE("tracker: arrival times going backwards never make frame time run backwards", "[touch][tuio]") {
+  TuioTracker tr;
+  auto msg = [](std::vector<OscArg> args) {
+    OscMessage m;
+    m.path = "/tuio/2Dcur";
+    m.args = std::move(args);
+    return m;
+  };
+  const double times[] = {1.0, 0.5, 0.75, 2.0, -3.0, 1.5};  // shuffled, some in the past
+  double last_t = -1;
+  int n = 0;
+  for (double t : times) {
+    ++n;
+    tr.handle("127.0.0.1:1", t, msg({OscArg::str("alive"), OscArg::i32(1)}));
+    tr.handle("127.0.0.1:1", t, msg({OscArg::str("set"), OscArg::i32(1), OscArg::f32(0.1f * n), OscArg::f32(0.5f),
+                                      OscArg::f32(0), OscArg::f32(0), OscArg::f32(0)}));
+    tr.handle("127.0.0.1:1", t, msg({OscArg::str("fseq"), OscArg::i32(n)}));
+    for (const auto& f : tr.takeFrames()) {
+      CHECK(f.t_s >= last_t);
+      last_t = f.t_s;
+    }
+  }
+  CHECK(last_t == 2.0);  // held at the latest time seen
+  REQUIRE(tr.current().touches.size() == 1);
+  CHECK(tr.current().touches[0].u == Approx(0.6));  // every frame still applied in order
 }
