@@ -1,7 +1,7 @@
 # Pin-sliding a floppy disk (thesis fig. 3.8: "landing a number of fingers on the disk
 # surface, in an attempt to pin the disk down before moving it"; successful testers
 # used "two or more pinning fingers near the center of the disk"). All five fingertips
-# land on the disk's top (region z 0.663, at the disk's top: the fingertips press it, so the
+# land on the disk's top (region z 0.664, just above the disk's top at 0.6633: the fingertip capsules press it, so the
 # fingertip-disk friction carries it) and slide 0.2 m in a direction drawn from the
 # seed (within 15 degrees of +x). All five are active, so no finger hangs in the rest
 # posture to strike the table or the disk.
@@ -20,7 +20,7 @@ scene:
   table: true
   objects:
     - {name: floppy_disk, pos: [$bx, $by, 0.66]}
-  region: {center: [0.92, -0.33, 0.663], half: [0.26, 0.195]}
+  region: {center: [0.92, -0.33, 0.664], half: [0.26, 0.195]}
 operator:
   - down: {thumb: [$bx - 0.02, $by + 0.035]}
   - down: {index: [$bx + 0.01, $by + 0.018]}
