@@ -11,6 +11,9 @@
 # height gain at the end within +-1 cm (resting on the table, not held); finite state.
 # The IK flags stalls during the squeeze and carry (a non-fingertip link of a pinching
 # finger meets the ball) but the carry proceeds, so there is no stall criterion.
+# FRAGILE: passes on the default seed but on 1 of seeds 0..19 only: on most seeds the
+# inactive ring finger ends up under the ball, the fingertips slide up over it and the
+# pinch loses it, or the ball, released from ~4 cm (the tilt-down stalls), rolls away.
 name: teleop_pick_place_spongy_ball
 app: teleop
 description: Three-finger pinch lifts a spongy ball, carries it ~0.3 m and sets it down.
