@@ -8,7 +8,7 @@
 # at_goal = bottle's xy distance from the goal at the end <= 0.04 m; upright = its
 # height gain at the end within +-1 cm (set down standing, not lying or held);
 # finite state. The IK reports the pinch as stalled throughout (the bottle touches a
-# distal link's neighbour, see the report), but the carry proceeds, so no stall criterion.
+# non-fingertip link of a pinching finger), but the carry proceeds, so no stall criterion.
 name: teleop_pick_place_pill_bottle
 app: teleop
 description: Thumb-index pinch lifts a pill bottle, carries it ~0.3 m and sets it down.
