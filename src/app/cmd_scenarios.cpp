@@ -156,6 +156,7 @@ Runner addRun(CLI::App& app) {
   app.add_option("--video", o->opt.video_path, "render to FILE.mp4");
   app.add_option("--size", o->size, "video size WxH")->capture_default_str();
   app.add_option("--fps", o->opt.fps, "video frame rate")->check(CLI::Range(1, 240))->capture_default_str();
+  app.add_flag("!--no-shadows", o->opt.shadows, "render the video without shadows (faster)");
   app.add_option("--results", o->results, "write results to FILE.json");
   app.add_option("--trace", o->opt.trace_path, "write a trace to FILE.jsonl");
   app.add_option("--save-scene", o->opt.save_scene_path, "write the composed scene to FILE.xml");

@@ -8,6 +8,7 @@ namespace sticky::scenario {
 struct RunOptions {
   std::string video_path;     // --video: MP4 to write ("" = none)
   int width = 1280, height = 720, fps = 30;
+  bool shadows = true;        // --no-shadows: about 3x faster frames on a software renderer
   std::string trace_path;     // --trace: JSON lines, one per control step / cloth frame
   std::string save_scene_path;  // --save-scene: the composed MJCF (teleop)
   bool progress = false;      // a progress bar on stderr

@@ -7,6 +7,7 @@ render::RendererSettings rendererSettings(const RunOptions& opt) {
   render::RendererSettings rs;
   rs.width = opt.width;
   rs.height = opt.height;
+  rs.shadows = opt.shadows;
   return rs;
 }
 render::VideoSettings videoSettings(const RunOptions& opt) {
