@@ -1,21 +1,20 @@
 #include "touch/tuio/replay.h"
 
+#include <algorithm>
 #include <fstream>
+#include <optional>
 
 #include "touch/input_error.h"
 #include "touch/tuio/oscdump_format.h"
 
 namespace sticky::touch::tuio {
 
-ReplayResult replayFile(const std::string& path, const TuioSettings& settings) {
+void readRecording(const std::string& path,
+                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot open recording");
-  TuioTracker tracker(settings);
-  ReplayResult out;
   std::optional<TimeTag> start;
-  std::string sender = "replay";
   double t = 0;
-  bool ended = false;
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
@@ -24,29 +23,42 @@ ReplayResult replayFile(const std::string& path, const TuioSettings& settings) {
     std::string error;
     auto parsed = parseOscdumpLine(line, error);
     if (!parsed) throw InputError(path, lineno, error.substr(0, error.find(':')), error);
-    const OscMessage& m = parsed->message;
-    if (parsed->tag && *parsed->tag > kImmediate) {
+    const bool timed = parsed->tag && *parsed->tag > kImmediate;
+    if (parsed->message.path == "/sticky/start") {
+      if (timed) start = *parsed->tag, t = 0;
+      continue;
+    }
+    if (timed) {
       if (!start) start = *parsed->tag;
       t = std::max(t, timeTagDiff(*parsed->tag, *start));
     }
-    if (m.path == "/sticky/start") {
-      if (parsed->tag && *parsed->tag > kImmediate) start = *parsed->tag, t = 0;
-      continue;
-    }
+    if (!fn(t, parsed->message, lineno)) return;
+  }
+}
+
+ReplayResult replayFile(const std::string& path, const TuioSettings& settings) {
+  TuioTracker tracker(settings);
+  ReplayResult out;
+  std::string sender = "replay";
+  double t_last = 0;
+  bool ended = false;
+  readRecording(path, [&](double t, const OscMessage& m, int lineno) {
+    t_last = t;
     if (m.path == "/sticky/sender") {
       if (m.args.size() != 1 || !m.args[0].isString())
         throw InputError(path, lineno, "argument 1 (s)", "/sticky/sender needs one string");
       sender = m.args[0].s;
-      continue;
+      return true;
     }
     if (m.path == "/sticky/end") {
       tracker.expire(t);
       ended = true;
-      break;
+      return false;
     }
     tracker.handle(sender, t, m);
-  }
-  out.end_s = ended ? t : t + settings.touch_timeout_s;
+    return true;
+  });
+  out.end_s = ended ? t_last : t_last + settings.touch_timeout_s;
   if (!ended) tracker.expire(out.end_s);
   out.frames = tracker.takeFrames();
   out.stats = tracker.stats();

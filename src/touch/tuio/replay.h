@@ -2,6 +2,7 @@
 // TuioTracker the live receiver uses, giving the same frames.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,15 @@
 #include "touch/tuio/tuio_tracker.h"
 
 namespace sticky::touch::tuio {
+
+// Reads a recording line by line, on the session clock every reader must share:
+// seconds from the /sticky/start tag if present, else from the first real time tag; a
+// message tagged "immediately" (or 0) takes the previous message's time; time never
+// runs backwards. Calls fn(t_s, message, line) for every message but /sticky/start;
+// fn returns false to stop. Throws sticky::InputError (file, line, field) on a line
+// that is not oscdump text.
+void readRecording(const std::string& path,
+                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn);
 
 struct ReplayResult {
   std::vector<TouchFrame> frames;
