@@ -59,6 +59,14 @@ CameraDef topCamera() {
   return c;
 }
 
+RendererSettings size(int w, int h, bool shadows) {
+  RendererSettings rs;
+  rs.width = w;
+  rs.height = h;
+  rs.shadows = shadows;
+  return rs;
+}
+
 struct Pixel { int r, g, b; };
 Pixel at(const std::vector<std::uint8_t>& rgb, int w, double x, double y) {
   const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 3;
@@ -69,10 +77,7 @@ Pixel at(const std::vector<std::uint8_t>& rgb, int w, double x, double y) {
 
 TEST_CASE("render: project() lands on MuJoCo's own drawing of a sphere", "[render]") {
   Scene& s = scene();
-  RendererSettings rs;
-  rs.width = 320;
-  rs.height = 240;
-  rs.shadows = false;
+  const RendererSettings rs = size(320, 240, false);
   SceneRenderer r(s.m, rs);
   r.setCamera(topCamera());
   r.render(s.d, {});
@@ -95,10 +100,7 @@ TEST_CASE("render: project() lands on MuJoCo's own drawing of a sphere", "[rende
 
 TEST_CASE("render: meshes are drawn two-sided in the same camera, depth-tested", "[render]") {
   Scene& s = scene();
-  RendererSettings rs;
-  rs.width = 320;
-  rs.height = 240;
-  rs.shadows = false;
+  const RendererSettings rs = size(320, 240, false);
   SceneRenderer r(s.m, rs);
   r.setCamera(topCamera());
   // A green square at z = 0.05 around (-0.3, -0.2), seen from above; and the same
@@ -131,10 +133,7 @@ TEST_CASE("render: meshes are drawn two-sided in the same camera, depth-tested",
 
 TEST_CASE("render: decor shows touches at their world points", "[render]") {
   Scene& s = scene();
-  RendererSettings rs;
-  rs.width = 320;
-  rs.height = 240;
-  rs.shadows = false;
+  const RendererSettings rs = size(320, 240, false);
   SceneRenderer r(s.m, rs);
   r.setCamera(topCamera());
   Overlay ov;
@@ -156,9 +155,7 @@ TEST_CASE("render: decor shows touches at their world points", "[render]") {
 
 TEST_CASE("video: an MP4 with the right frame count and size (ffprobe)", "[render][video]") {
   Scene& s = scene();
-  RendererSettings rs;
-  rs.width = 160;
-  rs.height = 120;
+  const RendererSettings rs = size(160, 120, true);
   SceneRenderer r(s.m, rs);
   r.setCamera(topCamera());
   VideoSettings vs;
