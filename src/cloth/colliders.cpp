@@ -153,6 +153,17 @@ void collideParticles(const ClothModel& model, ClothState& state,
       // Friction: remove mu of the tangential (x, y) part of x_new - x_old.
       p[0] -= mu * (p[0] - q[0]);
       p[1] -= mu * (p[1] - q[1]);
+      // Lifting a particle that constraints pulled under the floor beneath a shape's
+      // edge puts it inside the shape, and the friction pulls x, y back towards x_prev
+      // (into a shape that just pushed it out sideways). Push it out once more, along
+      // the shape's normal only (no second friction).
+      for (const Collider& c : colliders) {
+        std::array<float, 3> pp{p[0], p[1], p[2]}, nn{0, 0, 1};
+        if (!projectOut(c, offset, pp, nn, q, floor_block)) continue;
+        p[0] = pp[0];
+        p[1] = pp[1];
+        p[2] = std::max(pp[2], floor_z);
+      }
     }
   }
 }

@@ -48,7 +48,9 @@ bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::a
 
 // Collide stage: every collider (its own friction), then the floor z = floor_z_m (if
 // enabled; settings.friction). The floor goes last so that no shape pushes a particle
-// below it. Skips stuck particles and fixed ones.
+// below it; a particle the floor lifts (or its friction drags) into a shape is then
+// pushed out of the shapes once more, without friction. Skips stuck particles and
+// fixed ones.
 void collideParticles(const ClothModel& model, ClothState& state,
                       const std::vector<Collider>& colliders, const StepSettings& settings);
 
