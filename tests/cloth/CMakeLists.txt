@@ -8,4 +8,5 @@ sticky_add_test(test_cloth
     test_app.cpp
     test_tasks.cpp
     test_alloc.cpp
+    test_hard_cases.cpp
   LIBS sticky_cloth)
