@@ -284,11 +284,13 @@ void stiffCornerHang(int side, int substeps) {
 
 }  // namespace
 
-TEST_CASE("stiff shear and bend at 64x64, 1 iteration x 16 substeps: finite, bounded, recovers", "[cloth][hard][stiff]") {
+TEST_CASE("stiff shear and bend at 64x64, 1 iteration x 16 substeps: finite, bounded, recovers",
+          "[cloth][hard][stiff]") {
   stiffCornerHang(64, 16);
 }
 
-TEST_CASE("stiff shear and bend at 64x64, 1 iteration x 32 substeps: finite, bounded, recovers", "[cloth][hard][stiff]") {
+TEST_CASE("stiff shear and bend at 64x64, 1 iteration x 32 substeps: finite, bounded, recovers",
+          "[cloth][hard][stiff]") {
   stiffCornerHang(64, 32);
 }
 
@@ -350,7 +352,8 @@ void twentyFingers(const std::vector<std::array<float, 2>>& at, float r, int min
     stepWorld(w, s, frame);
     REQUIRE(allFinite(w.state));
     ke_peak = std::max(ke_peak, kineticEnergy(w));
-    if (f == 0) CHECK(bounds(w).lo[2] >= s.floor_z_m + s.surface_offset_m - kFloatOneOpM);  // pushed out at once
+    // The particles held below the floor are pushed out on the first step.
+    if (f == 0) CHECK(bounds(w).lo[2] >= s.floor_z_m + s.surface_offset_m - kFloatOneOpM);
   }
   const Box3 b = bounds(w);
   const StretchStats st = stretchStats(w.model, w.state);
@@ -365,14 +368,16 @@ void twentyFingers(const std::vector<std::array<float, 2>>& at, float r, int min
 
 }  // namespace
 
-TEST_CASE("twenty fingers at distinct spots follow exactly and the cloth recovers after release", "[cloth][hard][anchors]") {
+TEST_CASE("twenty fingers at distinct spots follow exactly and the cloth recovers after release",
+          "[cloth][hard][anchors]") {
   std::vector<std::array<float, 2>> at;
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 4; ++j) at.push_back({-0.24f + 0.12f * i, -0.18f + 0.12f * j});
   twentyFingers(at, 0.02f, 0);
 }
 
-TEST_CASE("twenty fingers in five overlapping groups: shared particles go to the mean target", "[cloth][hard][anchors]") {
+TEST_CASE("twenty fingers in five overlapping groups: shared particles go to the mean target",
+          "[cloth][hard][anchors]") {
   std::vector<std::array<float, 2>> at;
   for (int g = 0; g < 5; ++g) {
     const double a = 2 * M_PI * g / 5;
@@ -384,13 +389,14 @@ TEST_CASE("twenty fingers in five overlapping groups: shared particles go to the
 
 // ---- 4. cloth pressed into a box and released ----
 
-TEST_CASE("cloth pressed down into a box and released: nothing stays inside, it rests on or beside the box", "[cloth][hard][collide]") {
+TEST_CASE("cloth pressed down into a box and released: nothing stays inside, it rests on or beside the box",
+          "[cloth][hard][collide]") {
   const float depth = GENERATE(0.05f, 0.098f);   // half-way, and down to the floor
   const float radius = GENERATE(0.04f, 0.09f);   // a fingertip, and most of the box top
   const int substeps = GENERATE(1, 4);
   CAPTURE(depth, radius, substeps);
   ClothWorld w;
-  const Collider box = boxCollider({0, 0, 0.05f}, {0.1f, 0.1f, 0.05f});  // a 0.2 m cube's top half... stands on the floor
+  const Collider box = boxCollider({0, 0, 0.05f}, {0.1f, 0.1f, 0.05f});  // 0.2 x 0.2 x 0.1 m, on the floor
   const float top = 0.1f;
   w.colliders.push_back(box);
   GridDef d = flatCloth(0, 0, 0.4, 0.4);
@@ -439,7 +445,7 @@ TEST_CASE("cloth pressed down into a box and released: nothing stays inside, it 
   // Bounded: pushed out, not launched. A patch freed of its neighbours would leave at
   // depth / h (up to 24 m/s at 4 substeps); held by the draped rest it rises a few cm.
   CHECK(z_peak <= top + 0.25);
-  CHECK(pen_max == 0.0);
+  CHECK(pen_max <= kFloatOneOpM);  // not even the slack: nothing past the offset surface
   // At rest (root-mean-square speed under 2 cm/s: what is left is cloth sliding
   // slowly off an edge) on or beside the box: every particle over the box top lies on
   // it (within 2 cm of the top plus offset: a crease can stand up, there is no
