@@ -4,6 +4,7 @@ add_library(sticky_bench STATIC
   suites.cpp
   touch_bench.cpp
   cloth_bench.cpp
+  cloth_stability_bench.cpp
   ik_bench.cpp
   render_bench.cpp
   scenario_bench.cpp

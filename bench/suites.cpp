@@ -5,6 +5,7 @@ namespace sticky::bench {
 
 std::vector<Row> runTouchBench(const SuiteOptions&);  // touch_bench.cpp
 std::vector<Row> runClothBench(const SuiteOptions&);  // cloth_bench.cpp
+std::vector<Row> runClothStabilityBench(const SuiteOptions&);  // cloth_stability_bench.cpp
 std::vector<Row> runIkBench(const SuiteOptions&);     // ik_bench.cpp
 std::vector<Row> runRenderBench(const SuiteOptions&); // render_bench.cpp
 std::vector<Row> runScenarioBench(const SuiteOptions&);  // scenario_bench.cpp
@@ -13,6 +14,7 @@ const std::vector<Suite>& suites() {
   static const std::vector<Suite> all = {
       {"touch", runTouchBench},
       {"cloth", runClothBench},
+      {"cloth-stability", runClothStabilityBench},
       {"ik", runIkBench},
       {"render", runRenderBench},
       {"scenarios", runScenarioBench},

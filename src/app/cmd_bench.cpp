@@ -47,7 +47,7 @@ int runBench(const BenchOptions& o) {
 
 Runner addBench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  app.add_option("SUITE", o->suite, "cloth | ik | touch | render | scenarios | all")->required();
+  app.add_option("SUITE", o->suite, "cloth | cloth-stability | ik | touch | render | scenarios | all")->required();
   app.add_option("--json", o->json_path, "write rows as JSON lines");
   app.add_option("--csv", o->csv_path, "write rows as CSV");
   app.add_flag("--quick", o->suite_options.quick, "a short run (as in CI)");

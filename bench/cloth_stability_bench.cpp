@@ -1,0 +1,210 @@
+// Cloth stability sweep: where does each solver setting stop being stable?
+//
+// Case "two-corner-jerk": a 1 m x 1 m cloth lies flat 1.5 m up and is held by two
+// fingers at the corners of one edge (each holds one particle). It drops and hangs
+// from them (1 s), one finger jerks 0.3 m along the edge and back at 3 m/s, twice
+// (0.4 s), both hold still (0.6 s): 120 frames of 1/60 s, no floor contact, no
+// tearing. Swept: iterations x substeps x resolution x constraint types (stretch
+// only, + shear, + shear + bend, all rigid; and the app's default material with a
+// soft bend).
+//
+// A setting is stable if, at the end of every frame, every position is finite, no
+// stretch constraint is longer than twice its rest length (stretch < 1; the app's
+// default tear ratio is 3), the kinetic energy stays under the energy of a fall of
+// the cloth's diagonal plus every particle moving at three times the finger's speed
+// (M g sqrt(2) + M (9 m/s)^2 / 2 = 10.9 J for 0.2 kg), and no particle is farther
+// than twice the diagonal from the nearer finger.
+//
+// Row: time_us is the median wall time of one frame of the run; error is the max
+// stretch fraction (|d| - r)/r over the stretch constraints at the end of the hold;
+// settings carries substeps, the type set, stability (stable=yes/no and the first
+// failed criterion), the peak stretch and peak kinetic energy.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bench/bench.h"
+#include "cloth/cloth_world.h"
+#include "cloth/measures.h"
+#include "cloth/step.h"
+
+namespace sticky::bench {
+
+namespace {
+
+constexpr double kFrameS = 1.0 / 60.0;
+constexpr int kFrames = 120;
+constexpr float kSideM = 1.0f, kMassKg = 0.2f, kHeightM = 1.5f;
+constexpr double kJerkSpeed = 3.0;  // m/s, triangle wave amplitude 0.3 m, period 0.2 s
+
+// The constraint types a setting uses, with their stiffness.
+struct TypeSet {
+  const char* name;
+  bool shear, bend;
+  std::array<float, 3> stiffness;
+};
+
+const std::vector<TypeSet>& typeSets() {
+  static const std::vector<TypeSet> sets = {
+      {"stretch", false, false, {1.0f, 1.0f, 1.0f}},
+      {"stretch+shear", true, false, {1.0f, 1.0f, 1.0f}},
+      {"stretch+shear+bend", true, true, {1.0f, 1.0f, 1.0f}},
+      {"default(bend=0.1)", true, true, {1.0f, 1.0f, 0.1f}},
+  };
+  return sets;
+}
+
+struct Setting {
+  int n;           // particles per side
+  int iterations;
+  int substeps;
+  const TypeSet* types;
+};
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// Kinetic energy of the free, unstuck particles, J (implicit Verlet velocity).
+double kineticEnergy(const cloth::ClothWorld& w) {
+  const double h = w.state.h_last_s;
+  if (!(h > 0)) return 0;
+  double e = 0;
+  for (int i = 0; i < w.model.particles(); ++i) {
+    if (w.state.n_stuck[i] > 0 || w.model.inv_mass[i] <= 0) continue;
+    double v2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = double(w.state.x[3 * i + k]) - w.state.x_prev[3 * i + k];
+      v2 += d * d;
+    }
+    e += 0.5 * v2 / (h * h) / w.model.inv_mass[i];
+  }
+  return e;
+}
+
+// Largest distance of any particle from the nearer of two points, m (inf if not finite).
+double farthest(const cloth::ClothWorld& w, const std::array<float, 3>& a, const std::array<float, 3>& b) {
+  double worst = 0;
+  for (int i = 0; i < w.model.particles(); ++i) {
+    double da = 0, db = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double x = w.state.x[3 * i + k];
+      da += (x - a[k]) * (x - a[k]);
+      db += (x - b[k]) * (x - b[k]);
+    }
+    const double d = std::sqrt(std::min(da, db));
+    worst = std::max(worst, std::isfinite(d) ? d : INFINITY);
+  }
+  return worst;
+}
+
+Row runSetting(const Setting& st) {
+  cloth::ClothWorld world;
+  cloth::GridDef def;
+  def.cols = def.rows = st.n;
+  def.origin = {-0.5f * kSideM, -0.5f * kSideM, kHeightM};
+  def.edge_u = {kSideM, 0, 0};
+  def.edge_v = {0, kSideM, 0};
+  def.mass_kg = kMassKg;
+  def.shear = st.types->shear;
+  def.bend = st.types->bend;
+  def.material.stiffness = st.types->stiffness;
+  def.material.tear_ratio = {0.0f, 0.0f, 0.0f};
+  const cloth::ClothId id = cloth::addGridCloth(world, def);
+  cloth::StepSettings s;
+  s.iterations = st.iterations;
+  s.substeps = st.substeps;
+  s.max_substeps = std::max(s.max_substeps, st.substeps);
+  s.max_substep_dt_s = kFrameS;
+  s.tearing = false;
+  // Fingers on the corners (0, 0) and (0, n-1): tiny radius, one particle each.
+  auto corner = [&](int c) {
+    const int i = cloth::gridParticle(world, id, 0, c);
+    return std::array<float, 3>{world.state.x[3 * i], world.state.x[3 * i + 1], world.state.x[3 * i + 2]};
+  };
+  const std::array<float, 3> a0 = corner(0), b0 = corner(st.n - 1);
+  const cloth::AnchorId fa = cloth::createAnchor(world.anchors, cloth::AnchorKind::Finger, a0, 1e-4f);
+  const cloth::AnchorId fb = cloth::createAnchor(world.anchors, cloth::AnchorKind::Finger, b0, 1e-4f);
+  cloth::stickParticles(world.model, world.state, world.anchors, fa, cloth::StickSelect::AllLayers);
+  cloth::stickParticles(world.model, world.state, world.anchors, fb, cloth::StickSelect::AllLayers);
+  const double diag = std::sqrt(2.0) * kSideM;
+  const double ke_bound = kMassKg * 9.81 * diag + 0.5 * kMassKg * (3 * kJerkSpeed) * (3 * kJerkSpeed);
+  double peak_stretch = 0, peak_ke = 0;
+  std::string why;
+  std::vector<double> frame_us;
+  frame_us.reserve(kFrames);
+  for (int f = 0; f < kFrames; ++f) {
+    const double t = (f + 1) * kFrameS, tj = t - 1.0;
+    std::array<float, 3> a = a0;
+    if (tj > 0 && tj < 0.4) a[0] += static_cast<float>(0.3 * (1 - std::fabs(std::fmod(tj, 0.2) - 0.1) / 0.1));
+    cloth::moveAnchor(world.anchors, fa, a);
+    const auto t0 = std::chrono::steady_clock::now();
+    cloth::stepWorld(world, s, kFrameS);
+    const auto t1 = std::chrono::steady_clock::now();
+    frame_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    const double stretch = cloth::stretchStats(world.model, world.state).max;
+    const double ke = kineticEnergy(world);
+    if (std::isfinite(stretch)) peak_stretch = std::max(peak_stretch, stretch);
+    if (std::isfinite(ke)) peak_ke = std::max(peak_ke, ke);
+    if (!why.empty()) continue;  // the first failed criterion is the verdict
+    if (!cloth::allFinite(world.state) || !std::isfinite(stretch) || !std::isfinite(ke)) why = "nonfinite";
+    else if (!(stretch < 1.0)) why = "stretch";
+    else if (!(ke <= ke_bound)) why = "energy";
+    else if (!(farthest(world, a, b0) <= 2 * diag)) why = "spread";
+  }
+  std::nth_element(frame_us.begin(), frame_us.begin() + frame_us.size() / 2, frame_us.end());
+  const double end_stretch = cloth::stretchStats(world.model, world.state).max;
+  const double projections = static_cast<double>(world.model.constraints()) * st.iterations * st.substeps;
+  Row r;
+  r.suite = "cloth-stability";
+  r.case_name = "two-corner-jerk";
+  r.impl = "sticky";
+  r.size = st.n;
+  r.iterations = st.iterations;
+  r.time_us = frame_us[frame_us.size() / 2];
+  r.sim_s = kFrameS;
+  r.error = std::isfinite(end_stretch) ? end_stretch : 1e30;
+  r.error_unit = "fraction";
+  const auto& k = st.types->stiffness;
+  r.settings = "substeps=" + std::to_string(st.substeps) + " types=" + st.types->name + " stiffness=" +
+               fmt("%g", k[0]) + "/" + (st.types->shear ? fmt("%g", k[1]) : "-") + "/" +
+               (st.types->bend ? fmt("%g", k[2]) : "-") + " stable=" + (why.empty() ? "yes" : "no") +
+               (why.empty() ? "" : " unstable_by=" + why) + " peak_stretch=" + fmt("%.4f", peak_stretch) +
+               " peak_ke_J=" + fmt("%.4f", peak_ke) +
+               " constraints=" + std::to_string(world.model.constraints()) +
+               " Mproj_per_frame=" + fmt("%.3f", projections * 1e-6);
+  return r;
+}
+
+}  // namespace
+
+std::vector<Row> runClothStabilityBench(const SuiteOptions& opt) {
+  // Quick (CI): two resolutions, three iteration counts, three substep counts, every
+  // type set, plus the 64x64 one-iteration many-substep corner of the rigid set.
+  std::vector<Setting> grid;
+  const std::vector<int> sizes = opt.quick ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64};
+  const std::vector<int> iters = opt.quick ? std::vector<int>{1, 2, 5} : std::vector<int>{1, 2, 5, 10};
+  const std::vector<int> subs = opt.quick ? std::vector<int>{1, 4, 16} : std::vector<int>{1, 2, 4, 8, 16, 32};
+  for (int n : sizes)
+    for (const TypeSet& ts : typeSets())
+      for (int it : iters)
+        for (int sub : subs) {
+          // Full sweep: past 80 projection passes a frame the 64x64 runs take seconds
+          // each and tell nothing new (every such setting is stable).
+          if (!opt.quick && it * sub > 80) continue;
+          grid.push_back({n, it, sub, &ts});
+        }
+  if (opt.quick)
+    for (int sub : {16, 32}) grid.push_back({64, 1, sub, &typeSets()[2]});
+  std::vector<Row> rows;
+  rows.reserve(grid.size());
+  for (const Setting& st : grid) rows.push_back(runSetting(st));
+  return rows;
+}
+
+}  // namespace sticky::bench
