@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Turns bench rows (JSON lines, DESIGN.md format) into a Markdown report and PNG
 plots: cloth time per frame against stretch error (one curve per resolution, the
-MuJoCo composite peer as its own markers), IK time per step against fingertip error
-(ours and KDL per number of fingertips), and each scenario's real-time factor and
-success rate.
+MuJoCo composite peer as its own markers), the cloth stability map (which
+iterations x substeps stay stable at each resolution and constraint type set), IK
+time per step against fingertip error (ours and KDL per number of fingertips), and
+each scenario's real-time factor and success rate.
 
 Usage: tools/bench_report.py ROWS.jsonl OUTDIR
-Writes OUTDIR/report.md, OUTDIR/cloth.png, OUTDIR/ik.png, OUTDIR/scenarios.png.
+Writes OUTDIR/report.md, OUTDIR/cloth.png, OUTDIR/cloth_stability.png, OUTDIR/ik.png,
+OUTDIR/scenarios.png.
 Uses Debian's python3-matplotlib (run with /usr/bin/python3)."""
 import collections
 import json
@@ -66,6 +68,127 @@ def cloth_plot(rows, out):
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
+
+
+def settings_dict(r):
+    """The key=value words of a row's settings (other words are skipped)."""
+    out = {}
+    for word in r.get("settings", "").split():
+        if "=" in word:
+            k, v = word.split("=", 1)
+            out[k] = v
+    return out
+
+
+def stability_rows(rows):
+    """cloth-stability rows as (row, settings dict), with substeps as an int."""
+    out = []
+    for r in rows:
+        if r["suite"] != "cloth-stability":
+            continue
+        d = settings_dict(r)
+        d["substeps"] = int(d.get("substeps", "1"))
+        out.append((r, d))
+    return out
+
+
+def stability_plot(rows, out):
+    """One panel per (type set, resolution): iterations against substeps, a dot per
+    setting coloured by its peak stretch if stable, a red cross if not."""
+    srs = stability_rows(rows)
+    if not srs:
+        return False
+    types = list(dict.fromkeys(d["types"] for _, d in srs))
+    sizes = sorted({r["size"] for r, _ in srs})
+    fig, axes = plt.subplots(len(types), len(sizes), figsize=(3.1 * len(sizes) + 1.2, 2.3 * len(types) + 0.6),
+                             squeeze=False, sharex=True, sharey=True)
+    subs = sorted({d["substeps"] for _, d in srs})
+    iters = sorted({r["iterations"] for r, _ in srs})
+    sc = None
+    for i, t in enumerate(types):
+        for j, n in enumerate(sizes):
+            ax = axes[i][j]
+            if not any(d["types"] == t and r["size"] == n for r, d in srs):
+                ax.text(0.5, 0.5, "not run", ha="center", va="center", transform=ax.transAxes, fontsize=8,
+                        color="0.5")
+            for r, d in srs:
+                if d["types"] != t or r["size"] != n:
+                    continue
+                x, y = subs.index(d["substeps"]), iters.index(r["iterations"])
+                if d.get("stable") == "yes":
+                    sc = ax.scatter([x], [y], c=[min(float(d.get("peak_stretch", 0)), 1.0)], cmap="viridis",
+                                    vmin=0, vmax=1, s=70, edgecolors="k", linewidths=0.5)
+                else:
+                    ax.plot([x], [y], "x", color="tab:red", ms=9, mew=2)
+            ax.set_xticks(range(len(subs)))
+            ax.set_xticklabels([str(v) for v in subs], fontsize=7)
+            ax.set_yticks(range(len(iters)))
+            ax.set_yticklabels([str(v) for v in iters], fontsize=7)
+            ax.set_xlim(-0.5, len(subs) - 0.5)
+            ax.set_ylim(-0.5, len(iters) - 0.5)
+            ax.grid(True, alpha=0.3)
+            if i == 0:
+                ax.set_title(f"{n}x{n}", fontsize=9)
+            if j == 0:
+                ax.set_ylabel(f"{t}\niterations", fontsize=8)
+            if i == len(types) - 1:
+                ax.set_xlabel("substeps", fontsize=8)
+    if sc is not None:
+        cb = fig.colorbar(sc, ax=axes, shrink=0.6)
+        cb.set_label("peak stretch of a stable setting (fraction)", fontsize=8)
+    fig.suptitle("Cloth stability: two-corner hang with a jerk (x = unstable)", fontsize=10)
+    fig.savefig(out, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return True
+
+
+def stability_tables(rows):
+    """Markdown: per type set, a grid (iterations x substeps by resolution) of the
+    verdict with the end stretch and frame time, then the cheapest stable setting."""
+    srs = stability_rows(rows)
+    if not srs:
+        return ""
+    types = list(dict.fromkeys(d["types"] for _, d in srs))
+    md = ["Each cell: stable (yes) or the first criterion it failed, then the max stretch at the end",
+          "of the hold and the median time of a frame. Stable = finite, no stretch constraint ever",
+          "past twice its rest length, kinetic energy and spread bounded (see docs/performance.md).", ""]
+    def ms(us):
+        return f"{us:.0f} us" if us < 1000 else f"{us / 1000:.1f} ms"
+
+    for t in types:
+        cells = {}
+        for r, d in srs:
+            if d["types"] == t:
+                cells[(r["iterations"], d["substeps"], r["size"])] = (r, d)
+        sizes = sorted({n for _, _, n in cells})
+        keys = sorted({(it, sub) for it, sub, _ in cells}, key=lambda k: (k[0] * k[1], k[0]))
+        stiff = next(d.get("stiffness", "") for _, d in srs if d["types"] == t)
+        md += [f"**{t}** (stiffness stretch/shear/bend {stiff})", "",
+               "| iterations x substeps | " + " | ".join(f"{n}x{n}" for n in sizes) + " |",
+               "|---|" + "---|" * len(sizes)]
+        for it, sub in keys:
+            line = f"| {it} x {sub} |"
+            for n in sizes:
+                c = cells.get((it, sub, n))
+                if c is None:
+                    line += " |"
+                    continue
+                r, d = c
+                verdict = "yes" if d.get("stable") == "yes" else f"**no** ({d.get('unstable_by', '?')})"
+                line += f" {verdict} {r['error']:.3g}, {ms(r['time_us'])} |"
+            md.append(line)
+        md.append("")
+        picks = []
+        for n in sizes:
+            ok = [(r, d) for (it, sub, m), (r, d) in cells.items() if m == n and d.get("stable") == "yes"]
+            if ok:
+                r, d = min(ok, key=lambda c: float(c[1].get("Mproj_per_frame", c[0]["time_us"])))
+                picks.append(f"{n}x{n}: {r['iterations']} x {d['substeps']} ({ms(r['time_us'])}, "
+                             f"end stretch {r['error']:.3g})")
+            else:
+                picks.append(f"{n}x{n}: none stable")
+        md += ["Cheapest stable (fewest projections per frame): " + "; ".join(picks) + ".", ""]
+    return "\n".join(md) + "\n"
 
 
 def ik_plot(rows, out):
@@ -132,6 +255,7 @@ def main():
     out = sys.argv[2]
     os.makedirs(out, exist_ok=True)
     cloth_plot(rows, os.path.join(out, "cloth.png"))
+    have_stab = stability_plot(rows, os.path.join(out, "cloth_stability.png"))
     ik_plot(rows, os.path.join(out, "ik.png"))
     have_sc = scenario_plot(rows, os.path.join(out, "scenarios.png"))
     machines = sorted({r.get("machine", "unknown") for r in rows})
@@ -139,13 +263,19 @@ def main():
           "Generated by `tools/bench` from `sticky bench all` rows. Machines (CPU, cores, load when",
           "each suite finished):", ""]
     md += [f"- {m}" for m in machines]
-    md += ["", "![cloth](cloth.png)", "", "![ik](ik.png)", ""]
+    md += ["", "![cloth](cloth.png)", ""]
+    if have_stab:
+        md += ["![cloth stability](cloth_stability.png)", ""]
+    md += ["![ik](ik.png)", ""]
     if have_sc:
         md += ["![scenarios](scenarios.png)", ""]
-    for suite in ["cloth", "ik", "scenarios", "render", "touch"]:
+    for suite in ["cloth", "cloth-stability", "ik", "scenarios", "render", "touch"]:
         t = table(rows, suite)
         if t:
-            md += [f"## {suite}", "", t]
+            md += [f"## {suite}", ""]
+            if suite == "cloth-stability":
+                md += [stability_tables(rows), "All rows:", ""]
+            md += [t]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(md))
     print(f"bench_report: {len(rows)} rows -> {out}/report.md and plots")
