@@ -284,12 +284,12 @@ void stiffCornerHang(int side, int substeps) {
 
 }  // namespace
 
-TEST_CASE("stiff shear and bend at 64x64, 1 iteration x 16 substeps: finite, bounded, recovers",
+TEST_CASE("cloth with stiff shear and bend at 64x64, 1 iteration x 16 substeps: finite, bounded, recovers",
           "[cloth][hard][stiff]") {
   stiffCornerHang(64, 16);
 }
 
-TEST_CASE("stiff shear and bend at 64x64, 1 iteration x 32 substeps: finite, bounded, recovers",
+TEST_CASE("cloth with stiff shear and bend at 64x64, 1 iteration x 32 substeps: finite, bounded, recovers",
           "[cloth][hard][stiff]") {
   stiffCornerHang(64, 32);
 }
@@ -376,7 +376,7 @@ TEST_CASE("twenty fingers at distinct spots follow exactly and the cloth recover
   twentyFingers(at, 0.02f, 0);
 }
 
-TEST_CASE("twenty fingers in five overlapping groups: shared particles go to the mean target",
+TEST_CASE("twenty fingers in five overlapping groups on one cloth: shared particles go to the mean target",
           "[cloth][hard][anchors]") {
   std::vector<std::array<float, 2>> at;
   for (int g = 0; g < 5; ++g) {
