@@ -92,6 +92,7 @@ struct Step {
   bool on = true;                                       // Hotkey state
   double pitch_rad = 0;                                 // Tilt
   int line = 0;                                         // source line, for messages
+  std::string field;                                    // its path in the file, e.g. operator[2].down
 };
 
 // ---- success ----

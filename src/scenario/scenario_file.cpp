@@ -132,6 +132,64 @@ std::vector<std::string> readFingers(const Ctx& c, const YAML::Node& n) {
   return out;
 }
 
+// A pinch: N fingers touch down around a point (or an object), the first at angle_deg
+// and the others spread over an arc of spread_deg centred opposite it (by default
+// evenly round the circle), `width` apart across; with close_to they then close to
+// that width over `duration`. Read as a `down` step and, when closing, a `move`.
+std::vector<Step> readPinch(const Reader& r, const Ctx& ca, const YAML::Node& a, int line) {
+  checkKeys(ca, a, {"fingers", "on", "at", "width", "close_to", "angle_deg", "spread_deg", "duration"});
+  const std::vector<std::string> fingers = readFingers(ca / "fingers", need(ca, a, a["fingers"], "fingers"));
+  if (fingers.size() < 2) fail(ca / "fingers", a["fingers"], "a pinch needs at least two fingers");
+  if (std::set<std::string>(fingers.begin(), fingers.end()).size() != fingers.size())
+    fail(ca / "fingers", a["fingers"], "a finger is named twice");
+  if (a["on"].IsDefined() == a["at"].IsDefined()) fail(ca, a, "give exactly one of 'on' (an object) or 'at' (a point)");
+  std::string object;
+  std::array<double, 2> at{0, 0};
+  if (a["on"]) object = string(ca / "on", a["on"]);
+  else at = r.vec<2>(ca / "at", a["at"]);
+  const double width = r.numIn(ca / "width", need(ca, a, a["width"], "width"), 1e-3, 2);
+  const size_t n = fingers.size();
+  const double angle = (a["angle_deg"] ? r.numIn(ca / "angle_deg", a["angle_deg"], -360, 360) : 0) * M_PI / 180;
+  const double even = 360.0 * static_cast<double>(n - 2) / static_cast<double>(n);
+  const double spread = (a["spread_deg"] ? r.numIn(ca / "spread_deg", a["spread_deg"], 0, 359) : even) * M_PI / 180;
+  // Finger k's direction from the centre.
+  auto direction = [&](size_t k) {
+    double t = angle;
+    if (k > 0) t += M_PI + (n > 2 ? spread * (static_cast<double>(k - 1) / static_cast<double>(n - 2) - 0.5) : 0);
+    return std::array<double, 2>{std::cos(t), std::sin(t)};
+  };
+  auto place = [&](Step& s, double w) {
+    for (size_t k = 0; k < n; ++k) {
+      const auto d = direction(k);
+      const std::array<double, 2> off{0.5 * w * d[0], 0.5 * w * d[1]};
+      if (object.empty()) {
+        s.points[fingers[k]] = {at[0] + off[0], at[1] + off[1]};
+      } else {
+        s.points[fingers[k]] = off;
+        s.on_object[fingers[k]] = object;
+      }
+    }
+  };
+  std::vector<Step> out(1);
+  out[0].kind = Step::Down;
+  out[0].line = line;
+  out[0].field = ca.field;
+  place(out[0], width);
+  if (a["close_to"]) {
+    const double to = r.numIn(ca / "close_to", a["close_to"], 0, 2);
+    Step close;
+    close.kind = Step::Move;
+    close.line = line;
+    close.field = ca.field;
+    close.duration_s = r.numIn(ca / "duration", need(ca, a, a["duration"], "duration"), 0, 3600);
+    place(close, to);
+    out.push_back(close);
+  } else if (a["duration"]) {
+    fail(ca / "duration", a["duration"], "a duration needs close_to (how far the pinch closes)");
+  }
+  return out;
+}
+
 Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (!n.IsMap() || n.size() != 1) fail(c, n, "a step is one 'kind: arguments' pair");
   const std::string kind = n.begin()->first.as<std::string>();
@@ -139,6 +197,7 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   const Ctx ca = c / kind;
   Step s;
   s.line = n.Mark().line + 1;
+  s.field = ca.field;
   auto duration = [&](bool required) {
     if (a["duration"]) s.duration_s = r.numIn(ca / "duration", a["duration"], 0, 3600);
     else if (required) fail(ca, a, "missing required key 'duration'");
@@ -200,7 +259,7 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
     duration(true);
   } else {
     fail(c / kind, n, "unknown step '" + kind +
-                          "' (known: down, move, raise, rotate, up, wait, tap, stroke, mode, hotkey, tilt)");
+                          "' (known: down, pinch, move, raise, rotate, up, wait, tap, stroke, mode, hotkey, tilt)");
   }
   return s;
 }
@@ -331,14 +390,22 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
 
   if (root["operator"]) {
     const YAML::Node l = sequence(c / "operator", root["operator"]);
-    for (size_t i = 0; i < l.size(); ++i) d.steps.push_back(readStep(r, (c / "operator")[i], l[i]));
+    for (size_t i = 0; i < l.size(); ++i) {
+      const Ctx ci = (c / "operator")[i];
+      if (l[i].IsMap() && l[i].size() == 1 && l[i].begin()->first.as<std::string>() == "pinch") {
+        for (Step& s : readPinch(r, ci / "pinch", l[i].begin()->second, l[i].Mark().line + 1))
+          d.steps.push_back(s);
+      } else {
+        d.steps.push_back(readStep(r, ci, l[i]));
+      }
+    }
   }
   for (size_t i = 0; i < d.steps.size(); ++i)
     for (const auto& [finger, obj] : d.steps[i].on_object) {
       bool found = false;
       for (const auto& o : d.scene.objects) found = found || o.name == obj;
       if (!found)
-        throw InputError(path, d.steps[i].line, "operator[" + std::to_string(i) + "]." + finger + ".on",
+        throw InputError(path, d.steps[i].line, d.steps[i].field + (d.steps[i].kind == Step::Down ? "." : ".to.") + finger + ".on",
                          "no object '" + obj + "' in the scene");
     }
   if (root["track"] && root["operator"]) fail(c / "track", root["track"], "give track or operator, not both");

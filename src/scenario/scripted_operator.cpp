@@ -10,13 +10,60 @@ namespace sticky::scenario {
 
 namespace {
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+
+// The largest fraction k in [0, 1] for which a + k (b - a) stays inside the pad's
+// square [h, 1 - h]^2 on every axis b leaves it by (a point already past a line may
+// stay where it is but goes no further out).
+double fractionInside(const std::array<double, 2>& a, const std::array<double, 2>& b, double h) {
+  double k = 1;
+  for (size_t i = 0; i < 2; ++i) {
+    const double d = b[i] - a[i];
+    if (b[i] > 1 - h && d > 0) k = std::min(k, (std::max(1 - h, a[i]) - a[i]) / d);
+    if (b[i] < h && d < 0) k = std::min(k, (std::min(h, a[i]) - a[i]) / d);
+  }
+  return std::max(k, 0.0);
+}
+
+bool insideBy(const std::array<double, 2>& p, double m) {
+  return p[0] >= m && p[0] <= 1 - m && p[1] >= m && p[1] <= 1 - m;
+}
 const char* kStrokeFinger = "__stroke";
 const char* kTapFinger = "__tap";
 }  // namespace
 
 ScriptedOperator::ScriptedOperator(const std::vector<Step>& steps, double rate_hz, double tilt_alpha,
-                                   ObjectLocator locate)
-    : steps_(steps), locate_(std::move(locate)), dt_s_(1.0 / rate_hz), tilt_filter_(tilt_alpha) {}
+                                   ObjectLocator locate, EdgeScrollSettings edge)
+    : steps_(steps), locate_(std::move(locate)), edge_(edge), dt_s_(1.0 / rate_hz),
+      tilt_filter_(tilt_alpha) {}
+
+std::map<std::string, std::array<double, 2>> ScriptedOperator::moveTargets(
+    const touch::Region& region) const {
+  std::map<std::string, std::array<double, 2>> out;
+  for (const auto& [name, w] : motion_.target_world) {
+    // A lifted finger stays lifted: the world target is on the floor plane, the height
+    // the finger was raised to is kept as the same pad-v offset.
+    const auto p = touch::worldToPad(region, w[0], w[1]);
+    out[name] = {p[0], p[1] + fingers_.at(name).raise_dv};
+  }
+  return out;
+}
+
+bool ScriptedOperator::holdForScroll(double t, const touch::Region& region) {
+  if (motion_.reach >= 1) return false;  // every target was on the pad from the start
+  if (!motion_.scrolling) {
+    motion_.scrolling = true;
+    motion_.scroll_t0 = t;
+  }
+  const auto targets = moveTargets(region);
+  bool clear = true;
+  for (const auto& [name, p] : targets) clear = clear && insideBy(p, edge_.clear);
+  if (!clear) return t - motion_.scroll_t0 < edge_.timeout_s;  // on timeout: left at the hold line
+  for (const auto& [name, p] : targets) {  // one sample's jump out of the margin, onto the targets
+    fingers_[name].u = p[0];
+    fingers_[name].v = p[1];
+  }
+  return false;
+}
 
 void ScriptedOperator::press(const std::string& name, double u, double v) {
   Finger f;
@@ -58,17 +105,30 @@ void ScriptedOperator::begin(const Step& s, double t, const touch::Region& regio
     case Step::Up:
       for (const auto& name : s.fingers) fingers_.erase(name);
       break;
-    case Step::Move:
+    case Step::Move: {
       for (const auto& [name, w] : s.points) {
         auto it = fingers_.find(name);
         if (it == fingers_.end()) continue;  // not down: nothing to move
         motion_.from[name] = {it->second.u, it->second.v};
-        // A lifted finger stays lifted: the world target is on the floor plane, the
-        // height the finger was raised to is kept as the same pad-v offset.
-        const auto p = pad(world(name, w));
-        motion_.to[name] = {p[0], clamp01(p[1] + it->second.raise_dv)};
+        motion_.target_world[name] = world(name, w);
+      }
+      // Without edge scrolling a target beyond the pad is clamped to the edge. With it,
+      // the fingers go straight toward their targets and stop together where the first
+      // of them meets the hold line; holdForScroll then waits for the region.
+      const auto targets = moveTargets(region);
+      motion_.reach = 1;
+      if (edge_.enabled)
+        for (const auto& [name, p] : targets)
+          motion_.reach = std::min(motion_.reach, fractionInside(motion_.from[name], p, edge_.hold));
+      for (const auto& [name, p] : targets) {
+        const auto& a = motion_.from[name];
+        const double k = motion_.reach;
+        motion_.to[name] = k < 1 ? std::array<double, 2>{clamp01(a[0] + k * (p[0] - a[0])),
+                                                         clamp01(a[1] + k * (p[1] - a[1]))}
+                                 : std::array<double, 2>{clamp01(p[0]), clamp01(p[1])};
       }
       break;
+    }
     case Step::Raise:
       for (const auto& name : s.fingers) {
         auto it = fingers_.find(name);
@@ -208,6 +268,7 @@ std::vector<OperatorEvent> ScriptedOperator::advance(double t_s, const touch::Re
       const double frac = dur > 0 ? std::min((t - step_t0_) / dur, 1.0) : 1.0;
       apply(s, frac, region);
       if (frac < 1.0 - 1e-12) break;  // continues at the next sample
+      if (s.kind == Step::Move && holdForScroll(t, region)) break;
       // A tap and a stroke end by lifting their finger at the step's end.
       if (s.kind == Step::Tap) fingers_.erase(kTapFinger);
       if (s.kind == Step::Stroke) fingers_.erase(kStrokeFinger);

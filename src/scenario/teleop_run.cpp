@@ -76,7 +76,13 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     const double* p = app.data()->xpos + 3 * it->second.body;
     return std::array<double, 2>{p[0], p[1]};
   };
-  ScriptedOperator op(def.steps, def.pad_rate_hz, 0.1, locate);
+  // Drags beyond the pad wait at the edge while the control region scrolls (§3.5.3):
+  // the hold line inside the app's scroll margin, the clear line just outside it.
+  EdgeScrollSettings edge;
+  edge.enabled = true;
+  edge.hold = 0.5 * s.region.edge_margin;
+  edge.clear = s.region.edge_margin + 0.005;
+  ScriptedOperator op(def.steps, def.pad_rate_hz, 0.1, locate, edge);
   std::unique_ptr<touch::ScriptedTrack> track;
   if (def.track) track = std::make_unique<touch::ScriptedTrack>(*def.track);
 

@@ -2,6 +2,7 @@
 // file, line and field named.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -110,6 +111,19 @@ TEST_CASE("scenario files: malformed files name file, line and field", "[scenari
        "operator[0].stroke.path"},
       {"camera elevation out of range", head + "camera: {elevation: 120}\n" + ok_success, 3, "camera.elevation"},
       {"YAML syntax", head + "scene: [\n", 4, ""},
+      {"pinch of one finger", head + "operator:\n  - pinch: {fingers: [a], at: [0, 0], width: 0.1}\n" + ok_success, 4,
+       "operator[0].pinch.fingers"},
+      {"pinch both on and at", head + "operator:\n  - pinch: {fingers: [a, b], at: [0, 0], on: cup, width: 0.1}\n" + ok_success,
+       4, "operator[0].pinch"},
+      {"pinch duration without close_to",
+       head + "operator:\n  - pinch: {fingers: [a, b], at: [0, 0], width: 0.1, duration: 1}\n" + ok_success, 4,
+       "operator[0].pinch.duration"},
+      {"pinch of zero width", head + "operator:\n  - pinch: {fingers: [a, b], at: [0, 0], width: 0}\n" + ok_success, 4,
+       "operator[0].pinch.width"},
+      {"pinch on a missing object",
+       "name: x\napp: teleop\nscene:\n  robot: true\noperator:\n  - wait: 1\n  - pinch: {fingers: [a, b], on: cup, width: 0.1}\n" +
+           ok_success,
+       7, "operator[1].pinch.a.on"},
       {"track with bad key time", head + "track:\n  touches:\n    - keys: [[0, 2, 0.5]]\n" + ok_success, 5,
        "track.touches[0].keys[0].u"},
   };
@@ -126,5 +140,49 @@ TEST_CASE("scenario files: malformed files name file, line and field", "[scenari
       CHECK(e.field() == b.field);
     }
   }
+  std::remove("test_scenario_tmp.yaml");
+}
+
+TEST_CASE("scenario files: a pinch is a down round its point and a closing move", "[scenario]") {
+  const std::string text = R"(name: p
+app: teleop
+scene:
+  robot: true
+  table: true
+  objects:
+    - {name: cup, pos: [0.8, -0.3, 0.66]}
+operator:
+  - pinch: {fingers: [thumb, index, middle], at: [0.5, -0.2], width: 0.08, angle_deg: 90, spread_deg: 40, close_to: 0.04, duration: 0.5}
+  - pinch: {fingers: [a, b], on: cup, width: 0.1}
+success:
+  - {measure: finite, min: 1}
+)";
+  const ScenarioDef d = loadScenario(writeTemp(text));
+  REQUIRE(d.steps.size() == 3);
+  const Step& down = d.steps[0];
+  const Step& close = d.steps[1];
+  CHECK(down.kind == Step::Down);
+  CHECK(close.kind == Step::Move);
+  CHECK(close.duration_s == 0.5);
+  // The thumb at angle 90 (+y), the others spread over 40 degrees centred opposite (-y).
+  CHECK(down.points.at("thumb")[0] == Approx(0.5).margin(1e-12));
+  CHECK(down.points.at("thumb")[1] == Approx(-0.2 + 0.04));
+  const double t1 = (270 - 20) * M_PI / 180, t2 = (270 + 20) * M_PI / 180;
+  CHECK(down.points.at("index")[0] == Approx(0.5 + 0.04 * std::cos(t1)));
+  CHECK(down.points.at("index")[1] == Approx(-0.2 + 0.04 * std::sin(t1)));
+  CHECK(down.points.at("middle")[0] == Approx(0.5 + 0.04 * std::cos(t2)));
+  // Closing halves every finger's distance from the centre.
+  for (const char* f : {"thumb", "index", "middle"}) {
+    const auto& a = down.points.at(f);
+    const auto& b = close.points.at(f);
+    CHECK(std::hypot(b[0] - 0.5, b[1] + 0.2) == Approx(0.5 * std::hypot(a[0] - 0.5, a[1] + 0.2)));
+  }
+  // On an object: offsets from it, resolved when the step starts; no closing move.
+  const Step& on = d.steps[2];
+  CHECK(on.kind == Step::Down);
+  CHECK(on.on_object.at("a") == "cup");
+  CHECK(on.points.at("a")[0] == Approx(0.05));
+  CHECK(on.points.at("b")[0] == Approx(-0.05));
+  CHECK(on.points.at("b")[1] == Approx(0).margin(1e-12));
   std::remove("test_scenario_tmp.yaml");
 }
