@@ -35,6 +35,8 @@ TuioReceiver::TuioReceiver(const ReceiverSettings& settings)
   port_ = ntohs(addr.sin_port);
   int rcvbuf = 1 << 20;  // bursts of 10k touches/s must not overflow the kernel queue
   ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
+  int one = 1;  // each packet carries the count of packets the kernel dropped so far
+  ::setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one);
 
   start_ = std::chrono::steady_clock::now();
   start_tag_ = timeTagNow();
@@ -83,15 +85,29 @@ void TuioReceiver::run() {
     const int ready = ::poll(&pfd, 1, 10);
     if (ready > 0 && (pfd.revents & POLLIN)) {
       sockaddr_in from{};
-      socklen_t flen = sizeof from;
-      const ssize_t n = ::recvfrom(fd_, buf.data(), buf.size(), MSG_TRUNC,
-                                   reinterpret_cast<sockaddr*>(&from), &flen);
+      iovec iov{buf.data(), buf.size()};
+      alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t))];
+      msghdr msg{};
+      msg.msg_name = &from;
+      msg.msg_namelen = sizeof from;
+      msg.msg_iov = &iov;
+      msg.msg_iovlen = 1;
+      msg.msg_control = control;
+      msg.msg_controllen = sizeof control;
+      const ssize_t n = ::recvmsg(fd_, &msg, MSG_TRUNC);
       if (n >= 0) {
+        long long kernel_drops = -1;  // absent until the kernel has dropped something
+        for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c))
+          if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+            std::uint32_t v = 0;
+            std::memcpy(&v, CMSG_DATA(c), sizeof v);
+            kernel_drops = v;
+          }
         char ip[INET_ADDRSTRLEN] = "?";
         inet_ntop(AF_INET, &from.sin_addr, ip, sizeof ip);
         const std::string sender = std::string(ip) + ":" + std::to_string(ntohs(from.sin_port));
         const std::size_t wire = static_cast<std::size_t>(n);
-        onPacket(buf.data(), std::min(wire, buf.size()), wire, ip, sender);
+        onPacket(buf.data(), std::min(wire, buf.size()), wire, ip, sender, kernel_drops);
       }
     }
     // Timeouts and the recording's flush run even when nothing arrives.
@@ -104,13 +120,15 @@ void TuioReceiver::run() {
 }
 
 void TuioReceiver::onPacket(const std::uint8_t* data, std::size_t n, std::size_t wire_n,
-                            const std::string& sender_ip, const std::string& sender) {
+                            const std::string& sender_ip, const std::string& sender,
+                            long long kernel_drops) {
   // Time is taken once per packet: a bundle's messages share it.
   const TimeTag tag = timeTagAdd(start_tag_, now());
   const double t = timeTagDiff(tag, start_tag_);
   std::lock_guard<std::mutex> lock(mutex_);
   TuioStats& st = tracker_.stats();
   ++st.packets;
+  if (kernel_drops >= 0) st.dropped_kernel = static_cast<std::uint64_t>(kernel_drops);
   if (!allowed(sender_ip)) {
     ++st.dropped_sender;
     return;

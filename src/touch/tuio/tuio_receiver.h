@@ -50,8 +50,9 @@ class TuioReceiver : public TouchSource {
 
  private:
   void run();
+  // kernel_drops: the socket's cumulative SO_RXQ_OVFL count with this packet (or -1).
   void onPacket(const std::uint8_t* data, std::size_t n, std::size_t wire_n,
-                const std::string& sender_ip, const std::string& sender);
+                const std::string& sender_ip, const std::string& sender, long long kernel_drops);
   bool allowed(const std::string& ip) const;
 
   ReceiverSettings settings_;

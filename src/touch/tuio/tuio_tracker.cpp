@@ -12,7 +12,8 @@ std::string TuioStats::summary() const {
     << " frames=" << frames_emitted << " dropped=" << dropped() << " (malformed=" << dropped_malformed
     << " oversized=" << dropped_oversized << " unsupported=" << dropped_unsupported
     << " bad_args=" << dropped_bad_args << " unknown=" << dropped_unknown
-    << " sender=" << dropped_sender << " late=" << dropped_late << ") restarts=" << restarts
+    << " sender=" << dropped_sender << " late=" << dropped_late << " kernel=" << dropped_kernel
+    << ") restarts=" << restarts
     << " timeouts=" << timeouts << " tilt_samples=" << tilt_samples;
   return s.str();
 }

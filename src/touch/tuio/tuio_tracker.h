@@ -59,13 +59,16 @@ struct TuioStats {
   std::uint64_t dropped_unknown = 0;     // messages to addresses or commands we do not handle
   std::uint64_t dropped_sender = 0;      // packets from senders not on the allow list
   std::uint64_t dropped_late = 0;        // late frames (fseq order)
+  std::uint64_t dropped_kernel = 0;      // packets the kernel dropped before they were read
+                                         // (socket queue full; live only, SO_RXQ_OVFL; known
+                                         // when the next packet arrives)
   std::uint64_t restarts = 0;            // sender restarts detected
   std::uint64_t timeouts = 0;            // touches removed because their sender went silent
   std::uint64_t tilt_samples = 0;        // accelerometer messages accepted
 
   std::uint64_t dropped() const {
     return dropped_malformed + dropped_oversized + dropped_unsupported + dropped_bad_args +
-           dropped_unknown + dropped_sender + dropped_late;
+           dropped_unknown + dropped_sender + dropped_late + dropped_kernel;
   }
   std::string summary() const;  // one line, "key=value ..." for the end of a session
 };
