@@ -12,16 +12,21 @@ if(STICKY_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(sticky_catch_main PRIVATE -Wno-maybe-uninitialized)
 endif()
 
-# sticky_add_test(NAME SOURCES... LIBS libs...): one test program of Catch2 cases.
+# sticky_add_test(NAME SOURCES... LIBS libs... [LABELS labels...]): one test program of Catch2
+# cases; LABELS become ctest labels of every case (e.g. "long", for ctest -L / -LE).
 function(sticky_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE sticky_catch_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE STICKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   sticky_target(${name})
+  set(labels "")
+  if(T_LABELS)
+    set(labels LABELS ${T_LABELS})
+  endif()
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-                       PROPERTIES TIMEOUT 300)
+                       PROPERTIES TIMEOUT 300 ${labels})
 endfunction()
 
 add_subdirectory(touch)

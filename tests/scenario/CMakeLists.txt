@@ -1,6 +1,12 @@
 sticky_add_test(test_scenario
   SOURCES test_scenario_files.cpp test_operator.cpp test_scenario_runs.cpp
   LIBS sticky_scenario sticky_touch_io nlohmann_json::nlohmann_json mujoco::mujoco)
+# The 10-simulated-minute teleop run: its own program with the ctest label "long"
+# (`ctest -L long` runs it, `ctest -LE long` leaves it out).
+sticky_add_test(test_long_run
+  SOURCES test_long_run.cpp
+  LIBS sticky_teleop mujoco::mujoco
+  LABELS long)
 
 # Every scenario on its default seed, through the command line users run: exit 0
 # means the task succeeded. New scenario files are picked up at configure time.
