@@ -8,7 +8,11 @@
        impratio and a few noslip iterations for objects held by friction. -->
   <option timestep="0.002" cone="elliptic" impratio="10" noslip_iterations="3"
           iterations="50"/>
-  <size njmax="3000" nconmax="600"/>
+  <!-- Constraint and stack capacity: every scenario stays under 20 contacts, 90
+       constraint rows and 7 k stack numbers (measured), so this is 5x headroom or more.
+       MuJoCo 2.2.2 sizes its stack from njmax squared when nstack is not given: 3000
+       rows gave 370 MB per mjData, whose clearing took over half of a scenario's time. -->
+  <size njmax="500" nconmax="100" nstack="500000"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
   </visual>
