@@ -30,7 +30,7 @@ scene:
   table: true
   objects:
     - {name: screwdriver, pos: [$bx, $by, 0.66], yaw_deg: 90}
-  region: {center: [0.92, -0.33, 0.666], half: [0.26, 0.195]}
+  region: {center: [0.92, -0.38, 0.666], half: [0.26, 0.24]}
 operator:
   - down: {thumb: [$bx - 0.05, $by + 0.029]}
   - down: {index: [$bx + 0.03, $by + 0.029]}
