@@ -1,7 +1,10 @@
-// Scenarios suite: every scenario file, headless, over a few seeds: its real-time
-// factor (simulated seconds per wall second: sim_s / time_us) and failure rate.
+// Scenarios suite: every scenario file, headless over seeds 0..19 (--quick: seed 0):
+// its real-time factor (simulated seconds per wall second: sim_s / time_us) and
+// failure rate; then (not --quick) one run of seed 0 writing a 640x360 video without
+// shadows (impl "sticky+video"), for the real-time factor with video.
 // time_us is the median wall time of one run; error the fraction of seeds that failed.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "bench/bench.h"
@@ -20,7 +23,8 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
   for (const auto& e : fs::recursive_directory_iterator(std::string(STICKY_SOURCE_DIR) + "/scenarios"))
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  const int seeds = opt.quick ? 1 : 5;
+  const int seeds = opt.quick ? 1 : 20;
+  const std::string video = (fs::temp_directory_path() / "sticky_bench_scenario.mp4").string();
   std::vector<Row> rows;
   for (const std::string& f : files) {
     std::vector<double> wall;
@@ -46,11 +50,28 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
     row.sim_s = sim;
     row.error = static_cast<double>(failed) / seeds;
     row.error_unit = "failure rate";
-    char buf[64];
+    char buf[128];
     std::snprintf(buf, sizeof buf, "rtf=%.1f seeds=0..%d", sim / (row.time_us * 1e-6), seeds - 1);
     row.settings = buf;
     rows.push_back(row);
+    if (opt.quick) continue;
+    scenario::RunOptions with_video;
+    with_video.video_path = video;
+    with_video.width = 640;
+    with_video.height = 360;
+    with_video.shadows = false;
+    const auto r = scenario::runScenario(scenario::loadScenario(f, 0), with_video);
+    Row v = row;
+    v.impl = "sticky+video";
+    v.iterations = 1;
+    v.time_us = r.wall_time_s * 1e6;
+    v.error = r.success ? 0 : 1;
+    std::snprintf(buf, sizeof buf, "rtf=%.1f seed=0 video=640x360@30 shadows=off frames=%d",
+                  sim / r.wall_time_s, r.video_frames);
+    v.settings = buf;
+    rows.push_back(v);
   }
+  std::remove(video.c_str());
   return rows;
 }
 

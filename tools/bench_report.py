@@ -214,26 +214,55 @@ def ik_plot(rows, out):
     plt.close(fig)
 
 
+def scenario_rtf(r):
+    return r["sim_s"] / (r["time_us"] * 1e-6) if r["time_us"] > 0 else 0
+
+
 def scenario_plot(rows, out):
-    rs = [r for r in rows if r["suite"] == "scenarios"]
+    rs = sorted((r for r in rows if r["suite"] == "scenarios" and r["impl"] == "sticky"),
+                key=lambda r: r["case"])
     if not rs:
         return False
-    rs.sort(key=lambda r: r["case"])
+    video = {r["case"]: r for r in rows if r["suite"] == "scenarios" and r["impl"] == "sticky+video"}
     names = [r["case"] for r in rs]
-    rtf = [r["sim_s"] / (r["time_us"] * 1e-6) if r["time_us"] > 0 else 0 for r in rs]
-    ok = [1 - r["error"] for r in rs]
+    ys = list(range(len(rs)))
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 0.3 * len(rs) + 1.5), sharey=True)
-    a1.barh(names, rtf, color="tab:blue")
+    a1.barh([y + 0.2 for y in ys], [scenario_rtf(r) for r in rs], height=0.4, color="tab:blue",
+            label="headless")
+    if video:
+        a1.barh([y - 0.2 for y in ys], [scenario_rtf(video[n]) if n in video else 0 for n in names],
+                height=0.4, color="tab:orange", label="with 640x360 video")
     a1.axvline(1, color="k", lw=0.8)
+    a1.axvline(10, color="k", lw=0.8, ls=":")
     a1.set_xscale("log")
-    a1.set_xlabel("real-time factor (simulated s per wall s, headless)")
-    a2.barh(names, ok, color="tab:green")
+    a1.set_yticks(ys)
+    a1.set_yticklabels(names)
+    a1.set_xlabel("real-time factor (simulated s per wall s)")
+    a1.legend(fontsize=7)
+    a2.barh(ys, [1 - r["error"] for r in rs], color="tab:green")
+    a2.axvline(0.9, color="k", lw=0.8, ls=":")
     a2.set_xlim(0, 1)
     a2.set_xlabel("success rate over the seeds run")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return True
+
+
+def scenario_table(rows):
+    rs = sorted((r for r in rows if r["suite"] == "scenarios" and r["impl"] == "sticky"),
+                key=lambda r: r["case"])
+    if not rs:
+        return ""
+    video = {r["case"]: r for r in rows if r["suite"] == "scenarios" and r["impl"] == "sticky+video"}
+    lines = ["| scenario | seeds | succeeded | real-time factor headless | with video |",
+             "|---|---|---|---|---|"]
+    for r in rs:
+        n = r["iterations"]
+        ok = round((1 - r["error"]) * n)
+        v = f"{scenario_rtf(video[r['case']]):.1f}" if r["case"] in video else "-"
+        lines.append(f"| {r['case']} | {n} | {ok}/{n} ({100 * ok / n:.0f}%) | {scenario_rtf(r):.1f} | {v} |")
+    return "\n".join(lines) + "\n"
 
 
 def table(rows, suite):
@@ -275,6 +304,8 @@ def main():
             md += [f"## {suite}", ""]
             if suite == "cloth-stability":
                 md += [stability_tables(rows), "All rows:", ""]
+            if suite == "scenarios":
+                md += [scenario_table(rows), "All rows:", ""]
             md += [t]
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(md))
