@@ -1,8 +1,8 @@
 // Long teleop run (issue 7): 10 simulated minutes of a slow, repeated operator motion
 // in a light scene (robot, table, one book at its home spot, no floor; the fingertips
-// hover 1.5 cm over the table, so the book on the table is the one lasting contact and
-// the run stays under ~40 s of CPU, ~75 s of wall time on a loaded 2-core machine;
-// with the fingertips sliding on the table it is ~25% slower). Every control
+// hover 1.5 cm over the table, so the book on the table is the one lasting contact:
+// measured 34 s of CPU, 48 s of wall time at a load of 7 on 2 cores, 135 s at a load
+// of 11; with the fingertips sliding on the table it is ~25% slower). Every control
 // step: qpos/qvel finite, MuJoCo's energy (mjENBL_ENERGY: potential of gravity and
 // springs, kinetic) finite and bounded. At the end: the energy at the same phase of the
 // motion has not drifted, the commanded posture has not drifted, the untouched book is
