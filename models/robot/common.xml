@@ -8,11 +8,13 @@
        impratio and a few noslip iterations for objects held by friction. -->
   <option timestep="0.002" cone="elliptic" impratio="10" noslip_iterations="3"
           iterations="50"/>
-  <!-- Constraint and stack capacity: every scenario stays under 20 contacts, 90
-       constraint rows and 7 k stack numbers (measured), so this is 5x headroom or more.
-       MuJoCo 2.2.2 sizes its stack from njmax squared when nstack is not given: 3000
-       rows gave 370 MB per mjData, whose clearing took over half of a scenario's time. -->
-  <size njmax="500" nconmax="100" nstack="500000"/>
+  <!-- Constraint capacity: scenarios stay under 20 contacts and 90 constraint rows,
+       but the IK's collision check can see a hand pushed into the table or folded on
+       itself with over 100 contacts at once, so the contact buffer is sized for that.
+       MuJoCo 2.2.2 sizes its stack from njmax squared (5 njmax^2 numbers): njmax 3000
+       gave 370 MB per mjData, whose clearing took over half of a scenario's time;
+       njmax 1000 gives 41 MB. -->
+  <size njmax="1000" nconmax="500"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
   </visual>
