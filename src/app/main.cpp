@@ -4,10 +4,19 @@
 #include <exception>
 #include <map>
 
+#include <mujoco/mujoco.h>
+
 #include "app/commands.h"
 #include "touch/input_error.h"
 
+namespace {
+// MuJoCo's default writes warnings to MUJOCO_LOG.TXT in the working directory; ours
+// go to stderr, where the run's other messages are (runs also count them: results).
+void mujocoWarning(const char* msg) { std::fprintf(stderr, "sticky: MuJoCo warning: %s\n", msg); }
+}  // namespace
+
 int main(int argc, char** argv) {
+  mju_user_warning = &mujocoWarning;
   CLI::App app{"sticky: sticky-finger manipulation testbed (Verlet cloth and SDA10 + Shadow Hand teleoperation)"};
   app.require_subcommand(0, 1);
   std::map<CLI::App*, sticky::app::Runner> runners;

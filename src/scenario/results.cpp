@@ -61,6 +61,7 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["wall_time_s"] = with_wall_time ? r.wall_time_s : 0.0;
   j["file"] = r.file;
   j["values"] = r.values;
+  j["mujoco_warnings"] = r.mujoco_warnings;
   return j.dump(1);
 }
 
@@ -82,6 +83,7 @@ RunResult resultsFromJson(const std::string& text, const std::string& file) {
     r.sim_time_s = j.at("sim_time_s").get<double>();
     r.wall_time_s = j.at("wall_time_s").get<double>();
     r.file = j.value("file", "");
+    r.mujoco_warnings = j.value("mujoco_warnings", 0L);
     return r;
   } catch (const json::exception& e) {
     throw InputError(file, 0, "", std::string("not a results file: ") + e.what());
@@ -103,7 +105,9 @@ std::string verdictLine(const RunResult& r) {
     s += buf;
   }
   std::snprintf(buf, sizeof buf, " [%.2f s simulated in %.2f s]", r.sim_time_s, r.wall_time_s);
-  return s + buf;
+  s += buf;
+  if (r.mujoco_warnings > 0) s += " [" + std::to_string(r.mujoco_warnings) + " MuJoCo warnings: see stderr]";
+  return s;
 }
 
 }  // namespace sticky::scenario

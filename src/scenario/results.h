@@ -27,6 +27,7 @@ struct RunResult {
   double wall_time_s = 0;
   std::map<std::string, double> values;  // the random values drawn from the seed
   int video_frames = 0;
+  long mujoco_warnings = 0;  // teleop: warnings MuJoCo raised in the physics (d->warning)
 };
 
 // The result of a finished run: the scenario's identity, the judged criteria

@@ -169,7 +169,9 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     progress.update(t + dt, def.time_limit_s);
   }
   const int frames = video ? video->close() : 0;
-  return finishRun(def, eval.finish(measure), static_cast<double>(n_steps) * dt, frames, wall0);
+  RunResult r = finishRun(def, eval.finish(measure), static_cast<double>(n_steps) * dt, frames, wall0);
+  for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;
+  return r;
 }
 
 }  // namespace sticky::scenario

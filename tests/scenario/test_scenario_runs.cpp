@@ -72,7 +72,8 @@ TEST_CASE("runs: teleop trace tips are MuJoCo's sites for the trace's qpos in th
   RunOptions o;
   o.trace_path = "test_teleop_trace.jsonl";
   o.save_scene_path = "test_teleop_scene.xml";
-  runScenario(def, o);
+  const RunResult r = runScenario(def, o);
+  CHECK(r.mujoco_warnings == 0);  // the physics never hit a MuJoCo limit
   char err[1000] = "";
   mjModel* m = mj_loadXML(o.save_scene_path.c_str(), nullptr, err, sizeof err);
   REQUIRE(m);
@@ -102,4 +103,16 @@ TEST_CASE("runs: teleop trace tips are MuJoCo's sites for the trace's qpos in th
   mj_deleteModel(m);
   std::remove(o.trace_path.c_str());
   std::remove(o.save_scene_path.c_str());
+}
+
+TEST_CASE("runs: MuJoCo warnings go into the results and the verdict", "[scenario]") {
+  RunResult r;
+  r.scenario = "x";
+  r.mujoco_warnings = 3;
+  const RunResult back = resultsFromJson(resultsToJson(r));
+  CHECK(back.mujoco_warnings == 3);
+  CHECK(verdictLine(r).find("[3 MuJoCo warnings") != std::string::npos);
+  r.mujoco_warnings = 0;
+  CHECK(verdictLine(r).find("MuJoCo") == std::string::npos);
+  CHECK(nlohmann::json::parse(resultsToJson(r)).at("mujoco_warnings") == 0);
 }
