@@ -168,6 +168,17 @@ IkModel makeIkModel(const mjModel* m) {
     k.vmax[i] = defs[i].vmax_rad_s;
     k.rest[i] = startPose()[i];
   }
+  k.geom_link.assign(static_cast<size_t>(m->ngeom), -1);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int f = v.geom_finger[static_cast<size_t>(g)];
+    if (f < 0) continue;
+    int links = 0;
+    for (int b = v.tip_body[static_cast<size_t>(f)]; b > 0 && b != m->geom_bodyid[g]; b = m->body_parentid[b]) ++links;
+    k.geom_link[static_cast<size_t>(g)] = links;
+  }
+  k.body_movable.assign(static_cast<size_t>(m->nbody), 0);
+  for (int b = 1; b < m->nbody; ++b)
+    k.body_movable[static_cast<size_t>(b)] = m->body_jntnum[b] > 0 && !v.body_is_robot[static_cast<size_t>(b)];
   return k;
 }
 
@@ -195,6 +206,8 @@ IkData makeIkData(const IkModel& model) {
   d.prox_rot.assign(model.prox.size(), Eigen::Matrix3d::Identity());
   d.base_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   d.cand_contacts.reserve(static_cast<size_t>(model.m->nconmax));
+  d.stall_contacts.reserve(static_cast<size_t>(model.m->nconmax));
+  d.tip_touch.assign(static_cast<size_t>(model.m->nbody), 0);
   ikForward(model, d, d.q.data());
   return d;
 }
@@ -255,10 +268,23 @@ void ikSyncWorld(const IkModel& k, IkData& d, const mjData* live) {
     for (int i = 0; i < nq; ++i) s->qpos[adr + i] = live->qpos[adr + i];
   }
   mj_kinematics(m, s);  // world geom poses for the prefilter
+  std::fill(d.tip_touch.begin(), d.tip_touch.end(), 0);
+  for (int c = 0; c < live->ncon; ++c) {
+    const mjContact& con = live->contact[c];
+    if (con.dist > 0) continue;  // within the margin but not touching
+    for (int side = 0; side < 2; ++side) {
+      const int gt = side ? con.geom2 : con.geom1, go = side ? con.geom1 : con.geom2;
+      if (!k.view.geom_is_tip[static_cast<size_t>(gt)]) continue;
+      const int b = m->geom_bodyid[go];
+      if (!k.body_movable[static_cast<size_t>(b)]) continue;
+      const int f = k.view.geom_finger[static_cast<size_t>(gt)];
+      d.tip_touch[static_cast<size_t>(b)] = static_cast<std::uint8_t>(d.tip_touch[static_cast<size_t>(b)] | (1u << f));
+    }
+  }
 }
 
 int ikForbiddenContacts(const IkModel& k, IkData& d, const double* vars,
-                        std::vector<IkData::Contact>& out) {
+                        std::vector<IkData::Contact>& out, int touching_links) {
   const mjModel* m = k.check_model.get();
   mjData* s = d.scratch.get();
   varsToQpos(k.view, vars, s->qpos);
@@ -267,8 +293,20 @@ int ikForbiddenContacts(const IkModel& k, IkData& d, const double* vars,
   out.clear();
   for (int c = 0; c < s->ncon; ++c) {
     const mjContact& con = s->contact[c];
-    if (isForbiddenContact(m, k.view, con.geom1, con.geom2) && out.size() < out.capacity())
-      out.push_back({con.geom1, con.geom2, con.dist});
+    if (!isForbiddenContact(m, k.view, con.geom1, con.geom2)) continue;
+    if (touching_links > 0) {  // a link of a finger whose tip touches this object
+      bool allowed = false;
+      for (int side = 0; side < 2; ++side) {
+        const size_t gr = static_cast<size_t>(side ? con.geom2 : con.geom1);
+        const int bo = m->geom_bodyid[side ? con.geom1 : con.geom2];
+        const int link = k.geom_link[gr];
+        if (link < 1 || link > touching_links) continue;
+        const int f = k.view.geom_finger[gr];
+        if (d.tip_touch[static_cast<size_t>(bo)] & (1u << f)) allowed = true;
+      }
+      if (allowed) continue;
+    }
+    if (out.size() < out.capacity()) out.push_back({con.geom1, con.geom2, con.dist});
   }
   return static_cast<int>(out.size());
 }
@@ -633,15 +671,16 @@ void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const std::array
         ++d.prefilter_skips;
         return false;
       }
-      if (ikForbiddenContacts(k, d, cand.data(), d.cand_contacts) == 0) return false;
+      if (ikForbiddenContacts(k, d, cand.data(), d.cand_contacts, s.touching_links) == 0) return false;
       if (!base_ready) {
-        ikForbiddenContacts(k, d, q0.data(), d.base_contacts);
+        ikForbiddenContacts(k, d, q0.data(), d.base_contacts, s.touching_links);
         base_ready = true;
       }
       return newCollision(d.cand_contacts, d.base_contacts, s.penetration_slack_m);
     };
     if (collides(q)) {
       d.stalled = true;
+      if (allow_resolve) d.stall_contacts = d.cand_contacts;  // within reserved capacity
       // Fingers in the new forbidden contacts keep their pose; the rest takes the step.
       std::array<bool, kFingers> frozen{};
       bool any_frozen = false;
@@ -693,6 +732,7 @@ void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const std::array
 }  // namespace
 
 void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
+  d.stall_contacts.clear();
   stepImpl(k, d, s, std::array<bool, kFingers>{}, true);
   // Outputs over the caller's active set (a re-solve may have dropped fingers).
   std::array<bool, kFingers> act{};

@@ -48,6 +48,15 @@ struct IkSettings {
   double penetration_slack_m = 5e-4;  // an existing contact may deepen this much
   bool proximity_prefilter = true;    // skip MuJoCo's collision pass when the conservative
                                       // geometric prefilter proves no checked pair is close
+  // Relaxed contact rule for grasps: while a finger's tip touches a movable object in
+  // the simulation (ikSyncWorld), the finger's next touching_links links below the
+  // distal (1: the middle phalanx; 2: and the proximal) may touch that object too, so
+  // an object squashing onto a pinching finger does not stall that finger.
+  // 0 = the thesis rule (only fingertips may touch objects), the default: over seeds
+  // 0..19, 1 took the 0.4 m pill-bottle carry from 14 to 18 of 20 but the cup
+  // pick-and-place from 19 to 17 (fingers pressed onto the rim tilt the cup); see the
+  // module README.
+  int touching_links = 0;
 };
 
 // One geom for the proximity prefilter: a core (point, segment, box or plane) swept by
@@ -90,6 +99,9 @@ struct IkModel {
   std::array<int, kVars> var_finger{};           // -1 arm/wrist
   std::array<double, kVars> lo{}, hi{}, vmax{};
   std::array<double, kVars> rest{};              // start pose = rest posture of the fingers
+  std::vector<int> geom_link;                    // per geom: links between its body and its
+                                                 // finger's distal (0 = tip), -1 = not a finger
+  std::vector<char> body_movable;                // per body: has its own joint (an object)
   // Proximity prefilter: every geom the check model can collide, and the pairs MuJoCo
   // would test that the §3.4 rule could forbid (after its parent and exclude filters).
   std::vector<ProxGeom> prox;
@@ -139,8 +151,12 @@ struct IkData {
   struct Contact { int g1, g2; double dist; };
   std::vector<Contact> base_contacts;            // forbidden contacts at the current q
   std::vector<Contact> cand_contacts;
+  std::vector<Contact> stall_contacts;           // forbidden contacts of the step that stalled
+                                                 // the last ikStep (empty when not stalled)
   std::vector<Eigen::Vector3d> prox_pos;         // prefilter scratch: geom centres, world
   std::vector<Eigen::Matrix3d> prox_rot;
+  std::vector<std::uint8_t> tip_touch;           // per body: bit f set when finger f's tip
+                                                 // touches it in the simulation (ikSyncWorld)
   int prefilter_skips = 0;                       // collision passes the prefilter saved
 };
 
@@ -156,14 +172,17 @@ void ikJacobian(const IkModel& model, IkData& d, Eigen::Ref<Eigen::MatrixXd> J);
 void ikRollJacobian(const IkModel& model, const IkData& d, Eigen::Ref<Eigen::RowVectorXd> J2);
 
 // Copies the non-robot state (objects) of the live simulation into the scratch data
-// used by the collision check. Call once per control step before ikStep.
+// used by the collision check, and records which movable bodies each fingertip touches
+// in the live contacts (d.tip_touch). Call once per control step before ikStep.
 void ikSyncWorld(const IkModel& model, IkData& d, const mjData* live);
 
 // Forbidden contacts for the robot at vars (§3.4): a non-fingertip robot geom touching
 // a non-robot geom, or two robot geoms touching (MuJoCo has already dropped parent-child
-// and excluded pairs). Fills `out` and returns its size. Uses the scratch data.
+// and excluded pairs). With touching_links > 0, a link at most that many links below
+// the distal of finger f may touch a body whose d.tip_touch has bit f (see IkSettings).
+// Fills `out` and returns its size. Uses the scratch data.
 int ikForbiddenContacts(const IkModel& model, IkData& d, const double* vars,
-                        std::vector<IkData::Contact>& out);
+                        std::vector<IkData::Contact>& out, int touching_links = 0);
 
 // Conservative proximity test at vars: false only if no prefilter pair is within
 // margin_m (then MuJoCo's collision pass cannot report a forbidden contact). Needs the

@@ -426,3 +426,48 @@ TEST_CASE("fingers in a stalled contact hold while the rest of the hand carries 
   CHECK((d.tip[kRing] - d.target[kRing]).norm() < kConverged_m);   // the ring got there
   CHECK((d.tip[kThumb] - d.target[kThumb]).norm() > 0.01);         // the thumb did not
 }
+
+TEST_CASE("a finger whose tip touches an object may touch it with its middle phalanx", "[ik]") {
+  // A spongy ball centred on the index's middle phalanx at the start pose: it overlaps
+  // the index's distal (tip) and middle links. The thesis rule (touching_links 0)
+  // forbids the middle-link contact; the relaxed rule allows it only while the live
+  // contacts show that finger's tip on the same ball.
+  const std::string mid = "rh_ffmiddle";
+  Eigen::Vector3d centre;
+  {
+    Context c0 = makeContext();
+    mj_forward(c0.m.get(), c0.d.get());
+    const int g = mj_name2id(c0.m.get(), mjOBJ_GEOM, mid.c_str());
+    REQUIRE(g >= 0);
+    centre = Eigen::Vector3d(c0.d->geom_xpos + 3 * g);
+  }
+  SceneSpec spec;
+  spec.table = false;
+  ObjectPlacement ball;
+  ball.name = "spongy_ball";
+  ball.at_home = false;
+  ball.pos = {centre.x(), centre.y(), centre.z() - 0.035};  // the geom sits 35 mm above pos
+  spec.objects.push_back(ball);
+  Context c = makeContext(spec);
+  const mjModel* m = c.m.get();
+  IkData& d = *c.ikd;
+  const int g_mid = mj_name2id(m, mjOBJ_GEOM, mid.c_str());
+  const int g_ball = mj_name2id(m, mjOBJ_GEOM, "spongy_ball");
+  const int b_ball = mj_name2id(m, mjOBJ_BODY, "spongy_ball");
+  REQUIRE(g_ball >= 0);
+  auto hasPair = [&](int touching_links) {
+    ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts, touching_links);
+    for (const auto& k : d.cand_contacts)
+      if ((k.g1 == g_mid && k.g2 == g_ball) || (k.g1 == g_ball && k.g2 == g_mid)) return true;
+    return false;
+  };
+  // Live contacts at the start pose: the index tip is on the ball.
+  mj_forward(m, c.d.get());
+  ikSyncWorld(*c.ik, d, c.d.get());
+  CHECK((d.tip_touch[static_cast<size_t>(b_ball)] & (1u << kIndex)) != 0);
+  CHECK(hasPair(0));
+  CHECK_FALSE(hasPair(1));
+  // Without the tip contact the middle link is forbidden again.
+  d.tip_touch[static_cast<size_t>(b_ball)] = static_cast<std::uint8_t>(d.tip_touch[static_cast<size_t>(b_ball)] & ~(1u << kIndex));
+  CHECK(hasPair(1));
+}
