@@ -41,7 +41,7 @@ constexpr int kLateEvery = 40;      // a late bundle (fseq 10 back) after every 
 // little, uid order) circle slowly 0.01 pad units around `home`; ids 6..49 sit on a
 // grid; the last id moves along u with k, so each bundle changes the state (one frame
 // each) and its frame says which bundle it was.
-struct Cursor { int id; float x, y; };
+using Cursor = test::TuioSender::Cur;
 std::vector<Cursor> cursors(const Flood& fl, int k, const std::vector<std::array<double, 2>>& home) {
   std::vector<Cursor> c;
   const double a = 2 * M_PI * k / 100.0;
@@ -60,27 +60,6 @@ std::vector<Cursor> cursors(const Flood& fl, int k, const std::vector<std::array
     c.push_back({i, x, y});
   }
   return c;
-}
-
-void sendBundle(lo_address to, int fseq, const std::vector<Cursor>& cs) {
-  lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
-  lo_message src = lo_message_new();
-  lo_message_add(src, "ss", "source", "flood@127.0.0.1");
-  lo_bundle_add_message(b, "/tuio/2Dcur", src);
-  lo_message alive = lo_message_new();
-  lo_message_add_string(alive, "alive");
-  for (const Cursor& c : cs) lo_message_add_int32(alive, c.id);
-  lo_bundle_add_message(b, "/tuio/2Dcur", alive);
-  for (const Cursor& c : cs) {
-    lo_message m = lo_message_new();
-    lo_message_add(m, "sifffff", "set", c.id, c.x, c.y, 0.0f, 0.0f, 0.0f);
-    lo_bundle_add_message(b, "/tuio/2Dcur", m);
-  }
-  lo_message f = lo_message_new();
-  lo_message_add(f, "si", "fseq", fseq);
-  lo_bundle_add_message(b, "/tuio/2Dcur", f);
-  lo_send_bundle(to, b);
-  lo_bundle_free_recursive(b);
 }
 
 int bundleIndex(const Flood& fl, const touch::TouchFrame& f) {  // from the counter cursor; -1 if absent
@@ -115,27 +94,26 @@ TEST_CASE("tuio flood: 10 000 touch updates/s on loopback, a 50 Hz TeleopApp loo
   int garbage = 0, late = 0;
   double send_span_s = 0;
   std::thread sender([&] {
-    lo_address to = lo_address_new("127.0.0.1", std::to_string(rx.port()).c_str());
+    test::TuioSender tx(rx.port(), "flood@127.0.0.1");
     const auto t0 = Clock::now();
     for (int k = 0; k < fl.bundles; ++k) {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(k / fl.rate_hz)));
-      sendBundle(to, k + 1, cursors(fl, k, home));
+      tx.frame(k + 1, cursors(fl, k, home));
       bundles_sent = k + 1;
       if ((k + 1) % kGarbageEvery == 0) {
         test::sendRaw(rx.port(), {0xff, 0x00, 0x13, 0x37});
         ++garbage;
       }
       if ((k + 1) % kLateEvery == 0) {  // a reordered old frame: must be dropped, counted
-        sendBundle(to, k + 1 - 10, cursors(fl, k - 10, home));
+        tx.frame(k + 1 - 10, cursors(fl, k - 10, home));
         ++late;
       }
     }
     send_span_s = std::chrono::duration<double>(Clock::now() - t0).count();
     // A last bundle after a pause: the kernel reports drops with the next packet read.
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    sendBundle(to, fl.bundles + 1, cursors(fl, fl.bundles, home));
-    lo_address_free(to);
+    tx.frame(fl.bundles + 1, cursors(fl, fl.bundles, home));
     sender_done = true;
   });
 
