@@ -70,23 +70,6 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-// Kinetic energy of the free, unstuck particles, J (implicit Verlet velocity).
-double kineticEnergy(const cloth::ClothWorld& w) {
-  const double h = w.state.h_last_s;
-  if (!(h > 0)) return 0;
-  double e = 0;
-  for (int i = 0; i < w.model.particles(); ++i) {
-    if (w.state.n_stuck[i] > 0 || w.model.inv_mass[i] <= 0) continue;
-    double v2 = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double d = double(w.state.x[3 * i + k]) - w.state.x_prev[3 * i + k];
-      v2 += d * d;
-    }
-    e += 0.5 * v2 / (h * h) / w.model.inv_mass[i];
-  }
-  return e;
-}
-
 // Largest distance of any particle from the nearer of two points, m (inf if not finite).
 double farthest(const cloth::ClothWorld& w, const std::array<float, 3>& a, const std::array<float, 3>& b) {
   double worst = 0;
@@ -148,7 +131,7 @@ Row runSetting(const Setting& st) {
     const auto t1 = std::chrono::steady_clock::now();
     frame_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     const double stretch = cloth::stretchStats(world.model, world.state).max;
-    const double ke = kineticEnergy(world);
+    const double ke = cloth::kineticEnergy(world.model, world.state);
     if (std::isfinite(stretch)) peak_stretch = std::max(peak_stretch, stretch);
     if (std::isfinite(ke)) peak_ke = std::max(peak_ke, ke);
     if (!why.empty()) continue;  // the first failed criterion is the verdict

@@ -148,4 +148,20 @@ bool allFinite(const ClothState& state) {
   return true;
 }
 
+double kineticEnergy(const ClothModel& model, const ClothState& state) {
+  const double h = state.h_last_s;
+  if (!(h > 0)) return 0;
+  double e = 0;
+  for (int i = 0; i < model.particles(); ++i) {
+    if (state.n_stuck[i] > 0 || model.inv_mass[i] <= 0) continue;
+    double v2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = double(state.x[3 * i + k]) - state.x_prev[3 * i + k];
+      v2 += d * d;
+    }
+    e += 0.5 * v2 / (h * h) / model.inv_mass[i];
+  }
+  return e;
+}
+
 }  // namespace sticky::cloth

@@ -43,4 +43,9 @@ std::uint64_t stateHash(const ClothState& state);
 // True if every position is finite.
 bool allFinite(const ClothState& state);
 
+// Kinetic energy of the free particles, J: the sum of ½ m |x - x_prev|² / h², h the
+// last substep (the implicit Verlet velocity). Stuck and fixed particles are left
+// out; 0 before the first step.
+double kineticEnergy(const ClothModel& model, const ClothState& state);
+
 }  // namespace sticky::cloth

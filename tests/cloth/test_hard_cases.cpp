@@ -12,24 +12,6 @@ using namespace clothtest;
 
 namespace {
 
-// Kinetic energy of the free particles, J: sum of ½ m |x - x_prev|² / h², h the last
-// substep (the implicit Verlet velocity). Stuck and fixed particles are left out.
-double kineticEnergy(const ClothWorld& w) {
-  const double h = w.state.h_last_s;
-  if (!(h > 0)) return 0;
-  double e = 0;
-  for (int i = 0; i < w.model.particles(); ++i) {
-    if (w.state.n_stuck[i] > 0 || w.model.inv_mass[i] <= 0) continue;
-    double v2 = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double d = double(w.state.x[3 * i + k]) - w.state.x_prev[3 * i + k];
-      v2 += d * d;
-    }
-    e += 0.5 * v2 / (h * h) / w.model.inv_mass[i];
-  }
-  return e;
-}
-
 // Largest speed of any particle, m/s (implicit velocity over the last substep).
 double maxSpeed(const ClothWorld& w) {
   const double h = w.state.h_last_s;
@@ -189,19 +171,19 @@ TEST_CASE("tearing cascade: six fingers tear a cloth apart at 20 and 50 m/s", "[
   CHECK(v_peak <= 1.5 * speed);
   // Fingers stop (hold 10 frames), then let go; the fragments settle 2 s.
   for (int f = 0; f < 10; ++f) checkFrame(stepWorld(w, s, frame));
-  const double ke_release = kineticEnergy(w);
+  const double ke_release = kineticEnergy(w.model, w.state);
   for (AnchorId f : fs) releaseAnchor(w.model, w.state, w.anchors, f);
   double ke_peak = ke_release;
   for (int f = 0; f < 120; ++f) {
     checkFrame(stepWorld(w, s, frame));
-    ke_peak = std::max(ke_peak, kineticEnergy(w));
+    ke_peak = std::max(ke_peak, kineticEnergy(w.model, w.state));
   }
   const Box3 b = bounds(w);
   // Recovery: every fragment lies on the floor (a crumpled one a few centimetres high
   // at most), nearly still, every remaining constraint back within its ratio.
   CHECK(b.lo[2] >= s.floor_z_m + s.surface_offset_m - kFloatOneOpM);
   CHECK(b.hi[2] <= 0.05);
-  CHECK(kineticEnergy(w) <= 1e-2 * ke_peak);
+  CHECK(kineticEnergy(w.model, w.state) <= 1e-2 * ke_peak);
   CHECK(maxSpeed(w) < 0.1);
   CHECK(worstTearFraction(w) <= 1.0);
 }
@@ -242,7 +224,7 @@ void stiffCornerHang(int side, int substeps) {
   // Energy bound: a fall of the whole diagonal plus every particle moving at three
   // times the finger's speed. A diverging solver passes it within frames.
   const double ke_bound = mass * g * diag + 0.5 * mass * (3 * v_finger) * (3 * v_finger);
-  auto energy = [&] { return kineticEnergy(w) + mass * g * meanZ(w); };  // J, floor at 0
+  auto energy = [&] { return kineticEnergy(w.model, w.state) + mass * g * meanZ(w); };  // J, floor at 0
   double ke_peak = 0, stretch_peak = 0, e_hold_start = 0, ke_hold_first = 0, ke_hold_last = 0;
   int k = 0;
   for (; k < 180; ++k) {
@@ -254,7 +236,7 @@ void stiffCornerHang(int side, int substeps) {
     double far = 0;
     for (int i = 0; i < w.model.particles(); ++i) far = std::max(far, dist(pos(w, i), pos(w, corner)));
     CHECK(far <= 1.25 * diag);  // nothing stretches far beyond the cloth's diagonal
-    const double ke = kineticEnergy(w), st = stretchStats(w.model, w.state).max;
+    const double ke = kineticEnergy(w.model, w.state), st = stretchStats(w.model, w.state).max;
     CHECK(ke <= ke_bound);
     CHECK(st <= 4.0);  // no stretch constraint longer than 5x its rest
     ke_peak = std::max(ke_peak, ke);
@@ -274,12 +256,12 @@ void stiffCornerHang(int side, int substeps) {
   for (; k < 240; ++k) {
     stepWorld(w, s, frame);
     REQUIRE(allFinite(w.state));
-    CHECK(kineticEnergy(w) <= ke_bound);
+    CHECK(kineticEnergy(w.model, w.state) <= ke_bound);
   }
   const Box3 b = bounds(w);
   CHECK(b.lo[2] >= s.floor_z_m + s.surface_offset_m - kFloatOneOpM);
   CHECK(b.hi[2] <= 0.3);  // on the floor (crumpled: no cloth-cloth collision keeps it flat)
-  CHECK(kineticEnergy(w) < 0.05 * ke_peak);
+  CHECK(kineticEnergy(w.model, w.state) < 0.05 * ke_peak);
 }
 
 }  // namespace
@@ -351,7 +333,7 @@ void twentyFingers(const std::vector<std::array<float, 2>>& at, float r, int min
   for (int f = 0; f < 120; ++f) {
     stepWorld(w, s, frame);
     REQUIRE(allFinite(w.state));
-    ke_peak = std::max(ke_peak, kineticEnergy(w));
+    ke_peak = std::max(ke_peak, kineticEnergy(w.model, w.state));
     // The particles held below the floor are pushed out on the first step.
     if (f == 0) CHECK(bounds(w).lo[2] >= s.floor_z_m + s.surface_offset_m - kFloatOneOpM);
   }
@@ -359,7 +341,7 @@ void twentyFingers(const std::vector<std::array<float, 2>>& at, float r, int min
   const StretchStats st = stretchStats(w.model, w.state);
   CHECK(b.lo[2] >= s.floor_z_m + s.surface_offset_m - kFloatOneOpM);
   CHECK(b.hi[2] <= 0.05);  // back on the floor
-  CHECK(kineticEnergy(w) <= 1e-2 * ke_peak);
+  CHECK(kineticEnergy(w.model, w.state) <= 1e-2 * ke_peak);
   // The stretch the fingers left relaxes (floor friction holds some of it), and no
   // remaining constraint is past the default tear ratio of 3.
   CHECK(st.mean < 0.5 * stretch_held);
@@ -440,7 +422,7 @@ TEST_CASE("cloth pressed down into a box and released: nothing stays inside, it 
       if (projectOut(box, off, p, nrm)) pen_max = std::max(pen_max, dist(p, pos(w, i)));
     }
     z_peak = std::max(z_peak, bounds(w).hi[2]);
-    ke_peak = std::max(ke_peak, kineticEnergy(w));
+    ke_peak = std::max(ke_peak, kineticEnergy(w.model, w.state));
   }
   // Bounded: pushed out, not launched. A patch freed of its neighbours would leave at
   // depth / h (up to 24 m/s at 4 substeps); held by the draped rest it rises a few cm.
@@ -451,7 +433,7 @@ TEST_CASE("cloth pressed down into a box and released: nothing stays inside, it 
   // it (within 2 cm of the top plus offset: a crease can stand up, there is no
   // cloth-cloth collision to flatten it), every other one no higher.
   const double mass = d.mass_kg, v_rest = 0.02;
-  CHECK(kineticEnergy(w) <= 0.5 * mass * v_rest * v_rest);
+  CHECK(kineticEnergy(w.model, w.state) <= 0.5 * mass * v_rest * v_rest);
   int on_top = 0;
   for (int i = 0; i < w.model.particles(); ++i) {
     const auto p = pos(w, i);
