@@ -24,6 +24,30 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+struct Cursor { int id; float u, v; };
+
+// One TUIO 2Dcur frame as a bundle: source, alive, a set per cursor, fseq. The caller
+// sends it (lo_send_bundle) and frees it (lo_bundle_free_recursive).
+lo_bundle cursorBundle(const char* source, int fseq, const std::vector<Cursor>& cs) {
+  lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+  lo_message src = lo_message_new();
+  lo_message_add(src, "ss", "source", source);
+  lo_bundle_add_message(b, "/tuio/2Dcur", src);
+  lo_message alive = lo_message_new();
+  lo_message_add_string(alive, "alive");
+  for (const Cursor& c : cs) lo_message_add_int32(alive, c.id);
+  lo_bundle_add_message(b, "/tuio/2Dcur", alive);
+  for (const Cursor& c : cs) {
+    lo_message set = lo_message_new();
+    lo_message_add(set, "sifffff", "set", c.id, c.u, c.v, 0.0f, 0.0f, 0.0f);
+    lo_bundle_add_message(b, "/tuio/2Dcur", set);
+  }
+  lo_message f = lo_message_new();
+  lo_message_add(f, "si", "fseq", fseq);
+  lo_bundle_add_message(b, "/tuio/2Dcur", f);
+  return b;
+}
+
 struct LatencyResult {
   std::vector<double> us;  // per frame seen
   std::uint64_t sent = 0, seen = 0;
@@ -43,24 +67,13 @@ LatencyResult measure(int frames, double rate_hz, int touches) {
     const auto t0 = Clock::now();
     for (int k = 0; k < frames; ++k) {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(period * k));
-      lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
-      lo_message src = lo_message_new();
-      lo_message_add(src, "ss", "source", "bench@127.0.0.1");
-      lo_bundle_add_message(b, "/tuio/2Dcur", src);
-      lo_message alive = lo_message_new();
-      lo_message_add_string(alive, "alive");
-      for (int i = 0; i < touches; ++i) lo_message_add_int32(alive, i + 1);
-      lo_bundle_add_message(b, "/tuio/2Dcur", alive);
+      std::vector<Cursor> cs;
       for (int i = 0; i < touches; ++i) {
-        lo_message set = lo_message_new();
         const float u = i == 0 ? static_cast<float>(k + 1) / static_cast<float>(frames + 1)
                                : 0.1f + 0.001f * static_cast<float>(k % 100);
-        lo_message_add(set, "sifffff", "set", i + 1, u, 0.5f, 0.0f, 0.0f, 0.0f);
-        lo_bundle_add_message(b, "/tuio/2Dcur", set);
+        cs.push_back({i + 1, u, 0.5f});
       }
-      lo_message fseq = lo_message_new();
-      lo_message_add(fseq, "si", "fseq", k + 1);
-      lo_bundle_add_message(b, "/tuio/2Dcur", fseq);
+      lo_bundle b = cursorBundle("bench@127.0.0.1", k + 1, cs);
       sent_at[static_cast<size_t>(k)] = Clock::now();
       sent = k + 1;  // before the send: the frame may be seen before lo_send returns
       lo_send_bundle(to, b);
@@ -129,28 +142,17 @@ FloodResult flood(double bundles_hz, int cursors, double seconds) {
     for (int k = 0; k < bundles; ++k) {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(k / bundles_hz)));
-      lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
-      lo_message src = lo_message_new();
-      lo_message_add(src, "ss", "source", "flood@127.0.0.1");
-      lo_bundle_add_message(b, "/tuio/2Dcur", src);
-      lo_message alive = lo_message_new();
-      lo_message_add_string(alive, "alive");
-      for (int i = 1; i <= cursors; ++i) lo_message_add_int32(alive, i);
-      lo_bundle_add_message(b, "/tuio/2Dcur", alive);
       const double a = 2 * M_PI * k / 100.0;
+      std::vector<Cursor> cs;
       for (int i = 1; i <= cursors; ++i) {
         float x = 0.1f + 0.08f * static_cast<float>((i - 1) % 11), y = 0.1f + 0.2f * static_cast<float>(((i - 1) / 11) % 5);
         if (i <= 5) {
           x = static_cast<float>(home[static_cast<size_t>(i - 1)][0] + 0.01 * std::cos(a));
           y = static_cast<float>(home[static_cast<size_t>(i - 1)][1] + 0.01 * std::sin(a));
         }
-        lo_message set = lo_message_new();
-        lo_message_add(set, "sifffff", "set", i, x, y, 0.0f, 0.0f, 0.0f);
-        lo_bundle_add_message(b, "/tuio/2Dcur", set);
+        cs.push_back({i, x, y});
       }
-      lo_message fseq = lo_message_new();
-      lo_message_add(fseq, "si", "fseq", k + 1);
-      lo_bundle_add_message(b, "/tuio/2Dcur", fseq);
+      lo_bundle b = cursorBundle("flood@127.0.0.1", k + 1, cs);
       lo_send_bundle(to, b);
       lo_bundle_free_recursive(b);
     }
