@@ -3,7 +3,11 @@
 add_library(sticky_teleop STATIC
   scene.cpp
   robot.cpp
-  ik.cpp
+  ik_model.cpp
+  ik_kinematics.cpp
+  ik_geometry.cpp
+  ik_collision.cpp
+  ik_solve.cpp
   registration.cpp
   control_region.cpp
   teleop_app.cpp

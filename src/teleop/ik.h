@@ -1,71 +1,114 @@
-// Whole-tree inverse kinematics (thesis §3.4): one kinematic tree rooted at the
-// shoulder with five finger chains; 1..5 active fingertip position targets (3 rows
-// each); coupled J1/J2 pairs are one variable; the palm roll is held level in the
-// nullspace (eq. 3.5); joint limits clamp and clamped joints leave the solve; steps
-// are bounded by the joints' velocity limits; a step that would make the robot collide
-// is not taken.
+// Whole-tree inverse kinematics (thesis §3.4, with the avoidance task of its ch. 4): one
+// kinematic tree rooted at the shoulder with five finger chains; 1..5 active fingertip
+// position targets (3 rows each); coupled J1/J2 pairs are one variable. Tasks in strict
+// priority order, each in the nullspace of all above it (recursive formulation,
+// Siciliano & Slotine 1991):
+//   0. constraints: a link pair that this step would bring closer than its minimum
+//      distance (a fingertip into a known surface, any other link near the table, a
+//      fixture or a link it must not touch) is held at that distance, and the palm
+//      roll within its limit;
+//   1. fingertip targets (damped least squares, singular-region damping);
+//   2. palm roll held level (eq. 3.5);
+//   3. collision avoidance: every such pair within an activation distance is pushed
+//      apart, faster the closer it is (Maciejewski & Klein 1985);
+//   4. posture: arm and wrist joints drift towards the start pose.
+// Joint limits clamp and clamped joints leave the solve; steps are bounded by the
+// joints' velocity limits; a step whose result would make a forbidden contact with the
+// IK's known world is not executed at all (the thesis's rule).
 //
-// Own tree forward kinematics and Jacobian (the MuJoCo body tree of the robot, flattened
-// into arrays at model build time); MuJoCo is used only for the collision check, on a
-// scratch mjData. Nothing allocates after makeIkData.
+// The IK's world is what the thesis's robot knew: its own links, and the known
+// environment: static scene pieces (table, floor) and bodies the scene names as known
+// fixtures. Objects being handled are not in it (MuJoCo's contacts handle them).
+//
+// Files: ik_model.cpp builds IkModel/IkData; ik_kinematics.cpp the tree FK and
+// Jacobians; ik_geometry.cpp distances between the IK's simple shapes; ik_collision.cpp
+// the §3.4 check, the prefilter and the near pairs; ik_priority.h the nullspace stack;
+// ik_solve.cpp the control step. Nothing allocates after makeIkData.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
 
+#include "teleop/ik_priority.h"
 #include "teleop/robot.h"
 #include "teleop/scene.h"
 
 namespace sticky::teleop {
 
-// Solver settings, with the defaults the tests and `sticky bench ik` use.
+// Solver settings, with the defaults the tests, the scenarios and `sticky bench ik` use.
 struct IkSettings {
   double dt_s = 0.02;            // control period (50 Hz, thesis §3.5.1); bounds each step
                                  // to vmax * dt_s per variable
   int iterations = 2;            // linearised solves per control step
-  // Damping schedule (singular-region damping, Maciejewski & Klein / Chiaverini): with
-  // sigma the smallest singular value of the free-joint Jacobian J (metres per radian,
-  // estimated by a few inverse iterations on the Cholesky factor of J J^T),
+  // Damping schedule of the fingertip task (singular-region damping, Maciejewski & Klein /
+  // Chiaverini): with sigma the smallest singular value of the fingertip Jacobian in the
+  // nullspace of level 0 (metres per radian, a few inverse iterations on the Cholesky
+  // factor of J J^T),
   //   lambda^2 = lambda_min^2 + (1 - (sigma / sigma0)^2) (lambda_max^2 - lambda_min^2)
   //                                                       if sigma < sigma0,
   //   lambda^2 = lambda_min^2                             otherwise,
-  // and the primary task is J^+ = J^T (J J^T + lambda^2 I)^-1. Away from singularities
-  // this is an undamped pseudoinverse to ~1e-8; near them the damping grows smoothly.
+  // and J^+ = J^T (J J^T + lambda^2 I)^-1. Away from singularities this is an undamped
+  // pseudoinverse to ~1e-8; near them the damping grows smoothly.
   double lambda_min_m = 1e-4;
   double lambda_max_m = 0.02;
   double sigma0_m = 0.01;
   double max_task_step_m = 0.03; // per-tip error clipped to this per iteration (keeps
                                  // the linearisation honest far from a target)
-  double roll_gain = 1.0;        // secondary task rate: x2_dot = -roll_gain * roll
+  double roll_gain = 1.0;        // level 2 rate: x2_dot = -roll_gain * roll (per step)
   double tol_m = 2e-6;           // every active tip within this and palm level: no motion
   double roll_tol_rad = 1e-5;
+  double roll_limit_rad = 0.3;   // the tips may tip the palm (level 1 is above level 2),
+                                 // but never beyond this: a level-0 constraint. Without it
+                                 // the hand rolls ~1 rad at the arm's full outward stretch
+                                 // to gain 2-5 cm (test_ik_hard "edge of reach")
   int max_halvings = 4;          // step halvings when a step would raise the tip error
-  bool check_collisions = true;  // §3.4 collision check on the scratch mjData
+
+  // ---- the known world and the §3.4 rule
+  bool check_collisions = true;  // §3.4: a step whose result makes a forbidden contact
+                                 // with the known world or between links is not taken
   double penetration_slack_m = 5e-4;  // an existing contact may deepen this much
   bool proximity_prefilter = true;    // skip MuJoCo's collision pass when the conservative
                                       // geometric prefilter proves no checked pair is close
-  // Relaxed contact rule for grasps: while a finger's tip touches a movable object in
-  // the simulation (ikSyncWorld), the finger's next touching_links links below the
-  // distal (1: the middle phalanx; 2: and the proximal) may touch that object too, so
-  // an object squashing onto a pinching finger does not stall that finger.
-  // 0 = the thesis rule (only fingertips may touch objects), the default: over seeds
-  // 0..19, 1 took the 0.4 m pill-bottle carry from 14 to 18 of 20 but the cup
-  // pick-and-place from 19 to 17 (fingers pressed onto the rim tilt the cup); see the
-  // module README.
-  int touching_links = 0;
+  // Before this wave a refused step was replaced by fallbacks (re-solve with the fingers
+  // of the new contact held and their targets dropped; the step with those fingers
+  // held; half the step; stage 1 only), so a stalled step still moved the hand, against
+  // the thesis's rule. Measured on main ff98d13 with objects in the IK's world: the
+  // fallbacks kept the 0.4 m carries going while 83-91% of their steps "stalled"; with
+  // objects out of the IK's world and the avoidance task they are not needed (see the
+  // module README). Off by default; kept to compare.
+  bool stall_fallback = false;
+
+  // ---- level 0 and 3: contact constraints and avoidance (distances between the IK's
+  // simple shapes: capsules, boxes, spheres, planes; see ik_geometry.h)
+  bool avoidance = true;          // levels 0 and 3 on (off: the pre-wave solver's tasks)
+  double avoid_activation_m = 0.02;  // level 3 acts on pairs closer than this
+  double avoid_min_m = 0.0005;    // level 0 keeps a forbidden-capable pair this far apart
+  double tip_press_m = 0.0;       // level 0 lets a fingertip go this deep into a known
+                                  // surface (0: it settles on the surface)
+  double avoid_speed_m = 0.002;   // level 3 separation per control step at distance 0
+                                  // (0.1 m/s at 50 Hz), falling as ((a - d) / a)^2
+  double avoid_lambda_m = 1e-3;   // damping of level 0 (rows are metres per radian)
+  double avoid_soft_lambda_m = 0.02;  // damping of level 3: its rows are what the levels
+                                  // above leave of them, often nearly nothing; heavier
+                                  // damping keeps them from asking for large moves
+  // ---- level 4: posture
+  double posture_gain = 0.02;     // fraction of the arm's and wrist's offset from the start
+                                  // pose removed per step in the nullspace of levels 0-3
+                                  // (0: off)
 };
 
-// One geom for the proximity prefilter: a core (point, segment, box or plane) swept by
-// a radius, containing the geom (a cylinder is taken as the capsule around it).
+// One geom as the IK sees it: a core (point, segment, box or plane) swept by a radius,
+// containing the geom (a cylinder is taken as the capsule around it).
 struct ProxGeom {
   enum Kind { kPoint, kSegment, kBox, kPlane };
   int geom = -1;
   int node = -1;             // IK node carrying it, -1 = not moved by the IK (world,
-                             // objects, pedestal, torso): pose from the scratch data
+                             // known fixtures, pedestal, torso): pose from the scratch data
   Kind kind = kPoint;
   double radius = 0;         // swept radius around the core, m
   double half_len = 0;       // segment half-length along local z, m
@@ -73,13 +116,29 @@ struct ProxGeom {
   double bound = 0;          // bounding-sphere radius of the whole geom (planes: unused)
 };
 
+// A pair of ProxGeoms (indices into IkModel::prox) the IK keeps apart. `surface`: a
+// fingertip on the known world (allowed to touch, not to go deeper than tip_press_m);
+// otherwise a pair the §3.4 rule forbids to touch.
+struct ProxPair {
+  int a = -1, b = -1;        // a is moved by the IK (node >= 0)
+  bool surface = false;
+};
+
+// What the scene tells the IK beyond its geometry.
+struct IkWorldSpec {
+  // Bodies with joints (objects) that belong to the IK's known world all the same, as
+  // fixtures the robot knows (scenario field `known: true`). Static bodies (table,
+  // floor, anything welded to the world) are always known; other objects never are.
+  std::vector<std::string> known_bodies;
+};
+
 // The robot tree as flat arrays: nodes in topological order (parent before child).
 struct IkModel {
   const mjModel* m = nullptr;    // the scene (not owned; must outlive the IkModel)
   // A copy of the scene for the collision check, with contype/conaffinity set so MuJoCo
-  // only generates contacts the §3.4 rule could forbid: no world-world pairs (table,
-  // objects), no fingertip-world and no tip-tip pairs, no pairs of neighbouring fingers.
-  // Same geoms and ids as m; isForbiddenContact still classifies what it finds.
+  // only generates contacts the §3.4 rule could forbid: no world-world pairs, no
+  // fingertip-world and no tip-tip pairs, no pairs of neighbouring fingers, and no geom
+  // of a body outside the known world. Same geoms and ids as m.
   ModelPtr check_model;
   RobotView view;
   int nnode = 0;
@@ -89,6 +148,8 @@ struct IkModel {
   std::vector<Eigen::Vector3d> axis_local;       // hinge axis in node frame (zero if none)
   std::vector<int> var;                          // variable index, -1 = no joint
   std::vector<int> body;                         // MuJoCo body id of each node
+  std::vector<int> joint_parent;                 // nearest ancestor-or-self node with a
+                                                 // joint (-1: none); walks a point's chain
   Eigen::Vector3d base_pos;                      // torso frame in world
   Eigen::Matrix3d base_rot;
   std::array<int, kFingers> tip_node{};          // distal node of each finger
@@ -98,26 +159,40 @@ struct IkModel {
   std::vector<int> palm_chain;                   // arm joint nodes (vars 0..6) above the palm
   std::array<int, kVars> var_finger{};           // -1 arm/wrist
   std::array<double, kVars> lo{}, hi{}, vmax{};
-  std::array<double, kVars> rest{};              // start pose = rest posture of the fingers
-  std::vector<int> geom_link;                    // per geom: links between its body and its
-                                                 // finger's distal (0 = tip), -1 = not a finger
-  std::vector<char> body_movable;                // per body: has its own joint (an object)
-  // Proximity prefilter: every geom the check model can collide, and the pairs MuJoCo
-  // would test that the §3.4 rule could forbid (after its parent and exclude filters).
+  std::array<double, kVars> rest{};              // start pose = rest posture
+  std::vector<char> body_known;                  // per body: in the IK's known world
+                                                 // (robot bodies: 1)
+  // Every geom the check model can collide, and the pairs kept apart: the ones MuJoCo
+  // would test that the §3.4 rule could forbid (after its parent and exclude filters),
+  // then the fingertip-on-known-world pairs (surface).
   std::vector<ProxGeom> prox;
-  std::vector<std::pair<int, int>> prox_pairs;   // indices into prox
+  std::vector<ProxPair> prox_pairs;
+  int n_forbid_pairs = 0;                        // prox_pairs[0, n) are forbidden-capable
 };
 
 // Builds the tree from a scene that holds the robot. Throws std::runtime_error if the
-// robot's joints are not simple hinges at their body origins.
-IkModel makeIkModel(const mjModel* m);
+// robot's joints are not simple hinges at their body origins, or a known body is missing.
+IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world = {});
 
 constexpr int kMaxRows = 3 * kFingers;
+constexpr int kMaxNear = 40;                     // near pairs kept per solve (closest first)
 using MatJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kVars>;
 using MatA = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kMaxRows>;
+using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxNear, kVars>;
 using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxRows, 1>;
 using VecV = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVars, 1>;
 using RowV = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kVars>;
+// A writable row of any matrix (a row of a column-major matrix has a stride).
+using RowRef = Eigen::Ref<Eigen::Matrix<double, 1, Eigen::Dynamic>, 0, Eigen::InnerStride<>>;
+
+// A pair within the activation distance at the current linearisation point.
+struct NearPair {
+  int pair = -1;                                 // index into IkModel::prox_pairs
+  double dist = 0;                               // signed distance, m (< 0: overlap)
+  double min_dist = 0;                           // level 0 keeps it at least this far
+  Eigen::Vector3d pa, pb;                        // closest points on a and b, world
+  Eigen::Vector3d n;                             // unit normal from b to a, world
+};
 
 struct IkData {
   // ---- inputs
@@ -129,23 +204,28 @@ struct IkData {
   double error_m = 0;        // worst active fingertip error after the step, m
   double rms_error_m = 0;    // RMS over active fingertips, m
   double roll_rad = 0;       // palm roll: asin(palm x . world z)
-  bool stalled = false;      // a collision stopped the step
+  bool stalled = false;      // the step was refused: it would make a forbidden contact
+  bool constrained = false;  // level 0 pushed apart a pair that was closer than its
+                             // minimum distance (only then may the tip error rise: a
+                             // target lies inside the known world or beyond a link)
   int clamped = 0;           // variables clamped at a limit during the step
   int iterations_used = 0;
-  double lambda_m = 0;       // damping of the last solve
+  int near_pairs = 0;        // pairs within the activation distance at the last solve
+  double lambda_m = 0;       // damping of the last fingertip solve
   // ---- kinematics cache (world frame), per node
   std::vector<Eigen::Vector3d> p;
   std::vector<Eigen::Matrix3d> R;
   std::vector<Eigen::Vector3d> axis;             // joint axis in world
   // ---- scratch for the solve (fixed capacity, no allocation)
   MatJ J, Jfree;
-  RowV J2, J2free, v2;
-  MatA A;
-  Eigen::LLT<MatA> llt;
-  VecR e, y;
+  RowV J2, J2free;
+  MatN Anear, Afree;                             // near-pair rows, all / free variables
+  VecR e;
   VecV dq, dq_free;
   std::array<int, kVars> free_vars{};
   std::array<bool, kVars> fixed{};
+  std::array<NearPair, kMaxNear> near{};
+  PriorityStack<kMaxNear, kVars> stack;          // the levels of the current solve
   // ---- collision scratch
   DataPtr scratch;                               // data of model.check_model
   struct Contact { int g1, g2; double dist; };
@@ -153,10 +233,8 @@ struct IkData {
   std::vector<Contact> cand_contacts;
   std::vector<Contact> stall_contacts;           // forbidden contacts of the step that stalled
                                                  // the last ikStep (empty when not stalled)
-  std::vector<Eigen::Vector3d> prox_pos;         // prefilter scratch: geom centres, world
+  std::vector<Eigen::Vector3d> prox_pos;         // shape centres, world (per IkModel::prox)
   std::vector<Eigen::Matrix3d> prox_rot;
-  std::vector<std::uint8_t> tip_touch;           // per body: bit f set when finger f's tip
-                                                 // touches it in the simulation (ikSyncWorld)
   int prefilter_skips = 0;                       // collision passes the prefilter saved
 };
 
@@ -170,24 +248,29 @@ double ikPalmRoll(const IkModel& model, const IkData& d);
 void ikJacobian(const IkModel& model, IkData& d, Eigen::Ref<Eigen::MatrixXd> J);
 // Palm-roll row J2 over the arm variables 0..6 (zero elsewhere) at the last ikForward.
 void ikRollJacobian(const IkModel& model, const IkData& d, Eigen::Ref<Eigen::RowVectorXd> J2);
+// Adds sign * n^T dp/dvars of the world point p rigidly attached to node (-1: the world,
+// nothing added) to row (1 x kVars), at the last ikForward.
+void ikAddPointRow(const IkModel& model, const IkData& d, int node, const Eigen::Vector3d& p,
+                   const Eigen::Vector3d& n, double sign, RowRef row);
 
-// Copies the non-robot state (objects) of the live simulation into the scratch data
-// used by the collision check, and records which movable bodies each fingertip touches
-// in the live contacts (d.tip_touch). Call once per control step before ikStep.
+// Copies the non-robot state (objects, known or not) of the live simulation into the
+// scratch data used by the collision check. Call once per control step before ikStep.
 void ikSyncWorld(const IkModel& model, IkData& d, const mjData* live);
 
 // Forbidden contacts for the robot at vars (§3.4): a non-fingertip robot geom touching
-// a non-robot geom, or two robot geoms touching (MuJoCo has already dropped parent-child
-// and excluded pairs). With touching_links > 0, a link at most that many links below
-// the distal of finger f may touch a body whose d.tip_touch has bit f (see IkSettings).
-// Fills `out` and returns its size. Uses the scratch data.
+// a geom of the known world, or two robot geoms touching (MuJoCo has already dropped
+// parent-child and excluded pairs). Fills `out` and returns its size. Uses the scratch.
 int ikForbiddenContacts(const IkModel& model, IkData& d, const double* vars,
-                        std::vector<IkData::Contact>& out, int touching_links = 0);
+                        std::vector<IkData::Contact>& out);
 
-// Conservative proximity test at vars: false only if no prefilter pair is within
+// Conservative proximity test at vars: false only if no forbidden-capable pair is within
 // margin_m (then MuJoCo's collision pass cannot report a forbidden contact). Needs the
 // scratch data's world geoms current (ikSyncWorld). Runs ikForward at vars.
 bool ikMayCollide(const IkModel& model, IkData& d, const double* vars, double margin_m = 1e-4);
+
+// Pairs within activation_m at the last ikForward (closest kMaxNear), into d.near;
+// returns how many. Fills d.prox_pos / d.prox_rot.
+int ikNearPairs(const IkModel& model, IkData& d, const IkSettings& s);
 
 // One control step: moves d.q towards the active targets (inactive fingers towards rest),
 // at most vmax * dt_s per variable. Fills the outputs. Never produces NaN: non-finite

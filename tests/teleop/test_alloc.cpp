@@ -3,6 +3,7 @@
 // too (they do not go through operator new).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 
@@ -36,7 +37,7 @@ using namespace sticky::teleop;
 using sticky::teleop::test::Context;
 using sticky::teleop::test::makeContext;
 
-TEST_CASE("ikStep allocates nothing (solve, clamping, collision check, stalls)", "[ik][alloc]") {
+TEST_CASE("ikStep allocates nothing (solve, avoidance, clamping, collision check, stalls)", "[ik][alloc]") {
 #ifndef STICKY_COUNT_MALLOC
   WARN("allocation counting is off under AddressSanitizer");
   return;
@@ -48,13 +49,16 @@ TEST_CASE("ikStep allocates nothing (solve, clamping, collision check, stalls)",
   const IkSettings s;
   IkSettings no_prefilter = s;
   no_prefilter.proximity_prefilter = false;
+  IkSettings legacy = s;  // no avoidance, so steps into the table stall; the fallbacks
+  legacy.avoidance = false;
+  legacy.stall_fallback = true;
   // The counter sees allocations (of Eigen, MuJoCo and std alike): building data counts.
   const long c0 = g_mallocs.load();
   { IkData scratch = makeIkData(*c.ik); }
   CHECK(g_mallocs.load() - c0 > 0);
   long before = 0, after = 0;
-  bool stalled = false;
-  int clamped = 0;
+  bool stalled = false, constrained = false;
+  int clamped = 0, near = 0;
   before = g_mallocs.load();
   for (int step = 0; step < 150; ++step) {
     const double t = step * 0.02;
@@ -64,12 +68,17 @@ TEST_CASE("ikStep allocates nothing (solve, clamping, collision check, stalls)",
                                                step > 100 ? -0.06 : 0.0);  // then into the table
     }
     ikSyncWorld(*c.ik, d, c.d.get());
-    ikStep(*c.ik, d, step % 2 ? s : no_prefilter);
+    const IkSettings& use = step % 3 == 0 ? s : (step % 3 == 1 ? no_prefilter : legacy);
+    ikStep(*c.ik, d, use);
     stalled = stalled || d.stalled;
+    constrained = constrained || d.constrained;
+    near = std::max(near, d.near_pairs);
     clamped += d.clamped;
   }
   after = g_mallocs.load();
-  CHECK(stalled);  // the collision fallbacks ran too
+  CHECK(stalled);      // the collision fallbacks ran too
+  CHECK(constrained);  // level 0 held a pair
+  CHECK(near > 0);     // the avoidance rows were built
   CHECK(after - before == 0);
 #endif
 }

@@ -319,10 +319,11 @@ TEST_CASE("joints clamp at their limits and the others take over", "[ik]") {
   CHECK((d.tip[kIndex] - target).norm() < 0.5 * j3_alone); // the other joints took over
 }
 
-TEST_CASE("a step that would make the hand hit the table is not taken, stall reported", "[ik]") {
+TEST_CASE("the thesis rule: a step that would make the hand hit the table is not executed at all", "[ik]") {
   WarningGuard guard;
   Context c = makeContext();  // with the table
-  const IkSettings s;
+  IkSettings s;
+  s.avoidance = false;  // nothing steers clear, so steps towards the targets collide
   IkData& d = *c.ikd;
   const int table = mj_name2id(c.m.get(), mjOBJ_SITE, "table_center");
   const double table_z = c.d->site_xpos[3 * table + 2];
@@ -333,14 +334,19 @@ TEST_CASE("a step that would make the hand hit the table is not taken, stall rep
     d.target[f] = d.tip[f];
     d.target[f].z() = table_z - 0.10;
   }
-  bool stalled = false;
+  int stalls = 0;
   for (int step = 0; step < 100; ++step) {
+    const auto before = d.q;
     ikStep(*c.ik, d, s);
-    stalled = stalled || d.stalled;
-    // The commanded pose never has a forbidden contact.
+    // The commanded pose never has a forbidden contact, and a refused step moves no joint.
     CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
+    if (d.stalled) {
+      ++stalls;
+      CHECK(d.q == before);
+      CHECK_FALSE(d.stall_contacts.empty());
+    }
   }
-  CHECK(stalled);
+  CHECK(stalls > 0);
   for (size_t f = 0; f < kFingers; ++f) CHECK(d.tip[f].z() > table_z - 0.02);
   SECTION("without the check the same targets drive links into the table") {
     IkSettings off = s;
@@ -348,6 +354,17 @@ TEST_CASE("a step that would make the hand hit the table is not taken, stall rep
     d.q = startPose();
     for (int step = 0; step < 100; ++step) ikStep(*c.ik, d, off);
     CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) > 0);
+  }
+  SECTION("with avoidance the hand steers clear: the tips settle on the table, no stall") {
+    d.q = startPose();
+    int stalled = 0;
+    for (int step = 0; step < 100; ++step) {
+      ikStep(*c.ik, d, IkSettings{});
+      stalled += d.stalled ? 1 : 0;
+      CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
+    }
+    CHECK(stalled <= 5);  // 0.1 s
+    for (size_t f = 0; f < kFingers; ++f) CHECK(d.tip[f].z() > table_z - 0.02);
   }
 }
 
@@ -403,9 +420,13 @@ TEST_CASE("a released finger returns to its rest posture at its velocity limit",
   for (size_t v = ff0; v < ff0 + 3; ++v) CHECK(d.q[v] == Approx(c.ik->rest[v]).margin(1e-12));
 }
 
-TEST_CASE("fingers in a stalled contact hold while the rest of the hand carries on", "[ik]") {
+TEST_CASE("stall_fallback: fingers in a stalled contact hold while the rest of the hand carries on", "[ik]") {
+  // The pre-wave fallbacks (IkSettings::stall_fallback, off by default), without the
+  // avoidance task, so the thumb's step does hit the table.
   Context c = makeContext();  // with the table
-  const IkSettings s;
+  IkSettings s;
+  s.stall_fallback = true;
+  s.avoidance = false;
   IkData& d = *c.ikd;
   ikForward(*c.ik, d, d.q.data());
   d.active.fill(false);
@@ -427,11 +448,11 @@ TEST_CASE("fingers in a stalled contact hold while the rest of the hand carries 
   CHECK((d.tip[kThumb] - d.target[kThumb]).norm() > 0.01);         // the thumb did not
 }
 
-TEST_CASE("a finger whose tip touches an object may touch it with its middle phalanx", "[ik]") {
+TEST_CASE("the IK's world: table and links known, objects not unless named as fixtures", "[ik]") {
   // A spongy ball centred on the index's middle phalanx at the start pose: it overlaps
-  // the index's distal (tip) and middle links. The thesis rule (touching_links 0)
-  // forbids the middle-link contact; the relaxed rule allows it only while the live
-  // contacts show that finger's tip on the same ball.
+  // the index's distal (tip) and middle links. The IK does not know objects being
+  // handled (thesis §3.4: only the robot and the known workspace), so the overlap is no
+  // forbidden contact; named as a known fixture, the middle-link contact is forbidden.
   const std::string mid = "rh_ffmiddle";
   Eigen::Vector3d centre;
   {
@@ -448,26 +469,125 @@ TEST_CASE("a finger whose tip touches an object may touch it with its middle pha
   ball.at_home = false;
   ball.pos = {centre.x(), centre.y(), centre.z() - 0.035};  // the geom sits 35 mm above pos
   spec.objects.push_back(ball);
-  Context c = makeContext(spec);
-  const mjModel* m = c.m.get();
-  IkData& d = *c.ikd;
-  const int g_mid = mj_name2id(m, mjOBJ_GEOM, mid.c_str());
-  const int g_ball = mj_name2id(m, mjOBJ_GEOM, "spongy_ball");
-  const int b_ball = mj_name2id(m, mjOBJ_BODY, "spongy_ball");
+  const ModelPtr m = loadScene(spec);
+  DataPtr live(mj_makeData(m.get()));
+  const int g_mid = mj_name2id(m.get(), mjOBJ_GEOM, mid.c_str());
+  const int g_ball = mj_name2id(m.get(), mjOBJ_GEOM, "spongy_ball");
   REQUIRE(g_ball >= 0);
-  auto hasPair = [&](int touching_links) {
-    ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts, touching_links);
-    for (const auto& k : d.cand_contacts)
-      if ((k.g1 == g_mid && k.g2 == g_ball) || (k.g1 == g_ball && k.g2 == g_mid)) return true;
-    return false;
+  auto ballContacts = [&](const IkWorldSpec& world, bool* mid_pair) {
+    const IkModel k = makeIkModel(m.get(), world);
+    IkData d = makeIkData(k);
+    setRobotPose(m.get(), live.get(), k.view, startPose().data());
+    ikSyncWorld(k, d, live.get());
+    ikForbiddenContacts(k, d, startPose().data(), d.cand_contacts);
+    int n = 0;
+    *mid_pair = false;
+    for (const auto& c : d.cand_contacts)
+      if (c.g1 == g_ball || c.g2 == g_ball) {
+        ++n;
+        *mid_pair = *mid_pair || c.g1 == g_mid || c.g2 == g_mid;
+      }
+    return n;
   };
-  // Live contacts at the start pose: the index tip is on the ball.
-  mj_forward(m, c.d.get());
-  ikSyncWorld(*c.ik, d, c.d.get());
-  CHECK((d.tip_touch[static_cast<size_t>(b_ball)] & (1u << kIndex)) != 0);
-  CHECK(hasPair(0));
-  CHECK_FALSE(hasPair(1));
-  // Without the tip contact the middle link is forbidden again.
-  d.tip_touch[static_cast<size_t>(b_ball)] = static_cast<std::uint8_t>(d.tip_touch[static_cast<size_t>(b_ball)] & ~(1u << kIndex));
-  CHECK(hasPair(1));
+  bool mid_pair = false;
+  CHECK(ballContacts(IkWorldSpec{}, &mid_pair) == 0);
+  CHECK(ballContacts(IkWorldSpec{{"spongy_ball"}}, &mid_pair) > 0);
+  CHECK(mid_pair);
+  CHECK_THROWS(makeIkModel(m.get(), IkWorldSpec{{"no_such_body"}}));
+  const int b_ball = mj_name2id(m.get(), mjOBJ_BODY, "spongy_ball");
+  CHECK_FALSE(makeIkModel(m.get()).body_known[static_cast<size_t>(b_ball)]);
+  // The table is known without being named (static), and the IK keeps pairs with it.
+  Context t = makeContext();  // with the table
+  const int b_table = mj_name2id(t.m.get(), mjOBJ_BODY, "table");
+  CHECK(t.ik->body_known[static_cast<size_t>(b_table)]);
+  int table_pairs = 0, surface_pairs = 0;
+  for (const ProxPair& p : t.ik->prox_pairs) {
+    const int gb = t.ik->prox[static_cast<size_t>(p.b)].geom;
+    if (t.m->geom_bodyid[gb] == b_table) (p.surface ? surface_pairs : table_pairs) += 1;
+  }
+  CHECK(table_pairs > 0);
+  CHECK(surface_pairs >= kFingers);  // every fingertip against the table top at least
+}
+
+TEST_CASE("near-pair distance rows agree with finite differences of the distance", "[ik]") {
+  // The avoidance rows (ik.h: n^T (J_a - J_b)) are the derivative of the pair's distance:
+  // a small random step dq changes each near pair's distance by row . dq, up to second
+  // order (1e-5 rad steps: |d2/dq2| ~ 1 m/rad^2 gives ~1e-10 m; 1e-8 leaves a margin for
+  // the box corners, where the distance is only piecewise smooth). Separated pairs only:
+  // inside an overlap the row is a push-out direction, not a derivative.
+  Context c = makeContext();  // with the table
+  IkData& d = *c.ikd;
+  IkSettings s;
+  s.avoid_activation_m = 0.05;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    auto q = randomVars(rng, *c.ik, 0.1, 0.6);
+    q[1] += 0.1;  // towards the table
+    ikForward(*c.ik, d, q.data());
+    const int n = ikNearPairs(*c.ik, d, s);
+    std::array<NearPair, kMaxNear> near0 = d.near;
+    std::array<double, kVars> dq{}, q1 = q;
+    for (size_t i = 0; i < kVars; ++i) q1[i] += dq[i] = 1e-5 * g(rng);
+    for (int i = 0; i < n; ++i) {
+      const NearPair& np = near0[static_cast<size_t>(i)];
+      if (np.dist <= 1e-4) continue;
+      const ProxPair& pr = c.ik->prox_pairs[static_cast<size_t>(np.pair)];
+      ikForward(*c.ik, d, q.data());
+      RowV row = RowV::Zero(1, kVars);
+      ikAddPointRow(*c.ik, d, c.ik->prox[static_cast<size_t>(pr.a)].node, np.pa, np.n, 1.0, row);
+      ikAddPointRow(*c.ik, d, c.ik->prox[static_cast<size_t>(pr.b)].node, np.pb, np.n, -1.0, row);
+      double pred = 0;
+      for (size_t v = 0; v < kVars; ++v) pred += row(static_cast<Eigen::Index>(v)) * dq[v];
+      ikForward(*c.ik, d, q1.data());
+      ikNearPairs(*c.ik, d, s);
+      for (int j = 0; j < d.near_pairs; ++j)
+        if (d.near[static_cast<size_t>(j)].pair == np.pair) {
+          INFO("trial " << trial << " pair " << np.pair << " dist " << np.dist);
+          CHECK(d.near[static_cast<size_t>(j)].dist - np.dist == Approx(pred).margin(1e-8));
+          ++checked;
+        }
+    }
+  }
+  CHECK(checked > 100);
+}
+
+TEST_CASE("priority stack: each level is met in the nullspace of the levels above", "[ik][priority]") {
+  // Random full-rank levels over 12 variables with 3 + 4 + 2 rows (9 < 12): every level
+  // is met exactly (to the damping), and adding a lower level never changes what the
+  // higher levels achieve (R_k dq unchanged to 1e-9 with lambda 1e-6).
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  using Stack = PriorityStack<kMaxNear, kVars>;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 12;
+    Eigen::MatrixXd R0(3, n), R1(4, n), R2(2, n);
+    Eigen::VectorXd x0(3), x1(4), x2(2);
+    for (auto* M : {&R0, &R1, &R2})
+      for (int i = 0; i < M->rows(); ++i)
+        for (int j = 0; j < n; ++j) (*M)(i, j) = g(rng);
+    for (auto* v : {&x0, &x1, &x2})
+      for (int i = 0; i < v->size(); ++i) (*v)(i) = g(rng);
+    Stack st;
+    st.reset(n);
+    VecV dq = VecV::Zero(n);
+    st.add(R0, x0, dq, 1e-6);
+    const Eigen::VectorXd a0 = R0 * dq;
+    st.add(R1, x1, dq, 1e-6);
+    const Eigen::VectorXd a1 = R1 * dq;
+    st.add(R2, x2, dq, 1e-6);
+    CHECK((R0 * dq - x0).norm() < 1e-8);
+    CHECK((R1 * dq - x1).norm() < 1e-8);
+    CHECK((R2 * dq - x2).norm() < 1e-8);
+    CHECK((R0 * dq - a0).norm() < 1e-9);
+    CHECK((R1 * dq - a1).norm() < 1e-9);
+    // The projector: N z is orthogonal to every level's rows.
+    VecV z = VecV::Zero(n);
+    for (int j = 0; j < n; ++j) z(j) = g(rng);
+    st.project(z);
+    CHECK((R0 * z).norm() < 1e-8);
+    CHECK((R1 * z).norm() < 1e-8);
+    CHECK((R2 * z).norm() < 1e-8);
+  }
 }

@@ -70,6 +70,7 @@ struct Phase {
   double max_roll = 0;     // largest |palm roll|, rad
   int converged_at = -1;   // first step with error < kConverged_m and roll < kRollTol_rad
   int stalls = 0;
+  int constrained = 0;     // steps shaped by a level-0 contact constraint
   std::vector<double> dq;   // max |dq_i| per step
   std::vector<double> rms;  // RMS error after each step
 };
@@ -95,7 +96,8 @@ Phase runPhase(Context& c, int steps, const IkSettings& s = IkSettings{}) {
       outside += d.q[i] < c.ik->lo[i] - 1e-12 || d.q[i] > c.ik->hi[i] + 1e-12 ? 1 : 0;
     CHECK(outside == 0);
     CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
-    if (!d.stalled) CHECK(d.rms_error_m <= prev + kMonotoneSlack_m);
+    if (!d.stalled && !d.constrained) CHECK(d.rms_error_m <= prev + kMonotoneSlack_m);
+    ph.constrained += d.constrained ? 1 : 0;
     prev = d.rms_error_m;
     ph.max_ratio = std::max(ph.max_ratio, ratio);
     ph.max_roll = std::max(ph.max_roll, std::abs(d.roll_rad));
@@ -249,10 +251,11 @@ EdgeResult edgeAndBack(Context& c, const Targets& tips0, const Eigen::Vector3d& 
   return r;
 }
 
-// Palm roll "sane" at the edge: the roll task lives in the nullspace, which shrinks to
-// nothing at full stretch, so the palm may tip; 0.3 rad (17 deg) bounds what the
-// directions below reach (<= 0.17 rad) with room, and a roll task pushing the wrong
-// way or a blown-up step exceeds it.
+// Palm roll "sane" at the edge: the roll task lives in the nullspace of the tips, which
+// shrinks to nothing at full stretch, so the palm may tip, up to the level-0 roll limit
+// (IkSettings::roll_limit_rad, 0.3 rad = 17 deg); a roll task pushing the wrong way or a
+// blown-up step exceeds it. (Without the limit the hand rolls ~1 rad at the full
+// outward stretch, 0.91 m, to gain 2-5 cm.)
 constexpr double kEdgeRollMax_rad = 0.3;
 
 }  // namespace
@@ -277,8 +280,7 @@ TEST_CASE("all five fingers at the edge of reach: bounded, within limits, palm s
       CHECK(d.rms_error_m <= r.back.e0);
       CHECK(r.edge.max_roll < kEdgeRollMax_rad);
       // Held at the edge: over the last 50 steps the error stays in a 1 mm band and
-      // the motion does not grow (a stall-driven chatter is allowed, see the [bug]
-      // case below; settling is not asserted here).
+      // the motion does not grow (settling straight forward: the case below).
       CHECK(maxOf(r.edge.rms, 150, 200) - minOf(r.edge.rms, 150, 200) < 1e-3);
       CHECK(maxOf(r.edge.dq, 150, 200) <= maxOf(r.edge.dq, 0, 50));
       // Recovered: converged (tips and palm level) within 60 steps of the targets
@@ -291,21 +293,13 @@ TEST_CASE("all five fingers at the edge of reach: bounded, within limits, palm s
   }
 }
 
-// KNOWN FAILURE (issue 7 report): at the edge of reach straight forward the commanded
-// pose never settles. Every step the solver's step folds the thumb's middle phalanx
-// into the palm (rh_thmiddle to rh_palm, forbidden), the stall fallback holds the thumb
-// and moves the rest, which carries the thumb away from its target; a few steps later
-// the same again: a limit cycle of about 9 steps in which the wrist (WRJ2, WRJ1) swings
-// 0.04 rad in one step (its full speed) and back, the RMS error going up and down by
-// 0.3 mm, for as long as the targets stay. A real arm would be sent a 50 Hz chatter.
-// Mechanism (measured): the fallback's re-solve drops the thumb's target and moves the
-// hand towards the four-finger optimum; once that re-solve stops moving, the next
-// fallback (the full step with the thumb held) serves the thumb's target again; the
-// two alternate. A re-solve that keeps the held thumb's target (its joints held) fixes
-// this case and the next, but lowered the spongy-ball scenarios (pick-and-place 10/10
-// to 5/10, slide 10/10 to 2/10 over seeds 0..9), so it is not in ik.cpp; see branch
-// ik-keep-targets-attempt. Hidden ([.]) until ik.cpp settles here: run with "[bug]".
-TEST_CASE("edge of reach forward: the commanded pose settles instead of chattering", "[.][ik][hard][bug]") {
+// At the edge of reach straight forward the commanded pose settles. Before the avoidance
+// task (issue 11) it never did: every step folded the thumb's middle phalanx into the
+// palm (rh_thmiddle to rh_palm, forbidden), the stall fallback held the thumb and moved
+// the rest, and the two alternated in a ~9-step limit cycle in which the wrist swung
+// 0.04 rad a step. Now the pair is held at its minimum distance (level 0) and no step
+// is refused.
+TEST_CASE("edge of reach forward: the commanded pose settles instead of chattering", "[ik][hard]") {
   SceneSpec spec;
   spec.table = false;
   Context c = makeContext(spec);
@@ -317,18 +311,13 @@ TEST_CASE("edge of reach forward: the commanded pose settles instead of chatteri
   CHECK(maxOf(r.edge.dq, 180, 200) < kSettled_rad);
 }
 
-// KNOWN FAILURE (issue 7 report): after the hand has been stretched forward-down to
-// the edge of reach, bringing the targets back to the start-pose tips can leave the
-// thumb short for good. The arm and wrist come back in another posture (no posture
-// task pulls them back), and from there every thumb step towards its target touches
-// rh_thmiddle to rh_palm, a forbidden contact: the thumb stalls, the others converge.
-// Which edge distances do it is erratic, so the case sweeps them in 5 mm steps around
-// the reach: now 5 mm inside it leaves the thumb 7 mm off (stalled, no motion).
-// Measured: the thumb's own joints stay held (each of its steps is refused) while the
-// fallback alternates as in the case above; the wrist then closes the thumb in by
-// ~0.6 mm per step, too slowly for the 80 steps. Same attempted fix and cost as above.
-// Hidden ([.]) until ik.cpp recovers here: run with "[bug]".
-TEST_CASE("edge of reach forward-down, then back: every finger recovers", "[.][ik][hard][bug]") {
+// After the hand has been stretched forward-down to the edge of reach, bringing the
+// targets back to the start-pose tips brings every finger back, for edge distances in
+// 5 mm steps around the reach. Before issue 11 some left the thumb short for good: the
+// arm and wrist came back in another posture (no posture task), and from there every
+// thumb step touched rh_thmiddle to rh_palm and was refused. Now the posture task
+// (level 4) brings the arm back and the pair is kept apart (levels 0 and 3).
+TEST_CASE("edge of reach forward-down, then back: every finger recovers", "[ik][hard]") {
   SceneSpec spec;
   spec.table = false;
   Context c = makeContext(spec);
@@ -346,3 +335,4 @@ TEST_CASE("edge of reach forward-down, then back: every finger recovers", "[.][i
     CHECK(d.error_m < kConverged_m);
   }
 }
+

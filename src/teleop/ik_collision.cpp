@@ -1,0 +1,111 @@
+// The IK's collision world: the §3.4 check on MuJoCo's scratch data, the conservative
+// prefilter that skips it, and the near pairs that feed the avoidance task.
+#include <algorithm>
+#include <cmath>
+
+#include "teleop/ik.h"
+#include "teleop/ik_geometry.h"
+
+namespace sticky::teleop {
+
+namespace {
+
+// World poses of every IK shape at the last ikForward: shapes on IK nodes from the own
+// tree, the rest (known world, pedestal, torso) from the scratch data.
+void shapePoses(const IkModel& k, IkData& d) {
+  const mjModel* c = k.check_model.get();
+  const mjData* s = d.scratch.get();
+  for (size_t i = 0; i < k.prox.size(); ++i) {
+    const ProxGeom& g = k.prox[i];
+    if (g.node >= 0) {
+      const size_t n = static_cast<size_t>(g.node);
+      const double* q = c->geom_quat + 4 * g.geom;
+      d.prox_pos[i] = d.p[n] + d.R[n] * Eigen::Vector3d(c->geom_pos + 3 * g.geom);
+      d.prox_rot[i] = d.R[n] * Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    } else {
+      d.prox_pos[i] = Eigen::Vector3d(s->geom_xpos + 3 * g.geom);
+      d.prox_rot[i] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s->geom_xmat + 9 * g.geom);
+    }
+  }
+}
+
+}  // namespace
+
+void ikSyncWorld(const IkModel& k, IkData& d, const mjData* live) {
+  const mjModel* m = k.m;
+  mjData* s = d.scratch.get();
+  for (int j = 0; j < m->njnt; ++j) {
+    if (k.view.body_is_robot[static_cast<size_t>(m->jnt_bodyid[j])]) continue;
+    const int adr = m->jnt_qposadr[j];
+    const int nq = m->jnt_type[j] == mjJNT_FREE ? 7 : (m->jnt_type[j] == mjJNT_BALL ? 4 : 1);
+    for (int i = 0; i < nq; ++i) s->qpos[adr + i] = live->qpos[adr + i];
+  }
+  mj_kinematics(k.check_model.get(), s);  // world geom poses for the prefilter and pairs
+}
+
+int ikForbiddenContacts(const IkModel& k, IkData& d, const double* vars, std::vector<IkData::Contact>& out) {
+  const mjModel* m = k.check_model.get();
+  mjData* s = d.scratch.get();
+  varsToQpos(k.view, vars, s->qpos);
+  mj_kinematics(m, s);
+  mj_collision(m, s);
+  out.clear();
+  for (int c = 0; c < s->ncon; ++c) {
+    const mjContact& con = s->contact[c];
+    if (!isForbiddenContact(m, k.view, con.geom1, con.geom2)) continue;
+    if (out.size() < out.capacity()) out.push_back({con.geom1, con.geom2, con.dist});
+  }
+  return static_cast<int>(out.size());
+}
+
+bool ikMayCollide(const IkModel& k, IkData& d, const double* vars, double margin_m) {
+  ikForward(k, d, vars);
+  shapePoses(k, d);
+  for (int p = 0; p < k.n_forbid_pairs; ++p) {
+    const ProxPair& pr = k.prox_pairs[static_cast<size_t>(p)];
+    const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
+    if (proxLowerBound(k.prox[a], d.prox_pos[a], d.prox_rot[a], k.prox[b], d.prox_pos[b], d.prox_rot[b]) < margin_m)
+      return true;
+  }
+  return false;
+}
+
+int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
+  shapePoses(k, d);
+  int n = 0;
+  int farthest = -1;  // index in d.near of the farthest kept pair, once full
+  for (size_t p = 0; p < k.prox_pairs.size(); ++p) {
+    const ProxPair& pr = k.prox_pairs[p];
+    const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
+    const ProxGeom &A = k.prox[a], &B = k.prox[b];
+    // Bounding spheres first (planes have none).
+    if (B.kind != ProxGeom::kPlane &&
+        (d.prox_pos[a] - d.prox_pos[b]).norm() - A.bound - B.bound > s.avoid_activation_m)
+      continue;
+    const ProxClosest c = proxClosest(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]);
+    if (c.dist >= s.avoid_activation_m) continue;
+    NearPair np;
+    np.pair = static_cast<int>(p);
+    np.dist = c.dist;
+    np.min_dist = pr.surface ? -s.tip_press_m : s.avoid_min_m;
+    np.pa = c.pa;
+    np.pb = c.pb;
+    np.n = c.n;
+    if (n < kMaxNear) {
+      d.near[static_cast<size_t>(n++)] = np;
+      continue;
+    }
+    if (farthest < 0)
+      farthest = static_cast<int>(std::max_element(d.near.begin(), d.near.end(), [](const NearPair& x, const NearPair& y) {
+                                    return x.dist < y.dist;
+                                  }) - d.near.begin());
+    if (np.dist < d.near[static_cast<size_t>(farthest)].dist) {
+      d.near[static_cast<size_t>(farthest)] = np;
+      farthest = -1;
+    }
+  }
+  d.near_pairs = n;
+  return n;
+}
+
+}  // namespace sticky::teleop

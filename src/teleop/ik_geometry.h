@@ -1,0 +1,34 @@
+// Distances between the IK's simple shapes (ProxGeom: a point, segment or box swept by
+// a radius, or a plane), in the world frame. Two kinds:
+//  - proxLowerBound: never more than the true distance (the prefilter relies on it to
+//    skip MuJoCo's collision pass);
+//  - proxClosest: the distance with the closest points and the separating normal, for
+//    the avoidance rows. Exact for point, segment and plane pairs; for pairs with a box
+//    it takes the segment's or the other box's corners against the box (exact for a
+//    corner or face contact, an upper bound on an edge-edge contact), which is what the
+//    hand meets: a palm or phalanx corner over the table, a phalanx on the palm.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "teleop/ik.h"
+
+namespace sticky::teleop {
+
+// Signed distance result: dist < 0 is an overlap (its depth, approximately for boxes).
+struct ProxClosest {
+  double dist = 0;
+  Eigen::Vector3d pa{0, 0, 0}, pb{0, 0, 0};  // closest points on the surfaces of A and B
+  Eigen::Vector3d n{0, 0, 1};                // unit, from B towards A
+};
+
+// Lower bound on the distance between A at (pa, Ra) and B at (pb, Rb); negative when
+// they may overlap.
+double proxLowerBound(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
+                      const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb);
+
+// Closest points of A and B (A is never a plane).
+ProxClosest proxClosest(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
+                        const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb);
+
+}  // namespace sticky::teleop

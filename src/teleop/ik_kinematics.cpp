@@ -1,0 +1,67 @@
+// The IK's own tree kinematics: forward kinematics over the flattened tree, the
+// fingertip and palm-roll Jacobians, and the Jacobian row of a point on a link.
+#include <algorithm>
+#include <cmath>
+
+#include "teleop/ik.h"
+
+namespace sticky::teleop {
+
+void ikForward(const IkModel& k, IkData& d, const double* vars) {
+  for (int n = 0; n < k.nnode; ++n) {
+    const size_t i = static_cast<size_t>(n);
+    const int pn = k.parent[i];
+    const Eigen::Matrix3d& Rp = pn < 0 ? k.base_rot : d.R[static_cast<size_t>(pn)];
+    const Eigen::Vector3d& pp = pn < 0 ? k.base_pos : d.p[static_cast<size_t>(pn)];
+    d.p[i] = pp + Rp * k.pos_local[i];
+    const int var = k.var[i];
+    if (var >= 0) {
+      const Eigen::Matrix3d Rj = Eigen::AngleAxisd(vars[var], k.axis_local[i]).toRotationMatrix();
+      d.R[i] = Rp * k.rot_local[i] * Rj;
+      d.axis[i] = d.R[i] * k.axis_local[i];
+    } else {
+      d.R[i] = Rp * k.rot_local[i];
+    }
+  }
+  for (size_t f = 0; f < kFingers; ++f) {
+    const size_t n = static_cast<size_t>(k.tip_node[f]);
+    d.tip[f] = d.p[n] + d.R[n] * k.tip_local[f];
+  }
+}
+
+double ikPalmRoll(const IkModel& k, const IkData& d) {
+  const double s = d.R[static_cast<size_t>(k.palm_node)](2, 0);
+  return std::asin(std::max(-1.0, std::min(1.0, s)));
+}
+
+void ikJacobian(const IkModel& k, IkData& d, Eigen::Ref<Eigen::MatrixXd> J) {
+  J.setZero();
+  for (size_t f = 0; f < kFingers; ++f)
+    for (int n : k.tip_chain[f]) {
+      const size_t i = static_cast<size_t>(n);
+      J.block<3, 1>(3 * static_cast<Eigen::Index>(f), k.var[i]) += d.axis[i].cross(d.tip[f] - d.p[i]);
+    }
+}
+
+void ikRollJacobian(const IkModel& k, const IkData& d, Eigen::Ref<Eigen::RowVectorXd> J2) {
+  J2.setZero();
+  const Eigen::Vector3d x = d.R[static_cast<size_t>(k.palm_node)].col(0);
+  for (int n : k.palm_chain) {
+    const size_t i = static_cast<size_t>(n);
+    J2(k.var[i]) += d.axis[i].cross(x).z();
+  }
+}
+
+void ikAddPointRow(const IkModel& k, const IkData& d, int node, const Eigen::Vector3d& p,
+                   const Eigen::Vector3d& n, double sign, RowRef row) {
+  // d(n . p)/dq_i = n . (axis_i x (p - p_i)) = (p - p_i) . (n x axis_i), over the joints
+  // from node up to the root (coupled pairs add into one variable).
+  for (int j = node < 0 ? -1 : k.joint_parent[static_cast<size_t>(node)]; j >= 0;) {
+    const size_t i = static_cast<size_t>(j);
+    row(k.var[i]) += sign * (p - d.p[i]).dot(n.cross(d.axis[i]));
+    const int pn = k.parent[i];
+    j = pn < 0 ? -1 : k.joint_parent[static_cast<size_t>(pn)];
+  }
+}
+
+}  // namespace sticky::teleop

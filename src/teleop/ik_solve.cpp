@@ -1,0 +1,473 @@
+// The IK control step (ik.h), as named stages:
+//   1. unowned variables: limit recovery, held and released fingers;
+//   2. linearised solves (levels 0-4 of the priority stack), each bounded by the joint
+//      velocities and never raising the tip error unless a contact constraint shaped it;
+//   3. the §3.4 check of the whole step: a step whose result makes a forbidden contact
+//      is not executed (or, with stall_fallback, the pre-wave fallbacks).
+#include <algorithm>
+#include <cmath>
+
+#include "teleop/ik.h"
+
+namespace sticky::teleop {
+
+namespace {
+
+using Vars = std::array<double, kVars>;
+using Fingers = std::array<bool, kFingers>;
+
+bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+// Sum of squared errors over active tips at the last ikForward; worst error in *worst.
+double tipErrorSq(const IkData& d, const Fingers& act, double* worst) {
+  double sum = 0, w = 0;
+  for (size_t f = 0; f < kFingers; ++f)
+    if (act[f]) {
+      const double e2 = (d.target[f] - d.tip[f]).squaredNorm();
+      sum += e2;
+      w = std::max(w, e2);
+    }
+  if (worst) *worst = std::sqrt(w);
+  return sum;
+}
+
+// What one control step works with.
+struct StepState {
+  Fingers act{};      // fingers with a finite target, not held
+  int nact = 0;
+  Vars q0{};          // where the step starts (non-finite entries replaced by rest)
+  Vars bound{};       // vmax * dt per variable
+  Vars q{};           // the step's current result
+  Vars q_stage1{};    // after stage 1
+};
+
+// ---- stage 1: variables the solve does not own this step. A variable outside its
+// limits recovers at full speed; a held finger stays; a released finger goes to rest.
+void stageUnowned(const IkModel& k, IkData& d, const Fingers& hold, StepState& st) {
+  st.q = st.q0;
+  for (size_t i = 0; i < kVars; ++i) {
+    d.fixed[i] = false;
+    const int f = k.var_finger[i];
+    const double q0 = st.q0[i], b = st.bound[i];
+    if (q0 < k.lo[i]) {
+      st.q[i] = std::min(k.lo[i], q0 + b);
+      d.fixed[i] = true;
+    } else if (q0 > k.hi[i]) {
+      st.q[i] = std::max(k.hi[i], q0 - b);
+      d.fixed[i] = true;
+    } else if (f >= 0 && hold[static_cast<size_t>(f)]) {
+      d.fixed[i] = true;
+    } else if (f >= 0 && !st.act[static_cast<size_t>(f)]) {
+      st.q[i] = q0 + std::max(-b, std::min(b, k.rest[i] - q0));
+      d.fixed[i] = true;
+    }
+  }
+  st.q_stage1 = st.q;
+}
+
+// Task rows at the last ikForward: fingertip errors (clipped) and Jacobian over all
+// variables, the roll row, and the near pairs' rows (n^T (J_a - J_b)).
+void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState& st, Eigen::Index m) {
+  d.e.resize(m);
+  d.J.setZero(m, kVars);
+  Eigen::Index r = 0;
+  for (size_t f = 0; f < kFingers; ++f) {
+    if (!st.act[f]) continue;
+    Eigen::Vector3d e = d.target[f] - d.tip[f];
+    const double n = e.norm();
+    if (n > s.max_task_step_m) e *= s.max_task_step_m / n;
+    d.e.segment<3>(r) = e;
+    for (int node : k.tip_chain[f]) {
+      const size_t i = static_cast<size_t>(node);
+      d.J.block<3, 1>(r, k.var[i]) += d.axis[i].cross(d.tip[f] - d.p[i]);
+    }
+    r += 3;
+  }
+  d.J2.setZero(1, kVars);
+  const Eigen::Vector3d x = d.R[static_cast<size_t>(k.palm_node)].col(0);
+  for (int node : k.palm_chain) {
+    const size_t i = static_cast<size_t>(node);
+    d.J2(k.var[i]) += d.axis[i].cross(x).z();
+  }
+  const int nn = s.avoidance ? ikNearPairs(k, d, s) : 0;
+  if (!s.avoidance) d.near_pairs = 0;
+  d.Anear.setZero(nn, kVars);
+  for (int i = 0; i < nn; ++i) {
+    const NearPair& np = d.near[static_cast<size_t>(i)];
+    const ProxPair& pr = k.prox_pairs[static_cast<size_t>(np.pair)];
+    auto row = d.Anear.row(i);
+    ikAddPointRow(k, d, k.prox[static_cast<size_t>(pr.a)].node, np.pa, np.n, 1.0, row);
+    ikAddPointRow(k, d, k.prox[static_cast<size_t>(pr.b)].node, np.pb, np.n, -1.0, row);
+  }
+}
+
+constexpr double kPushTol_m = 2.5e-4;
+
+// Level-3 separation rate of a near pair at distance dist (per control step).
+double avoidRate(const IkSettings& s, double dist) {
+  const double a = s.avoid_activation_m;
+  const double u = std::clamp((a - dist) / a, 0.0, 1.0);
+  return s.avoid_speed_m * u * u;
+}
+
+// ---- stage 2, one linearised solve at st.q (ikForward done): d.dq over all variables.
+// Rounds: solve the levels over the free variables; a variable that would cross a limit
+// is clamped there and leaves the solve; a near pair the step would bring below its
+// minimum distance joins level 0; repeat until neither happens. Returns whether level 0
+// had rows (*pushed: a pair was below its minimum before the step, so the step must
+// push it out even at the cost of the tip error).
+bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, double roll_s, bool tips_met,
+               bool* pushed) {
+  const Eigen::Index m = 3 * st.nact;
+  buildRows(k, d, s, st, m);
+  const int nn = d.near_pairs;
+  const double x2dot = -s.roll_gain * roll_s;
+  std::array<bool, kVars> lock = d.fixed;
+  for (size_t i = 0; i < kVars; ++i) {
+    const int f = k.var_finger[i];
+    if (f >= 0 && !st.act[static_cast<size_t>(f)]) lock[i] = true;
+  }
+  std::array<bool, kMaxNear> hard{};
+  bool any_hard = false;
+  *pushed = false;
+  // The palm-roll limit is a level-0 constraint too: beyond it the roll row joins level 0
+  // (held at the limit, or brought back to it).
+  const double roll_lim_s = std::sin(s.roll_limit_rad);
+  bool roll_hard = std::abs(roll_s) > roll_lim_s;
+  double roll_to = std::copysign(roll_lim_s, roll_s);  // the limit it is held at
+  for (int i = 0; i < nn; ++i) {
+    const NearPair& np = d.near[static_cast<size_t>(i)];
+    if (np.dist < np.min_dist) hard[static_cast<size_t>(i)] = any_hard = true;
+    // Deeper than half a millimetre inside its minimum: the step must push it out even
+    // if the tips lose (shallower, it is only held, and the tips' monotone rule stays:
+    // else the push and the tips alternate, a chatter at the edge of reach).
+    if (np.dist < np.min_dist - kPushTol_m) *pushed = true;
+  }
+  d.dq.setZero(kVars);
+  for (int round = 0; round < 8; ++round) {
+    int nf = 0;
+    for (size_t i = 0; i < kVars; ++i)
+      if (!lock[i]) d.free_vars[static_cast<size_t>(nf++)] = static_cast<int>(i);
+    if (nf == 0) break;
+    d.Jfree.resize(m, nf);
+    d.J2free.resize(1, nf);
+    d.Afree.resize(nn, nf);
+    for (int c = 0; c < nf; ++c) {
+      const int i = d.free_vars[static_cast<size_t>(c)];
+      d.Jfree.col(c) = d.J.col(i).head(m);
+      d.J2free(c) = d.J2(i);
+      d.Afree.col(c) = d.Anear.col(i).head(nn);
+    }
+    // Rates left after the moves already fixed this solve (clamped variables).
+    d.dq_free.setZero(nf);
+    PriorityStack<kMaxNear, kVars>& stack = d.stack;
+    stack.reset(nf);
+    // Level 0: pairs held at their minimum distance.
+    {
+      int nh = roll_hard ? 1 : 0;
+      for (int i = 0; i < nn; ++i) nh += hard[static_cast<size_t>(i)] ? 1 : 0;
+      if (nh > 0) {
+        MatN H(nh, nf);
+        PriorityStack<kMaxNear, kVars>::VecS x(nh);
+        int r = 0;
+        if (roll_hard) {
+          H.row(r) = d.J2free;
+          x(r) = roll_to - roll_s - d.J2.dot(d.dq);
+          ++r;
+        }
+        for (int i = 0; i < nn; ++i) {
+          if (!hard[static_cast<size_t>(i)]) continue;
+          const NearPair& np = d.near[static_cast<size_t>(i)];
+          H.row(r) = d.Afree.row(i);
+          // Land at the minimum; a pair just inside it (within kPushTol_m) is held.
+          const bool shallow = np.dist < np.min_dist && np.dist >= np.min_dist - kPushTol_m;
+          x(r) = (shallow ? 0.0 : np.min_dist - np.dist) - d.Anear.row(i).dot(d.dq);
+          ++r;
+        }
+        stack.add(H, x, d.dq_free, s.avoid_lambda_m);
+      }
+    }
+    // Level 1: fingertips.
+    if (m > 0) {
+      VecR e = d.e;
+      e.noalias() -= d.J.topRows(m) * d.dq;
+      d.lambda_m = stack.add(d.Jfree, e, d.dq_free, s.lambda_min_m, s.lambda_max_m, s.sigma0_m);
+    }
+    // A lower level never moves a variable by more than its velocity bound on its own:
+    // a nearly vanishing row in the nullspace of the levels above would otherwise ask
+    // for a huge move, and the uniform bound scaling would shrink the fingertips' step.
+    VecV before(nf);
+    auto limitLevel = [&]() {
+      double ratio = 0;
+      for (int c = 0; c < nf; ++c)
+        ratio = std::max(ratio, std::abs(d.dq_free(c) - before(c)) / st.bound[static_cast<size_t>(d.free_vars[static_cast<size_t>(c)])]);
+      if (ratio > 1) d.dq_free = before + (d.dq_free - before) / ratio;
+    };
+    // Level 2: palm roll (eq. 3.5) in the damped nullspace of the tips, as eq. 3.5 reads
+    // with the damped J+ (near a singularity the roll takes what the tips gave up: the
+    // palm stays level at full stretch); the tiny damping only guards a vanishing row.
+    {
+      Eigen::Matrix<double, 1, 1> x2;
+      x2(0) = x2dot - d.J2.dot(d.dq);
+      before = d.dq_free;
+      stack.add(d.J2free, x2, d.dq_free, 1e-6, 0, 0, true);
+      limitLevel();
+    }
+    // Level 3: avoidance of the pairs in the activation band. Levels 3 and 4 shape the
+    // path while the tips move: once the tips are on their targets they rest, so a still
+    // target gives a still hand (they have no end of their own within the nullspace).
+    if (!tips_met) {
+      int ns = 0;
+      for (int i = 0; i < nn; ++i)
+        if (!hard[static_cast<size_t>(i)] && !k.prox_pairs[static_cast<size_t>(d.near[static_cast<size_t>(i)].pair)].surface) ++ns;
+      if (ns > 0) {
+        MatN S(ns, nf);
+        PriorityStack<kMaxNear, kVars>::VecS x(ns);
+        int r = 0;
+        for (int i = 0; i < nn; ++i) {
+          const NearPair& np = d.near[static_cast<size_t>(i)];
+          if (hard[static_cast<size_t>(i)] || k.prox_pairs[static_cast<size_t>(np.pair)].surface) continue;
+          S.row(r) = d.Afree.row(i);
+          x(r) = avoidRate(s, np.dist) - d.Anear.row(i).dot(d.dq);
+          ++r;
+        }
+        before = d.dq_free;
+        stack.add(S, x, d.dq_free, s.avoid_soft_lambda_m);
+        limitLevel();
+      }
+    }
+    // The step of levels 0-3 decides which pairs join level 0 (below): the posture's
+    // motion must not constrain the tasks above it.
+    VecV dq_tasks = d.dq_free;
+    // Level 4: posture, the projected offset from the start pose.
+    if (s.posture_gain > 0 && !tips_met) {
+      VecV z(nf);
+      for (int c = 0; c < nf; ++c) {
+        const size_t i = static_cast<size_t>(d.free_vars[static_cast<size_t>(c)]);
+        const bool arm = k.var_finger[i] < 0;  // arm and wrist; fingers have their targets
+        z(c) = (arm ? s.posture_gain * (k.rest[i] - st.q[i]) : 0.0) - d.dq_free(c);
+      }
+      stack.project(z);
+      before = d.dq_free;
+      d.dq_free += z;
+      limitLevel();
+    }
+    // Limits: clamp, and the clamped variables leave the next round.
+    bool again = false;
+    for (int c = 0; c < nf; ++c) {
+      const size_t i = static_cast<size_t>(d.free_vars[static_cast<size_t>(c)]);
+      const double qn = st.q[i] + d.dq(static_cast<Eigen::Index>(i)) + d.dq_free(c);
+      if (qn > k.hi[i] || qn < k.lo[i]) {
+        d.dq(static_cast<Eigen::Index>(i)) = (qn > k.hi[i] ? k.hi[i] : k.lo[i]) - st.q[i];
+        lock[i] = true;
+        again = true;
+        ++d.clamped;
+      }
+    }
+    // Pairs the step of levels 0-3, as it will be executed (scaled into the velocity
+    // bounds), would bring below their minimum distance join level 0.
+    double scale = 1.0;
+    for (size_t i = 0; i < kVars && nn > 0; ++i) {
+      double move = d.dq(static_cast<Eigen::Index>(i));
+      for (int c = 0; c < nf; ++c)
+        if (d.free_vars[static_cast<size_t>(c)] == static_cast<int>(i)) move += dq_tasks(c);
+      if (std::abs(move) * scale > st.bound[i]) scale = st.bound[i] / std::abs(move);
+    }
+    for (int i = 0; i < nn; ++i) {
+      if (hard[static_cast<size_t>(i)]) continue;
+      const NearPair& np = d.near[static_cast<size_t>(i)];
+      const double moved = d.Anear.row(i).dot(d.dq) + d.Afree.row(i).dot(dq_tasks);
+      if (np.dist + scale * moved < np.min_dist) hard[static_cast<size_t>(i)] = any_hard = again = true;
+    }
+    const double roll_next = roll_s + scale * (d.J2.dot(d.dq) + d.J2free.dot(dq_tasks));
+    if (!roll_hard && std::abs(roll_next) > roll_lim_s) {
+      roll_hard = again = true;
+      roll_to = std::copysign(roll_lim_s, roll_next);
+    }
+    if (!again || round == 7) {
+      for (int c = 0; c < nf; ++c) d.dq(d.free_vars[static_cast<size_t>(c)]) += d.dq_free(c);
+      break;
+    }
+    // A clamped variable's move stays in d.dq; the free ones are solved again.
+  }
+  return any_hard;
+}
+
+// Largest uniform scale in [0, 1] that keeps every variable within its velocity bound
+// of where the control step started.
+double boundScale(const IkData& d, const StepState& st) {
+  double scale = 1.0;
+  for (size_t i = 0; i < kVars; ++i) {
+    const double dqi = d.dq(static_cast<Eigen::Index>(i));
+    if (!std::isfinite(dqi)) return 0;
+    const double room = dqi > 0 ? st.q0[i] + st.bound[i] - st.q[i] : st.q[i] - (st.q0[i] - st.bound[i]);
+    if (std::abs(dqi) > 1e-15 && std::abs(dqi) * scale > room) scale = std::max(0.0, room / std::abs(dqi));
+  }
+  return scale;
+}
+
+// ---- stage 2: the linearised solves. Each step is scaled into the velocity bounds and
+// halved until it does not raise the tip error, unless it pushes a pair that is already
+// too close apart (its targets then lie in the known world, or beyond a link).
+void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st) {
+  ikForward(k, d, st.q.data());
+  double worst = 0;
+  double E = tipErrorSq(d, st.act, &worst);
+  for (int it = 0; it < s.iterations; ++it) {
+    const double roll_s = d.R[static_cast<size_t>(k.palm_node)](2, 0);  // sin(roll)
+    if (worst < s.tol_m && std::abs(roll_s) < s.roll_tol_rad) break;
+    d.iterations_used = it + 1;
+    bool pushed = false;
+    solveOnce(k, d, s, st, roll_s, worst < s.tol_m, &pushed);
+    d.constrained = d.constrained || pushed;
+    double scale = boundScale(d, st);
+    if (scale <= 0) break;
+    Vars qc{};
+    bool accepted = false;
+    double Ec = E, worst_c = worst;
+    for (int h = 0; h <= s.max_halvings; ++h) {
+      for (size_t i = 0; i < kVars; ++i) {
+        qc[i] = st.q[i] + scale * d.dq(static_cast<Eigen::Index>(i));
+        qc[i] = std::max(std::min(qc[i], std::max(k.hi[i], st.q[i])), std::min(k.lo[i], st.q[i]));
+      }
+      ikForward(k, d, qc.data());
+      Ec = tipErrorSq(d, st.act, &worst_c);
+      if (Ec <= E || st.nact == 0 || pushed) {
+        accepted = true;
+        break;
+      }
+      scale *= 0.5;
+    }
+    if (!accepted) {
+      ikForward(k, d, st.q.data());
+      break;
+    }
+    st.q = qc;
+    E = Ec;
+    worst = worst_c;
+  }
+}
+
+// The §3.4 test of a candidate: a forbidden contact that is new, or deeper than at q0
+// by more than the slack. base_ready caches the contacts at q0.
+struct CollisionTest {
+  const IkModel& k;
+  IkData& d;
+  const IkSettings& s;
+  const Vars& q0;
+  bool base_ready = false;
+
+  bool known(const IkData::Contact& c) const {
+    for (const auto& b : d.base_contacts)
+      if ((b.g1 == c.g1 && b.g2 == c.g2) || (b.g1 == c.g2 && b.g2 == c.g1))
+        return c.dist >= b.dist - s.penetration_slack_m;
+    return false;
+  }
+  bool operator()(const Vars& cand) {
+    if (s.proximity_prefilter && !ikMayCollide(k, d, cand.data())) {
+      ++d.prefilter_skips;
+      return false;
+    }
+    if (ikForbiddenContacts(k, d, cand.data(), d.cand_contacts) == 0) return false;
+    if (!base_ready) {
+      ikForbiddenContacts(k, d, q0.data(), d.base_contacts);
+      base_ready = true;
+    }
+    for (const auto& c : d.cand_contacts)
+      if (!known(c)) return true;
+    return false;
+  }
+};
+
+void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const Fingers& hold, bool allow_resolve);
+
+// The pre-wave fallbacks for a refused step (IkSettings::stall_fallback): a re-solve
+// with the fingers of the new contacts held and their targets dropped; the solver's step
+// with those fingers held; half the step; stage 1 only; else no motion.
+Vars fallbackStep(const IkModel& k, IkData& d, const IkSettings& s, const StepState& st, CollisionTest& collides,
+                  double E_stage1, bool allow_resolve) {
+  Fingers frozen{};
+  bool any_frozen = false;
+  for (const auto& c : d.cand_contacts) {
+    if (collides.known(c)) continue;
+    for (int g : {c.g1, c.g2}) {
+      const int f = k.view.geom_finger[static_cast<size_t>(g)];
+      if (f >= 0) frozen[static_cast<size_t>(f)] = any_frozen = true;
+    }
+  }
+  Vars part = st.q, half{};
+  for (size_t i = 0; i < kVars; ++i) {
+    const int f = k.var_finger[i];
+    if (f >= 0 && frozen[static_cast<size_t>(f)]) part[i] = st.q_stage1[i];
+    half[i] = st.q_stage1[i] + 0.5 * (st.q[i] - st.q_stage1[i]);
+  }
+  ikForward(k, d, part.data());
+  const bool part_ok = any_frozen && tipErrorSq(d, st.act, nullptr) <= E_stage1;
+  ikForward(k, d, half.data());
+  const bool half_ok = tipErrorSq(d, st.act, nullptr) <= E_stage1;
+  if (any_frozen && allow_resolve) {
+    d.q = st.q0;
+    stepImpl(k, d, s, frozen, false);
+    const bool resolved = !d.stalled && d.q != st.q0;
+    d.stalled = true;
+    if (resolved) return d.q;
+  }
+  if (part_ok && !collides(part)) return part;
+  if (half_ok && !collides(half)) return half;
+  if (st.q_stage1 != st.q0 && !collides(st.q_stage1)) return st.q_stage1;
+  return st.q0;
+}
+
+// One control step. Fingers in `hold` keep their pose and their targets are dropped
+// (the fallback's re-solve); allow_resolve is false inside that re-solve.
+void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const Fingers& hold, bool allow_resolve) {
+  d.stalled = false;
+  d.constrained = false;
+  d.clamped = 0;
+  d.iterations_used = 0;
+  StepState st;
+  for (size_t f = 0; f < kFingers; ++f) {
+    st.act[f] = d.active[f] && finite3(d.target[f]) && !hold[f];
+    st.nact += st.act[f] ? 1 : 0;
+  }
+  for (size_t i = 0; i < kVars; ++i) {
+    st.q0[i] = std::isfinite(d.q[i]) ? d.q[i] : k.rest[i];  // never propagate a NaN
+    st.bound[i] = k.vmax[i] * s.dt_s;
+  }
+  stageUnowned(k, d, hold, st);
+  ikForward(k, d, st.q.data());
+  const double E_stage1 = tipErrorSq(d, st.act, nullptr);
+  stageSolve(k, d, s, st);
+  // ---- stage 3: the §3.4 check of the whole step.
+  if (s.check_collisions && st.q != st.q0) {
+    CollisionTest collides{k, d, s, st.q0};
+    if (collides(st.q)) {
+      d.stalled = true;
+      if (allow_resolve) d.stall_contacts = d.cand_contacts;  // within reserved capacity
+      st.q = s.stall_fallback ? fallbackStep(k, d, s, st, collides, E_stage1, allow_resolve) : st.q0;
+    }
+  }
+  d.q = st.q;
+}
+
+}  // namespace
+
+void ikStep(const IkModel& k, IkData& d, const IkSettings& s) {
+  d.stall_contacts.clear();
+  stepImpl(k, d, s, Fingers{}, true);
+  // Outputs over the caller's active set (a fallback re-solve may have dropped fingers).
+  Fingers act{};
+  int nact = 0;
+  for (size_t f = 0; f < kFingers; ++f) {
+    act[f] = d.active[f] && finite3(d.target[f]);
+    nact += act[f] ? 1 : 0;
+  }
+  ikForward(k, d, d.q.data());
+  double worst = 0;
+  const double E = tipErrorSq(d, act, &worst);
+  d.error_m = worst;
+  d.rms_error_m = nact > 0 ? std::sqrt(E / nact) : 0.0;
+  d.roll_rad = ikPalmRoll(k, d);
+}
+
+}  // namespace sticky::teleop

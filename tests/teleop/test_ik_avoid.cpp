@@ -1,0 +1,251 @@
+// The IK's known world and its avoidance task (issue 11): fingertips meet the table
+// instead of stalling, a thumb-palm self-contact at the edge of reach settles, stalls
+// are rare on random targets near the table, and avoidance never costs a reachable
+// target its accuracy (priority).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "mujoco_fixture.h"
+
+using namespace sticky::teleop;
+using sticky::teleop::test::Context;
+using sticky::teleop::test::makeContext;
+
+namespace {
+
+using Vars = std::array<double, kVars>;
+
+// The solver as it was before issue 11: no avoidance, no posture, no roll limit, and the
+// stall fallbacks (the module README's measured comparison).
+IkSettings preWave() {
+  IkSettings s;
+  s.avoidance = false;
+  s.posture_gain = 0;
+  s.roll_limit_rad = M_PI;
+  s.stall_fallback = true;
+  return s;
+}
+
+Vars randomVars(std::mt19937& rng, const IkModel& k, double spread_arm, double spread_hand) {
+  Vars q = startPose();
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (size_t i = 0; i < kVars; ++i) {
+    const double s = i < kArmVars + kWristVars ? spread_arm : spread_hand;
+    q[i] = std::min(k.hi[i] - 0.02, std::max(k.lo[i] + 0.02, q[i] + s * u(rng)));
+  }
+  return q;
+}
+
+double maxAbsDiff(const Vars& a, const Vars& b, size_t from, size_t to) {
+  double r = 0;
+  for (size_t i = from; i < to; ++i) r = std::max(r, std::abs(a[i] - b[i]));
+  return r;
+}
+
+// Deepest penetration (positive metres) of any robot geom into geom `g` at vars, by
+// MuJoCo's own collision on the full scene (the IK's model is the robot's geoms).
+double deepestInto(const Context& c, const IkModel& k, const Vars& vars, int g) {
+  DataPtr d(mj_makeData(c.m.get()));
+  setRobotPose(c.m.get(), d.get(), k.view, vars.data());
+  double deepest = 0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    if (con.geom1 == g || con.geom2 == g) deepest = std::max(deepest, -con.dist);
+  }
+  return deepest;
+}
+
+// The fingertip-vs-table distance: the surface pair of finger f's distal with the top.
+double tipTableDistance(const Context& c, IkData& d, int f, int table_top) {
+  IkSettings wide;
+  wide.avoid_activation_m = 0.2;
+  ikForward(*c.ik, d, d.q.data());
+  const int n = ikNearPairs(*c.ik, d, wide);
+  double best = 1e300;
+  for (int i = 0; i < n; ++i) {
+    const ProxPair& pr = c.ik->prox_pairs[static_cast<size_t>(d.near[static_cast<size_t>(i)].pair)];
+    const int ga = c.ik->prox[static_cast<size_t>(pr.a)].geom, gb = c.ik->prox[static_cast<size_t>(pr.b)].geom;
+    if (pr.surface && gb == table_top && c.ik->view.geom_finger[static_cast<size_t>(ga)] == f)
+      best = std::min(best, d.near[static_cast<size_t>(i)].dist);
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("a fingertip target 1 cm below the table: the tip settles on the top, no long stall, nothing in the table",
+          "[ik][avoid]") {
+  Context c = makeContext();  // with the table
+  IkData& d = *c.ikd;
+  const int table_top = mj_name2id(c.m.get(), mjOBJ_GEOM, "table_top");
+  const int table = mj_name2id(c.m.get(), mjOBJ_SITE, "table_center");
+  const double top_z = c.d->site_xpos[3 * table + 2];
+  for (int f = 0; f < kFingers; ++f) {
+    INFO(fingerName(f));
+    d.q = startPose();
+    ikForward(*c.ik, d, d.q.data());
+    d.active.fill(false);
+    d.active[static_cast<size_t>(f)] = true;
+    d.target[static_cast<size_t>(f)] = d.tip[static_cast<size_t>(f)];
+    d.target[static_cast<size_t>(f)].z() = top_z - 0.01;
+    int run = 0, longest = 0;
+    for (int step = 0; step < 100; ++step) {  // 2 s
+      ikStep(*c.ik, d, IkSettings{});
+      run = d.stalled ? run + 1 : 0;
+      longest = std::max(longest, run);
+    }
+    CHECK(longest * 0.02 <= 0.1 + 1e-9);
+    // On the surface: the distal within 1 mm of the top (the level-0 tolerance is 0.5 mm,
+    // plus what the linearisation leaves), the tip site no deeper than its target.
+    const double gap = tipTableDistance(c, d, f, table_top);
+    CHECK(std::abs(gap) < 1e-3);
+    CHECK(d.tip[static_cast<size_t>(f)].z() > top_z - 0.01);
+    // No link of the IK's model (the robot's geoms) goes into the table by over 1 mm.
+    CHECK(deepestInto(c, *c.ik, d.q, table_top) < 1e-3);
+  }
+}
+
+TEST_CASE("a thumb-palm self-contact at the edge of reach resolves within 20 steps and stays still",
+          "[ik][avoid]") {
+  // Straight forward at the edge of reach the thumb's middle phalanx meets the palm
+  // (the pair that made the pre-wave solver chatter). From the first step the pair is
+  // at its minimum distance on, within 20 control steps no step stalls and the wrist
+  // and palm roll change less than 0.005 rad a step.
+  SceneSpec spec;
+  spec.table = false;
+  Context c = makeContext(spec);
+  IkData& d = *c.ikd;
+  const int palm = mj_name2id(c.m.get(), mjOBJ_GEOM, "rh_palm");
+  const int thmiddle = mj_name2id(c.m.get(), mjOBJ_GEOM, "rh_thmiddle");
+  REQUIRE(palm >= 0);
+  REQUIRE(thmiddle >= 0);
+  ikForward(*c.ik, d, startPose().data());
+  const auto tips0 = d.tip;
+  const IkSettings s;
+  // The reach: all five targets 1 m ahead for 250 steps; how far the tips' centroid got.
+  const Eigen::Vector3d u(1, 0, 0);
+  d.q = startPose();
+  d.active.fill(true);
+  for (size_t f = 0; f < kFingers; ++f) d.target[f] = tips0[f] + u;
+  for (int step = 0; step < 250; ++step) ikStep(*c.ik, d, s);
+  double reach = 0;
+  for (size_t f = 0; f < kFingers; ++f) reach += (d.tip[f] - tips0[f]).dot(u) / kFingers;
+  d.q = startPose();
+  for (size_t f = 0; f < kFingers; ++f) d.target[f] = tips0[f] + reach * u;
+  int contact_at = -1;
+  std::vector<Vars> qs;
+  std::vector<double> rolls;
+  std::vector<bool> stalls;
+  for (int step = 0; step < 200; ++step) {
+    ikStep(*c.ik, d, s);
+    qs.push_back(d.q);
+    rolls.push_back(d.roll_rad);
+    stalls.push_back(d.stalled);
+    for (int i = 0; i < d.near_pairs && contact_at < 0; ++i) {
+      const NearPair& np = d.near[static_cast<size_t>(i)];
+      const ProxPair& pr = c.ik->prox_pairs[static_cast<size_t>(np.pair)];
+      const int ga = c.ik->prox[static_cast<size_t>(pr.a)].geom, gb = c.ik->prox[static_cast<size_t>(pr.b)].geom;
+      if (((ga == palm && gb == thmiddle) || (ga == thmiddle && gb == palm)) && np.dist < s.avoid_min_m + 1e-4)
+        contact_at = step;
+    }
+  }
+  INFO("the pair reached its minimum distance at step " << contact_at);
+  REQUIRE(contact_at >= 0);
+  REQUIRE(contact_at + 21 < 200);
+  for (size_t k = static_cast<size_t>(contact_at) + 20; k < qs.size(); ++k) {
+    INFO("step " << k);
+    CHECK_FALSE(stalls[k]);
+    CHECK(maxAbsDiff(qs[k], qs[k - 1], kArmVars, kArmVars + kWristVars) < 0.005);
+    CHECK(std::abs(rolls[k] - rolls[k - 1]) < 0.005);
+  }
+}
+
+TEST_CASE("random reachable 5-finger targets near the table: stalls a quarter of the pre-wave solver's or fewer",
+          "[ik][avoid]") {
+  // 1000 seeded goals: random poses around the start pose, lowered towards the table,
+  // kept when collision-free with the lowest fingertip site within 3 cm of the top;
+  // all five tips sent to the goal's tips from the start pose for 60 steps (1.2 s).
+  Context c = makeContext();  // with the table
+  IkData& d = *c.ikd;
+  const int table = mj_name2id(c.m.get(), mjOBJ_SITE, "table_center");
+  const double top_z = c.d->site_xpos[3 * table + 2];
+  std::mt19937 rng(1100);
+  std::vector<std::array<Eigen::Vector3d, kFingers>> goals;
+  while (goals.size() < 1000) {
+    Vars q = randomVars(rng, *c.ik, 0.15, 0.35);
+    ikForward(*c.ik, d, q.data());
+    double low = 1e300;
+    for (const auto& t : d.tip) low = std::min(low, t.z());
+    if (low - top_z > 0.03 || low < top_z) continue;
+    const auto tips = d.tip;
+    if (ikForbiddenContacts(*c.ik, d, q.data(), d.cand_contacts) > 0) continue;
+    goals.push_back(tips);
+  }
+  struct Tally { long stalled = 0, steps = 0; double err_sum = 0; int met = 0; };
+  auto run = [&](const IkSettings& s) {
+    Tally t;
+    for (const auto& g : goals) {
+      d.q = startPose();
+      d.active.fill(true);
+      for (size_t f = 0; f < kFingers; ++f) d.target[f] = g[f];
+      for (int step = 0; step < 60; ++step) {
+        ikStep(*c.ik, d, s);
+        t.stalled += d.stalled ? 1 : 0;
+        ++t.steps;
+      }
+      t.err_sum += d.error_m;
+      t.met += d.error_m < 5e-4 ? 1 : 0;
+    }
+    return t;
+  };
+  const Tally now = run(IkSettings{}), before = run(preWave());
+  const double f_now = double(now.stalled) / now.steps, f_before = double(before.stalled) / before.steps;
+  WARN("stalled steps: " << 100 * f_now << "% (pre-wave " << 100 * f_before << "%); mean final worst-tip error "
+                         << 1e3 * now.err_sum / 1000 << " mm (pre-wave " << 1e3 * before.err_sum / 1000
+                         << " mm); within 0.5 mm: " << now.met << "/1000 (pre-wave " << before.met << ")");
+  REQUIRE(before.stalled > 0);  // the set does hold hard cases
+  CHECK(f_now <= 0.25 * f_before);
+}
+
+TEST_CASE("priority holds: with avoidance on, a reachable target is met within 1 mm of the error without it",
+          "[ik][avoid]") {
+  // Reachable goals (poses around the start pose with no forbidden contact and no link
+  // in the table); from the start pose, 80 steps with the avoidance and posture levels
+  // and without them.
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  const int table_top = mj_name2id(c.m.get(), mjOBJ_GEOM, "table_top");
+  std::mt19937 rng(4242);
+  IkSettings off;
+  off.avoidance = false;
+  off.posture_gain = 0;
+  int trials = 0;
+  while (trials < 60) {
+    const Vars q = randomVars(rng, *c.ik, 0.12, 0.3);
+    if (ikForbiddenContacts(*c.ik, d, q.data(), d.cand_contacts) > 0) continue;
+    ikForward(*c.ik, d, q.data());
+    if (std::abs(ikPalmRoll(*c.ik, d)) > 0.2) continue;  // within the roll limit
+    const auto goal = d.tip;
+    // Reachable in the known world: no fingertip in the table either (the pre-wave rule
+    // let tips go through it; the surface pairs now stop them on the top).
+    if (deepestInto(c, *c.ik, q, table_top) > 0) continue;
+    ++trials;
+    const int mask = 1 + trials % 31;
+    auto solve = [&](const IkSettings& s) {
+      d.q = startPose();
+      for (size_t f = 0; f < kFingers; ++f) {
+        d.active[f] = (mask >> f) & 1;
+        d.target[f] = goal[f];
+      }
+      for (int step = 0; step < 80; ++step) ikStep(*c.ik, d, s);
+      return d.error_m;
+    };
+    const double e_off = solve(off), e_on = solve(IkSettings{});
+    INFO("trial " << trials << " mask " << mask << ": error " << e_on << " m with avoidance, " << e_off << " without");
+    CHECK(e_on <= e_off + 1e-3);
+  }
+}
