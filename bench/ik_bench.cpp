@@ -21,6 +21,8 @@
 //    neither the palm-roll task nor velocity bounds; it starts each control step from
 //    its previous solution, with maxiter Newton iterations.
 //  - Our rows with "collision" include the §3.4 MuJoCo collision check; the others do not.
+//    Rows with "avoidance" add ik.h's levels 0, 3 and 4 (contact constraints with the
+//    near pairs, avoidance, posture): "track+avoidance+collision" is the teleop default.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -149,6 +151,8 @@ struct Setting {
   int iterations;
   double lambda_max;
   bool collision;
+  bool avoidance = false;  // levels 0, 3 and 4 of ik.h (contact constraints, avoidance,
+                           // posture); off: the fingertip and roll tasks alone
 };
 
 }  // namespace
@@ -173,10 +177,13 @@ std::vector<Row> runIkBench(const SuiteOptions& opt) {
     settings.push_back({1, 0.02, false});
     settings.push_back({2, 0.02, false});
     settings.push_back({2, 0.02, true});
+    settings.push_back({2, 0.02, true, true});
   } else {
     for (int it : {1, 2, 4})
       for (double lm : {0.005, 0.02, 0.05}) settings.push_back({it, lm, false});
     settings.push_back({2, 0.02, true});
+    for (int it : {1, 2, 4}) settings.push_back({it, 0.02, false, true});
+    settings.push_back({2, 0.02, true, true});  // the teleop default
   }
   for (int size : sizes) {
     for (const Setting& st : settings) {
@@ -184,6 +191,8 @@ std::vector<Row> runIkBench(const SuiteOptions& opt) {
       s.iterations = st.iterations;
       s.lambda_max_m = st.lambda_max;
       s.check_collisions = st.collision;
+      s.avoidance = st.avoidance;
+      s.posture_gain = st.avoidance ? IkSettings{}.posture_gain : 0.0;
       d.q = startPose();
       std::vector<double> times, errs;
       int stalls = 0;
@@ -200,7 +209,7 @@ std::vector<Row> runIkBench(const SuiteOptions& opt) {
       }
       Row r;
       r.suite = "ik";
-      r.case_name = st.collision ? "track+collision" : "track";
+      r.case_name = std::string("track") + (st.avoidance ? "+avoidance" : "") + (st.collision ? "+collision" : "");
       r.impl = "sticky";
       r.size = size;
       r.iterations = st.iterations;
@@ -226,6 +235,9 @@ std::vector<Row> runIkBench(const SuiteOptions& opt) {
         IkSettings s;
         s.lambda_max_m = lm;
         s.check_collisions = false;
+        s.avoidance = false;  // the damping alone decides here
+        s.posture_gain = 0;
+        s.roll_limit_rad = M_PI;
         d.q = startPose();
         std::vector<double> times, errs;
         double max_ratio = 0, max_lambda = 0;

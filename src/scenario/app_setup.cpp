@@ -54,6 +54,7 @@ teleop::TeleopSettings teleopSettings(const ScenarioDef& def) {
     p.pos = o.pos;
     p.quat = {std::cos(o.yaw_rad / 2), 0, 0, std::sin(o.yaw_rad / 2)};
     p.at_home = false;
+    p.known = o.known;
     s.scene.objects.push_back(p);
   }
   if (def.scene.region) {

@@ -62,6 +62,7 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["file"] = r.file;
   j["values"] = r.values;
   j["mujoco_warnings"] = r.mujoco_warnings;
+  if (r.stall_fraction) j["stall_fraction"] = *r.stall_fraction;
   return j.dump(1);
 }
 
@@ -84,6 +85,8 @@ RunResult resultsFromJson(const std::string& text, const std::string& file) {
     r.wall_time_s = j.at("wall_time_s").get<double>();
     r.file = j.value("file", "");
     r.mujoco_warnings = j.value("mujoco_warnings", 0L);
+    if (j.contains("stall_fraction") && j["stall_fraction"].is_number())
+      r.stall_fraction = j["stall_fraction"].get<double>();
     return r;
   } catch (const json::exception& e) {
     throw InputError(file, 0, "", std::string("not a results file: ") + e.what());

@@ -28,6 +28,8 @@ struct RunResult {
   std::map<std::string, double> values;  // the random values drawn from the seed
   int video_frames = 0;
   long mujoco_warnings = 0;  // teleop: warnings MuJoCo raised in the physics (d->warning)
+  std::optional<double> stall_fraction;  // teleop: stalled control steps / all (ik.h: a
+                                         // step refused by the §3.4 rule)
 };
 
 // The result of a finished run: the scenario's identity, the judged criteria

@@ -48,6 +48,8 @@ struct ObjectPiece {           // a MuJoCo object piece (models/objects/NAME.xml
   std::string name;
   Vec3 pos{0, 0, 0};           // world position of its footprint centre on the table
   double yaw_rad = 0;
+  bool known = false;          // a known fixture: in the IK's collision world (teleop/ik.h),
+                               // which otherwise holds only the robot, table and floor
 };
 
 struct SceneDef {

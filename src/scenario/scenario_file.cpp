@@ -275,7 +275,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
       "finite", "creations_rejected", "layer_rank",
       // teleop
       "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
-      "longest_stall_s", "ik_error", "tip_object_distance", "held_particles"};
+      "longest_stall_s", "stall_fraction", "ik_error", "tip_object_distance", "held_particles"};
   if (!measures.count(k.measure)) {
     std::string list;
     for (const auto& m : measures) list += (list.empty() ? "" : ", ") + m;
@@ -360,11 +360,12 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
       const YAML::Node l = sequence(cs / "objects", s["objects"]);
       for (size_t i = 0; i < l.size(); ++i) {
         const Ctx co = (cs / "objects")[i];
-        checkKeys(co, l[i], {"name", "pos", "yaw_deg"});
+        checkKeys(co, l[i], {"name", "pos", "yaw_deg", "known"});
         ObjectPiece o;
         o.name = string(co / "name", need(co, l[i], l[i]["name"], "name"));
         if (l[i]["pos"]) o.pos = r.vec<3>(co / "pos", l[i]["pos"]);
         if (l[i]["yaw_deg"]) o.yaw_rad = r.num(co / "yaw_deg", l[i]["yaw_deg"]) * M_PI / 180;
+        if (l[i]["known"]) o.known = boolean(co / "known", l[i]["known"]);
         d.scene.objects.push_back(o);
       }
     }

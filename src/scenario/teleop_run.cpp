@@ -42,6 +42,8 @@ double wrapPi(double a) {
 
 struct Tracker {  // run-long bookkeeping the measures need
   double stall_run_s = 0, longest_stall_s = 0;
+  long steps = 0, stalled_steps = 0;
+  double stallFraction() const { return steps > 0 ? static_cast<double>(stalled_steps) / steps : 0.0; }
   double max_ik_error = 0;
 };
 
@@ -91,6 +93,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     const mjData* d = app.data();
     const std::string& k = c.measure;
     if (k == "longest_stall_s") return tracker.longest_stall_s;
+    if (k == "stall_fraction") return tracker.stallFraction();
     if (k == "ik_error") return c.at_s || c.during_s ? app.ik().error_m : tracker.max_ik_error;
     if (k == "finite") {
       for (int i = 0; i < m->nq; ++i)
@@ -162,6 +165,8 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (trace) *trace << app.traceLine() << '\n';
     const auto& ik = app.ik();
     tracker.stall_run_s = ik.stalled ? tracker.stall_run_s + dt : 0.0;
+    ++tracker.steps;
+    tracker.stalled_steps += ik.stalled ? 1 : 0;
     tracker.longest_stall_s = std::max(tracker.longest_stall_s, tracker.stall_run_s);
     bool any = false;
     for (bool a : ik.active) any = any || a;
@@ -171,6 +176,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const int frames = video ? video->close() : 0;
   RunResult r = finishRun(def, eval.finish(measure), static_cast<double>(n_steps) * dt, frames, wall0);
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;
+  r.stall_fraction = tracker.stallFraction();
   return r;
 }
 

@@ -22,6 +22,7 @@ struct ObjectPlacement {
   std::array<double, 3> pos{0, 0, 0};        // world, metres; z = table top to rest on it
   std::array<double, 4> quat{1, 0, 0, 0};    // world orientation (w x y z)
   bool at_home = true;                       // true: keep the file's home spot, ignore pos/quat
+  bool known = false;                        // a known fixture for the IK (ik.h IkWorldSpec)
 };
 
 struct SceneSpec {

@@ -18,7 +18,10 @@ TeleopApp::TeleopApp(const TeleopSettings& s, const mjModel* scene) : s_(s), m_(
 
 void TeleopApp::init() {
   d_.reset(mj_makeData(m_));
-  ik_ = std::make_unique<IkModel>(makeIkModel(m_));
+  IkWorldSpec world;
+  for (const ObjectPlacement& o : s_.scene.objects)
+    if (o.known) world.known_bodies.push_back(o.name);
+  ik_ = std::make_unique<IkModel>(makeIkModel(m_, world));
   ikd_ = std::make_unique<IkData>(makeIkData(*ik_));
   setRobotPose(m_, d_.get(), ik_->view, startPose().data());
   ikSyncWorld(*ik_, *ikd_, d_.get());
