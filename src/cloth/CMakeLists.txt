@@ -11,9 +11,15 @@ add_library(sticky_cloth STATIC
   creation.cpp
   integrate.cpp
   measures.cpp
+  projection_kernels.cpp
+  projection_plan.cpp
   step.cpp
   tear.cpp
 )
 target_include_directories(sticky_cloth PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_cloth PUBLIC Eigen3::Eigen sticky_touch)
 sticky_target(sticky_cloth)
+# The projection kernels must round alike at every SIMD width (bit-identical results):
+# no contraction of a multiply and an add into an FMA, which GCC does by default in
+# C++ wherever the target has FMA (the AVX-512 kernel's target implies it).
+set_source_files_properties(constraints.cpp projection_kernels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -148,6 +148,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   world.cloths.push_back(info);
   world.tear_scratch.reserve(static_cast<size_t>(m.constraints()));
   ensureAnchorScratch(world.anchors, m.particles());
+  buildProjectionPlan(m, world.projection);
   world.anchors.entries.reserve(static_cast<size_t>(m.particles()) * 2);
   // Seed the initial velocity. The world's other cloths keep their velocity: seeding
   // only touches this cloth's x_prev, and h_last_s stays the world's substep.

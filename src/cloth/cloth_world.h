@@ -11,6 +11,7 @@
 #include "cloth/cloth_model.h"
 #include "cloth/cloth_state.h"
 #include "cloth/colliders.h"
+#include "cloth/projection_plan.h"
 
 namespace sticky::cloth {
 
@@ -53,6 +54,7 @@ struct ClothWorld {
   std::vector<Collider> colliders;
   std::vector<ClothInfo> cloths;
   std::vector<std::int32_t> tear_scratch;  // (m) reserved for the tear stage
+  ProjectionPlan projection;               // wide-kernel plan of the batches, planes scratch
   int next_layer = 0;
 };
 

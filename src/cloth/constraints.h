@@ -3,6 +3,7 @@
 
 #include "cloth/cloth_model.h"
 #include "cloth/cloth_state.h"
+#include "cloth/projection_plan.h"
 
 namespace sticky::cloth {
 
@@ -16,7 +17,21 @@ namespace sticky::cloth {
 void projectConstraint(const ClothModel& model, ClothState& state, int c, float relaxation);
 
 // `iterations` passes over every constraint in model order (colour order). O(m) each.
-void solveConstraints(const ClothModel& model, ClothState& state, int iterations, float relaxation);
+// Colour batches are projected `width` lanes at a time: 0 = preferredWidth(), 1 = one
+// at a time, 4 (SSE2), 8 (AVX2), 16 (AVX-512F); a width the CPU lacks
+// falls back to the widest it has below it, and 8 or 16 need a current `plan`
+// (buildProjectionPlan; its scratch holds the positions as planes during the call),
+// else 4. Every width gives bit-identical results (same operations in the same
+// order, no fused multiply-add), so the width only changes speed. Returns the width
+// used. Allocates nothing.
+int solveConstraints(const ClothModel& model, ClothState& state, int iterations, float relaxation,
+                     int width = 0, ProjectionPlan* plan = nullptr);
+
+// The widest width this CPU runs: 16, 8, 4 (or 1 off x86).
+int widestSupportedWidth();
+// The width solveConstraints uses by default: 8 where the CPU has AVX2 (faster than
+// 16 on the AMD Zen 4 measured), else the widest.
+int preferredWidth();
 
 // Tether pass: moves every free, unstuck tethered particle back onto the sphere of
 // radius tether_len about its anchor when it is outside. O(k). Does nothing once any

@@ -31,6 +31,8 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
   substepPlan(settings, dt_s, n, h);
   const int iterations = std::clamp(settings.iterations, 0, 1000);
   const float relaxation = std::clamp(settings.relaxation, 0.0f, 1.99f);
+  // A world grown by other means than addGridCloth: plan its batches (allocates once).
+  if (!projectionPlanCurrent(model, world.projection)) buildProjectionPlan(model, world.projection);
   for (int sub = 0; sub < n; ++sub) {
     // 1. integrate
     integrateVerlet(model, state, settings.gravity, settings.air_drag, h);
@@ -38,7 +40,7 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
     applyAnchors(model, state, world.anchors, static_cast<float>(sub) / static_cast<float>(n),
                  static_cast<float>(sub + 1) / static_cast<float>(n));
     // 3. constraints
-    solveConstraints(model, state, iterations, relaxation);
+    solveConstraints(model, state, iterations, relaxation, settings.simd_width, &world.projection);
     if (settings.tethers) applyTethers(model, state);
     // 4. collide
     collideParticles(model, state, world.colliders, settings);

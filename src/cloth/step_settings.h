@@ -21,6 +21,10 @@ struct StepSettings {
   float air_drag = 0.5f;
   // Over-relaxation of each projection, [1, 2): 1 = the thesis's plain projection.
   float relaxation = 1.0f;
+  // Lanes of the projection kernel: 0 = preferredWidth() (8 with AVX2, else 4); 1, 4,
+  // 8 (AVX2), 16 (AVX-512F) force one (falling back to the widest the CPU has below
+  // it). Results are bit-identical at every width: this changes speed only.
+  int simd_width = 0;
   // Long-range attachments to fixed particles (inv_mass 0), applied after each
   // substep's constraint passes: a hanging cloth then cannot stretch beyond its rest
   // length however few the iterations (plain Gauss-Seidel needs O(side^2) passes).

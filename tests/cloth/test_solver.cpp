@@ -348,7 +348,7 @@ TEST_CASE("a hanging chain approaches its catenary", "[cloth][constraints]") {
   }
 }
 
-TEST_CASE("the batched (four-wide) solver is bit-identical to one projection at a time", "[cloth][constraints]") {
+TEST_CASE("the batched solver is bit-identical to one projection at a time, at every width the CPU has", "[cloth][constraints][determinism]") {
   ClothWorld w;
   addGridCloth(w, flatCloth(0, 0, 0.4, 0.3));
   addGridCloth(w, flatCloth(0.1f, 0, 0.2, 0.2));
@@ -358,13 +358,79 @@ TEST_CASE("the batched (four-wide) solver is bit-identical to one projection at 
   CHECK(b.front() == 0);
   CHECK(b.back() == w.model.constraints());
   CHECK(std::is_sorted(b.begin(), b.end()));
-  // Scramble positions, tear a few, stick one: then compare the two solvers.
+  // Scramble positions, tear a few, stick one, make one pair coincident (the
+  // degenerate lane): then compare every width with the scalar loop.
   for (size_t i = 0; i < w.state.x.size(); ++i) w.state.x[i] += 0.004f * static_cast<float>((i * 7919) % 11) - 0.02f;
   for (int c = 0; c < w.model.constraints(); c += 37) removeConstraint(w.state, c);
   w.state.w[5] = 0;
+  for (int k = 0; k < 3; ++k) w.state.x[3 * w.model.cj[1] + k] = w.state.x[3 * w.model.ci[1] + k];
   ClothState scalar = w.state;
-  solveConstraints(w.model, w.state, 3, 1.0f);
   for (int it = 0; it < 3; ++it)
-    for (int c = 0; c < w.model.constraints(); ++c) projectConstraint(w.model, scalar, c, 1.0f);
-  CHECK(stateHash(w.state) == stateHash(scalar));
+    for (int c = 0; c < w.model.constraints(); ++c) projectConstraint(w.model, scalar, c, 1.3f);
+  const std::uint64_t want = stateHash(scalar);
+  const int widest = widestSupportedWidth();
+  INFO("widest width on this CPU: " << widest);
+  CHECK((widest == 1 || widest == 4 || widest == 8 || widest == 16));
+  int tested = 0;
+  for (int width : {1, 4, 8, 16}) {
+    if (width > widest) continue;
+    ClothState s = w.state;
+    CHECK(solveConstraints(w.model, s, 3, 1.3f, width, &w.projection) == width);
+    INFO("width " << width);
+    CHECK(stateHash(s) == want);
+    ++tested;
+  }
+  CHECK(tested >= 2);  // the scalar loop and at least one batch kernel
+  // The default (0) is the preferred width.
+  ClothState s = w.state;
+  CHECK(solveConstraints(w.model, s, 3, 1.3f, 0, &w.projection) == preferredWidth());
+  CHECK(stateHash(s) == want);
+  // The wide kernels load whole windows only for the groups their plan covers: most
+  // of a grid's (the rest go one at a time, which the hashes above include).
+  for (const PlanLanes* pl : {&w.projection.lanes8, &w.projection.lanes16}) {
+    int planned = 0, groups = 0;
+    for (size_t g = 0; g < pl->kind.size(); ++g, ++groups) planned += pl->kind[g] != kPlanGeneric;
+    INFO(planned << " of " << groups << " groups of " << pl->width << " planned");
+    CHECK(planned * 2 >= groups);
+  }
+  // A constraint re-pointed after planning (as cutting would) is caught by the
+  // kernels' check and projected one at a time: still identical.
+  ClothWorld cut = w;
+  const int c0 = cut.model.batch_begin[1] + 3;
+  std::swap(cut.model.ci[c0], cut.model.cj[c0]);
+  ClothState cut_scalar = cut.state;
+  for (int c = 0; c < cut.model.constraints(); ++c) projectConstraint(cut.model, cut_scalar, c, 1.3f);
+  for (int width : {8, 16}) {
+    if (width > widest) continue;
+    ClothState s2 = cut.state;
+    solveConstraints(cut.model, s2, 1, 1.3f, width, &cut.projection);
+    INFO("re-pointed, width " << width);
+    CHECK(stateHash(s2) == stateHash(cut_scalar));
+  }
+}
+
+TEST_CASE("a whole hold-and-jerk run gives one state hash at every SIMD width", "[cloth][step][determinism]") {
+  std::uint64_t want = 0;
+  for (int width : {1, 4, 8, 16}) {
+    if (width > widestSupportedWidth()) continue;
+    ClothWorld w;
+    GridDef d = flatCloth(0, 0, 0.5, 0.5);
+    d.origin[2] = 1.0f;
+    const ClothId id = addGridCloth(w, d);
+    const AnchorId a = createAnchor(w.anchors, AnchorKind::Finger, pos(w, gridParticle(w, id, 0, 0)), 1e-4f);
+    stickParticles(w.model, w.state, w.anchors, a, StickSelect::AllLayers);
+    StepSettings st;
+    st.simd_width = width;
+    st.iterations = 2;
+    st.substeps = 3;
+    for (int f = 0; f < 40; ++f) {
+      auto p = pos(w, gridParticle(w, id, 0, 0));
+      p[0] += 0.01f * static_cast<float>(f % 7);
+      moveAnchor(w.anchors, a, p);
+      stepWorld(w, st, st.frame_dt_s);
+    }
+    INFO("width " << width);
+    if (want == 0) want = stateHash(w.state);
+    CHECK(stateHash(w.state) == want);
+  }
 }
