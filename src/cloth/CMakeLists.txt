@@ -2,6 +2,7 @@
 # sticky fingers and pins, and the cloth application over touch frames.
 # Eigen and the touch core only: no MuJoCo, no liblo.
 add_library(sticky_cloth STATIC
+  anchor_tethers.cpp
   anchors.cpp
   cloth_app.cpp
   cloth_model.cpp
@@ -14,6 +15,7 @@ add_library(sticky_cloth STATIC
   projection_kernels.cpp
   projection_plan.cpp
   step.cpp
+  stretch_limit.cpp
   tear.cpp
 )
 target_include_directories(sticky_cloth PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -34,6 +34,9 @@ struct ClothModel {
   std::vector<float> movable;          // (n) 1 if inv_mass > 0 else 0 (multiplier in integrate)
   std::vector<std::int32_t> cloth_of;  // (n) index of the particle's cloth in the world
   std::vector<std::int32_t> layer_of;  // (n) layer order of that cloth; larger lies on top
+  // (3n) rest shape: each particle's position, world frame, metres, when its cloth was
+  // made (flat); NaN where the maker gave none. Read by the anchor tethers only.
+  std::vector<float> rest_x;
 
   // ---- constraints (m), stored colour by colour per cloth (see colorConstraints) ----
   std::vector<std::int32_t> ci, cj;    // (m) endpoint particle indices, ci != cj

@@ -31,6 +31,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   info.first_tri = m.triangles();
   const int cloth_index = static_cast<int>(world.cloths.size());
   const float inv_mass = static_cast<float>(info.n_particles) / def.mass_kg;
+  m.rest_x.resize(3 * static_cast<size_t>(info.first_particle), NAN);  // cloths made without one
 
   for (int r = 0; r < def.rows; ++r)
     for (int c = 0; c < def.cols; ++c) {
@@ -45,6 +46,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
         const float p = def.origin[k] + fu * def.edge_u[k] + fv * def.edge_v[k];
         s.x.push_back(p);
         s.x_prev.push_back(p);
+        m.rest_x.push_back(p);
       }
       s.w.push_back(fixed ? 0.0f : inv_mass);
       s.n_stuck.push_back(0);
@@ -148,6 +150,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   world.cloths.push_back(info);
   world.tear_scratch.reserve(static_cast<size_t>(m.constraints()));
   ensureAnchorScratch(world.anchors, m.particles());
+  ensureAnchorTetherScratch(world.anchor_tethers, m.particles());
   buildProjectionPlan(m, world.projection);
   world.anchors.entries.reserve(static_cast<size_t>(m.particles()) * 2);
   // Seed the initial velocity. The world's other cloths keep their velocity: seeding

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cloth/anchor_tethers.h"
 #include "cloth/anchors.h"
 #include "cloth/cloth_model.h"
 #include "cloth/cloth_state.h"
@@ -54,6 +55,7 @@ struct ClothWorld {
   std::vector<Collider> colliders;
   std::vector<ClothInfo> cloths;
   std::vector<std::int32_t> tear_scratch;  // (m) reserved for the tear stage
+  AnchorTethers anchor_tethers;            // long-range attachments to held particles (if enabled)
   ProjectionPlan projection;               // wide-kernel plan of the batches, planes scratch
   int next_layer = 0;
 };

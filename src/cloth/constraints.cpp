@@ -32,6 +32,7 @@ void projectConstraint(const ClothModel& model, ClothState& state, int c, float 
                state.w.data(), state.x.data(), c, c + 1, relaxation);
 }
 
+int resolveWidth(int requested) { return chooseWidth(requested); }
 int widestSupportedWidth() { return chooseWidth(16); }
 int preferredWidth() { return chooseWidth(0); }
 

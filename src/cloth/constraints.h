@@ -27,6 +27,10 @@ void projectConstraint(const ClothModel& model, ClothState& state, int c, float 
 int solveConstraints(const ClothModel& model, ClothState& state, int iterations, float relaxation,
                      int width = 0, ProjectionPlan* plan = nullptr);
 
+// The width used for a request (0 = preferredWidth(); else the widest this CPU runs
+// not above it), before any fallback for a missing plan.
+int resolveWidth(int requested);
+
 // The widest width this CPU runs: 16, 8, 4 (or 1 off x86).
 int widestSupportedWidth();
 // The width solveConstraints uses by default: 8 where the CPU has AVX2 (faster than

@@ -5,6 +5,7 @@
 // multiply-add would round differently from the scalar loop.
 #include "cloth/projection_kernels.h"
 
+#include "cloth/cloth_model.h"
 #include "cloth/projection_plan.h"
 
 #include <algorithm>
@@ -16,9 +17,15 @@
 
 namespace sticky::cloth::kernels {
 
-void projectRangePlanes(const std::int32_t* __restrict ci, const std::int32_t* __restrict cj,
+namespace {
+
+// projectRange on planes (kLimit = false), or strain limiting (kLimit = true): the
+// length past grow · rest is removed, nothing if shorter, nothing if torn (k = 0).
+template <bool kLimit>
+inline void rangePlanes(const std::int32_t* __restrict ci, const std::int32_t* __restrict cj,
                         const float* __restrict rest, const float* __restrict k_live,
-                        float* __restrict planes, int stride, int begin, int end, float relaxation) {
+                        float* __restrict planes, int stride, int begin, int end, float relaxation,
+                        float grow, const std::uint8_t* __restrict type) {
   float* __restrict X = planes;
   float* __restrict Y = planes + stride;
   float* __restrict Z = planes + 2 * static_cast<size_t>(stride);
@@ -29,7 +36,14 @@ void projectRangePlanes(const std::int32_t* __restrict ci, const std::int32_t* _
     const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
     const float wi = W[i], wj = W[j];
     const float denom = len * (wi + wj);
-    const float s = denom > 1e-20f ? relaxation * k_live[c] * (len - rest[c]) / denom : 0.0f;
+    float s;
+    if (kLimit) {
+      const float over = len - rest[c] * grow;
+      const bool live = k_live[c] > 0.0f && type[c] == static_cast<std::uint8_t>(ConstraintType::Stretch);
+      s = denom > 1e-20f && live ? (over > 0.0f ? over : 0.0f) / denom : 0.0f;
+    } else {
+      s = denom > 1e-20f ? relaxation * k_live[c] * (len - rest[c]) / denom : 0.0f;
+    }
     const float si = s * wi, sj = s * wj;
     X[i] += si * dx;
     Y[i] += si * dy;
@@ -38,6 +52,17 @@ void projectRangePlanes(const std::int32_t* __restrict ci, const std::int32_t* _
     Y[j] -= sj * dy;
     Z[j] -= sj * dz;
   }
+}
+
+}  // namespace
+
+void projectRangePlanes(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                        float* planes, int stride, int begin, int end, float relaxation) {
+  rangePlanes<false>(ci, cj, rest, k_live, planes, stride, begin, end, relaxation, 1.0f, nullptr);
+}
+void limitRangePlanes(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                      const std::uint8_t* type, float* planes, int stride, int begin, int end, float grow) {
+  rangePlanes<true>(ci, cj, rest, k_live, planes, stride, begin, end, 1.0f, grow, type);
 }
 
 #if defined(STICKY_X86)
@@ -211,11 +236,12 @@ __attribute__((target("avx2"))) inline __m256 putBack8(__m256 ni, __m256 nj, __m
 // Eight at once on planes, by the plan (up to three windows): the windows loaded
 // whole, lanes moved in registers (lanes8), results moved back (windows8, putBack8)
 // and the windows stored whole.
-__attribute__((target("avx2"))) void projectPlanned8(
+template <bool kLimit>
+__attribute__((target("avx2"))) void planned8(
     const std::int32_t* __restrict ci, const std::int32_t* __restrict cj, const float* __restrict rest,
     const float* __restrict k_live, float* __restrict planes, int stride, int begin, int end,
-    float relaxation, const std::int32_t* __restrict window, const std::uint8_t* __restrict perm,
-    const std::uint8_t* __restrict kinds, int first_group) {
+    float relaxation, float grow, const std::uint8_t* __restrict type, const std::int32_t* __restrict window,
+    const std::uint8_t* __restrict perm, const std::uint8_t* __restrict kinds, int first_group) {
   float* X = planes;
   float* Y = planes + stride;
   float* Z = planes + 2 * static_cast<size_t>(stride);
@@ -245,7 +271,7 @@ __attribute__((target("avx2"))) void projectPlanned8(
       ok = _mm256_movemask_epi8(same) == -1;
     }
     if (!ok) {
-      projectRangePlanes(ci, cj, rest, k_live, planes, stride, c, c + 8, relaxation);
+      rangePlanes<kLimit>(ci, cj, rest, k_live, planes, stride, c, c + 8, relaxation, grow, type);
       continue;
     }
     const bool three = kind == kPlanWindows3;
@@ -269,9 +295,17 @@ __attribute__((target("avx2"))) void projectPlanned8(
     const __m256 len = _mm256_sqrt_ps(_mm256_add_ps(
         _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz)));
     const __m256 denom = _mm256_mul_ps(len, _mm256_add_ps(wi, wj));
-    const __m256 num = _mm256_mul_ps(_mm256_mul_ps(relax, _mm256_loadu_ps(k_live + c)),
-                                     _mm256_sub_ps(len, _mm256_loadu_ps(rest + c)));
-    const __m256 okl = _mm256_cmp_ps(denom, tiny, _CMP_GT_OQ);
+    __m256 num, okl = _mm256_cmp_ps(denom, tiny, _CMP_GT_OQ);
+    if (kLimit) {  // max(len - grow · rest, 0), only where alive; as rangePlanes<true>
+      const __m256 zero = _mm256_setzero_ps();
+      num = _mm256_max_ps(_mm256_sub_ps(len, _mm256_mul_ps(_mm256_loadu_ps(rest + c), _mm256_set1_ps(grow))), zero);
+      okl = _mm256_and_ps(okl, _mm256_cmp_ps(_mm256_loadu_ps(k_live + c), zero, _CMP_GT_OQ));
+      const __m256i t = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(type + c)));
+      okl = _mm256_and_ps(okl, _mm256_castsi256_ps(_mm256_cmpeq_epi32(t, _mm256_setzero_si256())));  // stretch
+    } else {
+      num = _mm256_mul_ps(_mm256_mul_ps(relax, _mm256_loadu_ps(k_live + c)),
+                          _mm256_sub_ps(len, _mm256_loadu_ps(rest + c)));
+    }
     // Divide by 1 where the pair is degenerate, then zero those lanes.
     const __m256 s = _mm256_and_ps(okl, _mm256_div_ps(num, _mm256_blendv_ps(one, denom, okl)));
     const __m256 si = _mm256_mul_ps(s, wi), sj = _mm256_mul_ps(s, wj);
@@ -298,7 +332,20 @@ __attribute__((target("avx2"))) void projectPlanned8(
       _mm256_storeu_ps(Z + b, zb);
     }
   }
-  projectRangePlanes(ci, cj, rest, k_live, planes, stride, c, end, relaxation);
+  rangePlanes<kLimit>(ci, cj, rest, k_live, planes, stride, c, end, relaxation, grow, type);
+}
+
+void projectPlanned8(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                     float* planes, int stride, int begin, int end, float relaxation, const std::int32_t* window,
+                     const std::uint8_t* perm, const std::uint8_t* kinds, int first_group) {
+  planned8<false>(ci, cj, rest, k_live, planes, stride, begin, end, relaxation, 1.0f, nullptr, window, perm,
+                  kinds, first_group);
+}
+void limitPlanned8(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                   const std::uint8_t* type, float* planes, int stride, int begin, int end, float grow,
+                   const std::int32_t* window, const std::uint8_t* perm, const std::uint8_t* kinds, int first_group) {
+  planned8<true>(ci, cj, rest, k_live, planes, stride, begin, end, 1.0f, grow, type, window, perm, kinds,
+                 first_group);
 }
 
 // GCC 12's AVX-512 intrinsics (sqrt, permutes...) pass _mm512_undefined_ps() as the
@@ -319,11 +366,12 @@ __attribute__((target("avx512f"))) inline __m512 pick64(const __m512 v[4], __m51
 }
 
 // Sixteen at once on planes, by the plan (four windows; as projectPlanned8).
-__attribute__((target("avx512f"))) void projectPlanned16(
+template <bool kLimit>
+__attribute__((target("avx512f"))) void planned16(
     const std::int32_t* __restrict ci, const std::int32_t* __restrict cj, const float* __restrict rest,
     const float* __restrict k_live, float* __restrict planes, int stride, int begin, int end,
-    float relaxation, const std::int32_t* __restrict window, const std::uint8_t* __restrict perm,
-    const std::uint8_t* __restrict kinds, int first_group) {
+    float relaxation, float grow, const std::uint8_t* __restrict type, const std::int32_t* __restrict window,
+    const std::uint8_t* __restrict perm, const std::uint8_t* __restrict kinds, int first_group) {
   float* plane[4] = {planes, planes + stride, planes + 2 * static_cast<size_t>(stride),
                      planes + 3 * static_cast<size_t>(stride)};  // x, y, z, w
   const __m512 relax = _mm512_set1_ps(relaxation), tiny = _mm512_set1_ps(1e-20f);
@@ -348,7 +396,7 @@ __attribute__((target("avx512f"))) void projectPlanned16(
             _mm512_cmpneq_epi32_mask(ej, _mm512_loadu_si512(cj + c))) == 0;
     }
     if (!ok) {
-      projectRangePlanes(ci, cj, rest, k_live, planes, stride, c, c + 16, relaxation);
+      rangePlanes<kLimit>(ci, cj, rest, k_live, planes, stride, c, c + 16, relaxation, grow, type);
       continue;
     }
     // Two windows (every kind but kPlanWindows) need only windows 0 and 1.
@@ -375,10 +423,19 @@ __attribute__((target("avx512f"))) void projectPlanned16(
     const __m512 len = _mm512_sqrt_ps(_mm512_add_ps(
         _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz)));
     const __m512 denom = _mm512_mul_ps(len, _mm512_add_ps(wi, wj));
-    const __m512 num = _mm512_mul_ps(_mm512_mul_ps(relax, _mm512_loadu_ps(k_live + c)),
-                                     _mm512_sub_ps(len, _mm512_loadu_ps(rest + c)));
+    __m512 num;
+    __mmask16 okl = _mm512_cmp_ps_mask(denom, tiny, _CMP_GT_OQ);
+    if (kLimit) {  // max(len - grow · rest, 0), only where alive; as rangePlanes<true>
+      const __m512 zero = _mm512_setzero_ps();
+      num = _mm512_max_ps(_mm512_sub_ps(len, _mm512_mul_ps(_mm512_loadu_ps(rest + c), _mm512_set1_ps(grow))), zero);
+      okl = okl & _mm512_cmp_ps_mask(_mm512_loadu_ps(k_live + c), zero, _CMP_GT_OQ) &
+            _mm512_cmpeq_epi32_mask(loadBytes16(type + c), _mm512_setzero_si512());  // stretch
+    } else {
+      num = _mm512_mul_ps(_mm512_mul_ps(relax, _mm512_loadu_ps(k_live + c)),
+                          _mm512_sub_ps(len, _mm512_loadu_ps(rest + c)));
+    }
     // Lanes with denom <= tiny (or NaN) get s = 0 without dividing.
-    const __m512 s = _mm512_maskz_div_ps(_mm512_cmp_ps_mask(denom, tiny, _CMP_GT_OQ), num, denom);
+    const __m512 s = _mm512_maskz_div_ps(okl, num, denom);
     const __m512 si = _mm512_mul_ps(s, wi), sj = _mm512_mul_ps(s, wj);
     const __m512 ni[3] = {_mm512_add_ps(xi, _mm512_mul_ps(si, dx)), _mm512_add_ps(yi, _mm512_mul_ps(si, dy)),
                           _mm512_add_ps(zi, _mm512_mul_ps(si, dz))};
@@ -402,7 +459,21 @@ __attribute__((target("avx512f"))) void projectPlanned16(
                          _mm512_mask_blend_ps(keep, _mm512_permutex2var_ps(ni[d], q, nj[d]), v[d][k]));
     }
   }
-  projectRangePlanes(ci, cj, rest, k_live, planes, stride, c, end, relaxation);
+  rangePlanes<kLimit>(ci, cj, rest, k_live, planes, stride, c, end, relaxation, grow, type);
+}
+
+void projectPlanned16(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                      float* planes, int stride, int begin, int end, float relaxation, const std::int32_t* window,
+                      const std::uint8_t* perm, const std::uint8_t* kinds, int first_group) {
+  planned16<false>(ci, cj, rest, k_live, planes, stride, begin, end, relaxation, 1.0f, nullptr, window, perm,
+                   kinds, first_group);
+}
+void limitPlanned16(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                    const std::uint8_t* type, float* planes, int stride, int begin, int end, float grow,
+                    const std::int32_t* window, const std::uint8_t* perm, const std::uint8_t* kinds,
+                    int first_group) {
+  planned16<true>(ci, cj, rest, k_live, planes, stride, begin, end, 1.0f, grow, type, window, perm, kinds,
+                  first_group);
 }
 
 // Index tables of the 16-particle transposes: 48 interleaved floats (3 vectors) <->
@@ -472,6 +543,16 @@ void projectPlanned16(const std::int32_t* ci, const std::int32_t* cj, const floa
                       float* planes, int stride, int begin, int end, float relaxation, const std::int32_t*,
                       const std::uint8_t*, const std::uint8_t*, int) {
   projectRangePlanes(ci, cj, rest, k_live, planes, stride, begin, end, relaxation);
+}
+void limitPlanned8(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                   const std::uint8_t* type, float* planes, int stride, int begin, int end, float grow,
+                   const std::int32_t*, const std::uint8_t*, const std::uint8_t*, int) {
+  limitRangePlanes(ci, cj, rest, k_live, type, planes, stride, begin, end, grow);
+}
+void limitPlanned16(const std::int32_t* ci, const std::int32_t* cj, const float* rest, const float* k_live,
+                    const std::uint8_t* type, float* planes, int stride, int begin, int end, float grow,
+                    const std::int32_t*, const std::uint8_t*, const std::uint8_t*, int) {
+  limitRangePlanes(ci, cj, rest, k_live, type, planes, stride, begin, end, grow);
 }
 
 #endif

@@ -63,6 +63,22 @@ void projectPlanned16(const std::int32_t* ci, const std::int32_t* cj, const floa
                       float relaxation, const std::int32_t* window, const std::uint8_t* perm,
                       const std::uint8_t* kinds, int first_group);
 
+// Strain limiting on planes (stretch_limit.h): each stretch constraint (type (m)
+// ConstraintType) longer than grow · rest is shortened to that (its full excess,
+// whatever its stiffness); shorter, torn (k = 0) and other constraints are left
+// alone; the same operations at every width.
+void limitRangePlanes(const std::int32_t* ci, const std::int32_t* cj, const float* rest,
+                      const float* k_live, const std::uint8_t* type, float* planes, int stride, int begin,
+                      int end, float grow);
+void limitPlanned8(const std::int32_t* ci, const std::int32_t* cj, const float* rest,
+                   const float* k_live, const std::uint8_t* type, float* planes, int stride, int begin,
+                   int end, float grow, const std::int32_t* window, const std::uint8_t* perm,
+                   const std::uint8_t* kinds, int first_group);
+void limitPlanned16(const std::int32_t* ci, const std::int32_t* cj, const float* rest,
+                    const float* k_live, const std::uint8_t* type, float* planes, int stride, int begin,
+                    int end, float grow, const std::int32_t* window, const std::uint8_t* perm,
+                    const std::uint8_t* kinds, int first_group);
+
 // Interleaved positions x (3n) and weights w (n) to planes (4n), and positions back.
 // `wide` = 16 uses AVX-512F permutes (only where the CPU has it); else scalar.
 void toPlanes(const float* x, const float* w, float* planes, int n, int stride, int wide);

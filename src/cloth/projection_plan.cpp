@@ -96,6 +96,16 @@ void buildProjectionPlan(const ClothModel& model, ProjectionPlan& plan) {
   // would cost AVX2 more permutes than one at a time), four for 16 (99%, 81% in two).
   planLanes(model, 8, 3, plan.lanes8);
   planLanes(model, 16, 4, plan.lanes16);
+  plan.stretch.clear();
+  for (int c = 0; c < model.constraints(); ++c)
+    if (model.type[c] == static_cast<std::uint8_t>(ConstraintType::Stretch)) plan.stretch.push_back(c);
+  plan.batch_stretch.clear();
+  for (size_t b = 0; b + 1 < model.batch_begin.size(); ++b) {
+    int count = 0;
+    for (int c = model.batch_begin[b]; c < model.batch_begin[b + 1]; ++c)
+      count += model.type[c] == static_cast<std::uint8_t>(ConstraintType::Stretch);
+    plan.batch_stretch.push_back(count == 0 ? 0 : count == model.batch_begin[b + 1] - model.batch_begin[b] ? 1 : 2);
+  }
   plan.constraints = model.constraints();
   plan.batches = static_cast<int>(model.batch_begin.size());
   plan.stride = (model.particles() + 15) / 16 * 16;

@@ -55,6 +55,9 @@ struct ProjectionPlan {
   int constraints = -1;                 // model.constraints() the plan was built for
   int batches = -1;                     // model.batch_begin.size() it was built for
   PlanLanes lanes8, lanes16;
+  std::vector<std::int32_t> stretch;    // (s) the stretch constraints, model order (strain limiting)
+  // (batches) 1: every constraint of the batch is a stretch one, 2: some are, 0: none.
+  std::vector<std::uint8_t> batch_stretch;
   // Solver scratch, valid only inside solveConstraints: positions as planes x, y, z
   // (n floats each, world frame, metres), then the inverse weights (n), each plane
   // `stride` floats long (n rounded up to 16) from a 64-byte boundary (planesOf).

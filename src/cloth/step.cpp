@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloth/anchor_tethers.h"
 #include "cloth/anchors.h"
 #include "cloth/colliders.h"
 #include "cloth/constraints.h"
 #include "cloth/integrate.h"
+#include "cloth/stretch_limit.h"
 #include "cloth/tear.h"
 
 namespace sticky::cloth {
@@ -33,6 +35,7 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
   const float relaxation = std::clamp(settings.relaxation, 0.0f, 1.99f);
   // A world grown by other means than addGridCloth: plan its batches (allocates once).
   if (!projectionPlanCurrent(model, world.projection)) buildProjectionPlan(model, world.projection);
+  if (settings.anchor_tethers) updateAnchorTethers(model, state, world.anchors, world.anchor_tethers);
   for (int sub = 0; sub < n; ++sub) {
     // 1. integrate
     integrateVerlet(model, state, settings.gravity, settings.air_drag, h);
@@ -42,6 +45,10 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
     // 3. constraints
     solveConstraints(model, state, iterations, relaxation, settings.simd_width, &world.projection);
     if (settings.tethers) applyTethers(model, state);
+    if (settings.anchor_tethers) applyAnchorTethers(model, state, world.anchor_tethers);
+    if (settings.stretch_limit > 0)
+      limitStretch(model, state, world.projection, settings.stretch_limit,
+                   std::clamp(settings.stretch_limit_passes, 0, 1000), settings.simd_width);
     // 4. collide
     collideParticles(model, state, world.colliders, settings);
   }

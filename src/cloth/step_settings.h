@@ -31,6 +31,16 @@ struct StepSettings {
   // Off by default: the thesis's solver. Stuck particles are never moved by one; all
   // tethers switch off once anything has torn.
   bool tethers = false;
+  // Long-range attachments to the particles fingers and pins hold (anchor_tethers.h),
+  // applied after each substep's constraint passes (and the fixed-particle tethers):
+  // a cloth held by moving fingers then cannot sag beyond its rest shape. Off by
+  // default (the thesis's solver); like tethers, they switch off once anything tears.
+  bool anchor_tethers = false;
+  // Strain limiting (stretch_limit.h): after each substep's passes (and tethers),
+  // stretch constraints longer than (1 + stretch_limit) · rest are shortened to that,
+  // in up to stretch_limit_passes passes. 0 = off (the thesis's solver).
+  float stretch_limit = 0.0f;
+  int stretch_limit_passes = 8;
   bool floor = true;                    // collide with the floor plane z = floor_z_m
   float floor_z_m = 0.0f;
   float surface_offset_m = 0.002f;      // §2.4.3: particles are kept this far off surfaces

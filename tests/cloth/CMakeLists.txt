@@ -9,4 +9,5 @@ sticky_add_test(test_cloth
     test_tasks.cpp
     test_alloc.cpp
     test_hard_cases.cpp
+    test_big_cloth.cpp
   LIBS sticky_cloth)

@@ -51,6 +51,9 @@ TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, subste
   for (AnchorId id : {a, b, pin}) stickParticles(w.model, w.state, w.anchors, id, StickSelect::AllLayers);
   StepSettings s;
   s.substeps = 3;
+  // The wide kernel, anchor tethers and strain limiting too (issue 17).
+  s.anchor_tethers = true;
+  s.stretch_limit = 0.04f;
   const long before = g_allocations.load();
   int torn = 0;
   for (int k = 1; k <= 60; ++k) {
