@@ -17,6 +17,7 @@
 
 #include "bench/bench.h"
 #include "cloth/cloth_world.h"
+#include "cloth/constraints.h"
 #include "cloth/measures.h"
 #include "cloth/step.h"
 
@@ -32,6 +33,7 @@ struct StickySetting {
   int substeps;
   float relaxation;
   bool tethers = false;
+  int simd_width = 0;  // StepSettings::simd_width: 0 = the default width
 };
 
 std::string fmt(const char* f, double v) {
@@ -57,6 +59,7 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   st.substeps = s.substeps;
   st.relaxation = s.relaxation;
   st.tethers = s.tethers;
+  st.simd_width = s.simd_width;
   st.max_substep_dt_s = kFrameS;  // no spike splitting: substeps as set
   st.floor = false;
   st.tearing = false;
@@ -80,7 +83,9 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
                " stiffness=1/1/1" + (s.tethers ? " tethers=on" : "") +
                " constraints=" + std::to_string(world.model.constraints()) +
                " mean_stretch=" + fmt("%.5f", err.mean) +
-               " Mproj_per_s=" + fmt("%.1f", us > 0 ? projections / us : 0.0);
+               " Mproj_per_s=" + fmt("%.1f", us > 0 ? projections / us : 0.0) +
+               " simd=" + std::to_string(cloth::solveConstraints(world.model, world.state, 0, 1.0f, s.simd_width,
+                                                                 &world.projection));
   return r;
 }
 
@@ -182,11 +187,22 @@ std::vector<Row> runClothBench(const SuiteOptions& opt) {
       {5, 2, 1.0f},  {2, 4, 1.0f},  {1, 8, 1.0f},  {1, 12, 1.0f}, {1, 16, 1.0f},
       {5, 1, 1.5f},  {2, 1, 1.0f, true}, {5, 1, 1.0f, true}, {1, 4, 1.0f, true},
   };
+  // The projection kernel at every width this CPU runs (same results, bit for bit):
+  // 1 = one at a time, 4 = SSE2 (the kernel before), 8 = AVX2, 16 = AVX-512F.
+  std::vector<StickySetting> widths;
+  for (int w : {1, 4, 8, 16})
+    if (w <= cloth::widestSupportedWidth())
+      for (const StickySetting& base : {StickySetting{20, 1, 1.0f}, StickySetting{1, 16, 1.0f}}) {
+        StickySetting s = base;
+        s.simd_width = w;
+        widths.push_back(s);
+      }
   std::vector<Row> rows;
   for (int n : sizes) {
     const int reps = opt.quick ? 15 : (n >= 128 ? 40 : 120);
     const double settle_s = opt.quick ? 2.0 : 4.0;
     for (const StickySetting& s : settings) rows.push_back(runSticky(n, s, settle_s, reps));
+    for (const StickySetting& s : widths) rows.push_back(runSticky(n, s, settle_s, reps));
     // MuJoCo's composite is a rigid body per particle with 3 slide joints and an
     // equality-constrained tendon per edge: 32x32 costs ~30 ms per 2 ms step here, and
     // from 64x64 on MuJoCo 2.2.2 cannot even allocate its mjData (njmax x nv arrays),

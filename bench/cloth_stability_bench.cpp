@@ -15,12 +15,20 @@
 // (M g sqrt(2) + M (9 m/s)^2 / 2 = 10.9 J for 0.2 kg), and no particle is farther
 // than twice the diagonal from the nearer finger.
 //
+// Methods: "gs" is the thesis's solver (Gauss-Seidel passes only); "tethers" adds
+// long-range attachments to the held particles (StepSettings::anchor_tethers);
+// "tethers+limit" also limits stretch to 4% (StepSettings::stretch_limit, 4 passes).
+// The full sweep runs "gs" over the whole grid and the new methods over the settings
+// a frame budget allows, at 16 to 128 per side; "gs" at 128 only where it can hold.
+//
 // Row: time_us is the median wall time of one frame of the run; error is the max
 // stretch fraction (|d| - r)/r over the stretch constraints at the end of the hold;
-// settings carries substeps, the type set, stability (stable=yes/no and the first
-// failed criterion), the peak stretch and peak kinetic energy.
+// settings carries substeps, the method, the type set, stability (stable=yes/no and
+// the first failed criterion), the peak stretch, the peak stretch over the last 0.5 s
+// of the hold (after the jerk's waves), and the peak kinetic energy.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -57,12 +65,27 @@ const std::vector<TypeSet>& typeSets() {
   return sets;
 }
 
+// How the constraints are satisfied (see the header).
+enum class Method { Gs, Tethers, TethersLimit };
+const char* methodName(Method m) {
+  return m == Method::Gs ? "gs" : m == Method::Tethers ? "tethers" : "tethers+limit";
+}
+
 struct Setting {
   int n;           // particles per side
   int iterations;
   int substeps;
   const TypeSet* types;
+  Method method = Method::Gs;
 };
+
+// Thread CPU time, microseconds: beside the wall time, as it is less sensitive to a
+// shared machine's load (time_us stays the wall-time median of the row format).
+double threadCpuUs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
+}
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -105,6 +128,11 @@ Row runSetting(const Setting& st) {
   s.max_substeps = std::max(s.max_substeps, st.substeps);
   s.max_substep_dt_s = kFrameS;
   s.tearing = false;
+  s.anchor_tethers = st.method != Method::Gs;
+  if (st.method == Method::TethersLimit) {
+    s.stretch_limit = 0.04f;
+    s.stretch_limit_passes = 4;
+  }
   // Fingers on the corners (0, 0) and (0, n-1): tiny radius, one particle each.
   auto corner = [&](int c) {
     const int i = cloth::gridParticle(world, id, 0, c);
@@ -117,22 +145,26 @@ Row runSetting(const Setting& st) {
   cloth::stickParticles(world.model, world.state, world.anchors, fb, cloth::StickSelect::AllLayers);
   const double diag = std::sqrt(2.0) * kSideM;
   const double ke_bound = kMassKg * 9.81 * diag + 0.5 * kMassKg * (3 * kJerkSpeed) * (3 * kJerkSpeed);
-  double peak_stretch = 0, peak_ke = 0;
+  double peak_stretch = 0, peak_ke = 0, late_stretch = 0;
   std::string why;
-  std::vector<double> frame_us;
+  std::vector<double> frame_us, frame_cpu_us;
   frame_us.reserve(kFrames);
+  frame_cpu_us.reserve(kFrames);
   for (int f = 0; f < kFrames; ++f) {
     const double t = (f + 1) * kFrameS, tj = t - 1.0;
     std::array<float, 3> a = a0;
     if (tj > 0 && tj < 0.4) a[0] += static_cast<float>(0.3 * (1 - std::fabs(std::fmod(tj, 0.2) - 0.1) / 0.1));
     cloth::moveAnchor(world.anchors, fa, a);
+    const double c0 = threadCpuUs();
     const auto t0 = std::chrono::steady_clock::now();
     cloth::stepWorld(world, s, kFrameS);
     const auto t1 = std::chrono::steady_clock::now();
+    frame_cpu_us.push_back(threadCpuUs() - c0);
     frame_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     const double stretch = cloth::stretchStats(world.model, world.state).max;
     const double ke = cloth::kineticEnergy(world.model, world.state);
     if (std::isfinite(stretch)) peak_stretch = std::max(peak_stretch, stretch);
+    if (std::isfinite(stretch) && f >= kFrames - 30) late_stretch = std::max(late_stretch, stretch);
     if (std::isfinite(ke)) peak_ke = std::max(peak_ke, ke);
     if (!why.empty()) continue;  // the first failed criterion is the verdict
     if (!cloth::allFinite(world.state) || !std::isfinite(stretch) || !std::isfinite(ke)) why = "nonfinite";
@@ -141,6 +173,7 @@ Row runSetting(const Setting& st) {
     else if (!(farthest(world, a, b0) <= 2 * diag)) why = "spread";
   }
   std::nth_element(frame_us.begin(), frame_us.begin() + frame_us.size() / 2, frame_us.end());
+  std::nth_element(frame_cpu_us.begin(), frame_cpu_us.begin() + frame_cpu_us.size() / 2, frame_cpu_us.end());
   const double end_stretch = cloth::stretchStats(world.model, world.state).max;
   const double projections = static_cast<double>(world.model.constraints()) * st.iterations * st.substeps;
   Row r;
@@ -154,11 +187,14 @@ Row runSetting(const Setting& st) {
   r.error = std::isfinite(end_stretch) ? end_stretch : 1e30;
   r.error_unit = "fraction";
   const auto& k = st.types->stiffness;
-  r.settings = "substeps=" + std::to_string(st.substeps) + " types=" + st.types->name + " stiffness=" +
+  r.settings = "substeps=" + std::to_string(st.substeps) + " method=" + methodName(st.method) +
+               " types=" + st.types->name + " stiffness=" +
                fmt("%g", k[0]) + "/" + (st.types->shear ? fmt("%g", k[1]) : "-") + "/" +
                (st.types->bend ? fmt("%g", k[2]) : "-") + " stable=" + (why.empty() ? "yes" : "no") +
                (why.empty() ? "" : " unstable_by=" + why) + " peak_stretch=" + fmt("%.4f", peak_stretch) +
+               " late_peak_stretch=" + fmt("%.4f", late_stretch) +
                " peak_ke_J=" + fmt("%.4f", peak_ke) +
+               " cpu_us=" + fmt("%.1f", frame_cpu_us[frame_cpu_us.size() / 2]) +
                " constraints=" + std::to_string(world.model.constraints()) +
                " Mproj_per_frame=" + fmt("%.3f", projections * 1e-6);
   return r;
@@ -184,6 +220,22 @@ std::vector<Row> runClothStabilityBench(const SuiteOptions& opt) {
         }
   if (opt.quick)
     for (int sub : {16, 32}) grid.push_back({64, 1, sub, &typeSets()[2]});
+  // The new methods where a frame budget allows (4 ms at 128x128, 1 ms at 64x64 is
+  // about 16 passes of 1 iteration), every type set, 16 to 128 per side; and the
+  // thesis's solver at 128x128 at its cheapest settings that can hold there.
+  const std::vector<int> new_sizes = opt.quick ? std::vector<int>{64, 128} : std::vector<int>{16, 32, 64, 128};
+  const std::vector<std::pair<int, int>> new_settings =
+      opt.quick ? std::vector<std::pair<int, int>>{{1, 8}}
+                : std::vector<std::pair<int, int>>{{5, 1}, {1, 4}, {2, 4}, {1, 8}, {2, 8}, {1, 12}, {1, 16}};
+  for (Method m : {Method::Tethers, Method::TethersLimit})
+    for (int n : new_sizes)
+      for (const TypeSet& ts : typeSets()) {
+        if (opt.quick && &ts != &typeSets()[3]) continue;
+        for (const auto& [it, sub] : new_settings) grid.push_back({n, it, sub, &ts, m});
+      }
+  if (!opt.quick)
+    for (const TypeSet& ts : typeSets())
+      for (int sub : {8, 16, 32, 64}) grid.push_back({128, 1, sub, &ts, Method::Gs});
   std::vector<Row> rows;
   rows.reserve(grid.size());
   for (const Setting& st : grid) rows.push_back(runSetting(st));

@@ -88,6 +88,10 @@ def stability_rows(rows):
             continue
         d = settings_dict(r)
         d["substeps"] = int(d.get("substeps", "1"))
+        # Rows from before issue 17 have no method: the thesis's Gauss-Seidel. A panel
+        # (and a table) is one method on one type set.
+        d["method"] = d.get("method", "gs")
+        d["types"] = d["types"] if d["method"] == "gs" else f"{d['types']} [{d['method']}]"
         out.append((r, d))
     return out
 
@@ -150,7 +154,9 @@ def stability_tables(rows):
         return ""
     types = list(dict.fromkeys(d["types"] for _, d in srs))
     md = ["Each cell: stable (yes) or the first criterion it failed, then the max stretch at the end",
-          "of the hold and the median time of a frame. Stable = finite, no stretch constraint ever",
+          "of the hold and the median time of a frame (wall; cpu: the thread's CPU time, less",
+          "sensitive to a loaded machine). Methods: gs = the thesis's Gauss-Seidel passes;",
+          "[tethers] adds anchor tethers, [tethers+limit] also a 4% strain limit. Stable = finite, no stretch constraint ever",
           "past twice its rest length, kinetic energy and spread bounded (see docs/performance.md).", ""]
     def ms(us):
         return f"{us:.0f} us" if us < 1000 else f"{us / 1000:.1f} ms"
@@ -175,7 +181,8 @@ def stability_tables(rows):
                     continue
                 r, d = c
                 verdict = "yes" if d.get("stable") == "yes" else f"**no** ({d.get('unstable_by', '?')})"
-                line += f" {verdict} {r['error']:.3g}, {ms(r['time_us'])} |"
+                cpu = f" (cpu {ms(float(d['cpu_us']))})" if "cpu_us" in d else ""
+                line += f" {verdict} {r['error']:.3g}, {ms(r['time_us'])}{cpu} |"
             md.append(line)
         md.append("")
         picks = []
