@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloth/constraints.h"
+
 namespace sticky::cloth {
 
 namespace {
@@ -123,16 +125,7 @@ void applyAnchorTethers(const ClothModel& model, ClothState& state, const Anchor
     for (int k = 0; k < kMaxTetherAnchors; ++k) {
       const int s = target[p * kMaxTetherAnchors + k];
       if (s < 0) break;
-      const float* a = x + 3 * s;
-      const float dx = q[0] - a[0], dy = q[1] - a[1], dz = q[2] - a[2];
-      const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const float L = length[p * kMaxTetherAnchors + k];
-      if (len > L && len > 1e-20f) {
-        const float f = L / len;
-        q[0] = a[0] + dx * f;
-        q[1] = a[1] + dy * f;
-        q[2] = a[2] + dz * f;
-      }
+      pullWithin(q, x + 3 * s, length[p * kMaxTetherAnchors + k]);
     }
   }
 }

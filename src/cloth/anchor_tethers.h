@@ -32,9 +32,9 @@ struct AnchorTethers {
   // distance, metres.
   std::vector<std::int32_t> target;
   std::vector<float> length;
-  // Scratch for the rebuild, sized with the arrays: per held anchor slot, whether it
-  // holds anything (slots seen so far) and the held particles grouped by anchor.
-  std::vector<std::int32_t> group_slot;  // (<= entries) distinct anchor slots holding particles
+  // Rebuild scratch (capacity n, so a rebuild allocates nothing unless an anchor set
+  // holds more than n entries): the anchors holding particles and what they hold.
+  std::vector<std::int32_t> group_slot;  // (groups) distinct anchor slots holding particles
   std::vector<std::int32_t> held;        // (n) held particles ordered by group
   std::vector<std::int32_t> held_begin;  // (groups + 1) start of each group in `held`
 };

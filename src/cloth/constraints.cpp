@@ -89,17 +89,7 @@ void applyTethers(const ClothModel& model, ClothState& state) {
   for (int t = 0; t < k; ++t) {
     const int i = model.tether_p[t];
     if (state.w[i] <= 0) continue;  // stuck: the anchor of a finger or pin rules
-    const float* a = x + 3 * model.tether_anchor[t];
-    float* p = x + 3 * i;
-    const float dx = p[0] - a[0], dy = p[1] - a[1], dz = p[2] - a[2];
-    const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const float L = model.tether_len[t];
-    if (len > L && len > 1e-20f) {
-      const float s = L / len;
-      p[0] = a[0] + dx * s;
-      p[1] = a[1] + dy * s;
-      p[2] = a[2] + dz * s;
-    }
+    pullWithin(x + 3 * i, x + 3 * model.tether_anchor[t], model.tether_len[t]);
   }
 }
 

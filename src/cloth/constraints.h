@@ -1,6 +1,8 @@
 // Iterative constraint satisfaction (§2.3.3-2.3.4, eq. 2.3-2.6).
 #pragma once
 
+#include <cmath>
+
 #include "cloth/cloth_model.h"
 #include "cloth/cloth_state.h"
 #include "cloth/projection_plan.h"
@@ -36,6 +38,19 @@ int widestSupportedWidth();
 // The width solveConstraints uses by default: 8 where the CPU has AVX2 (faster than
 // 16 on the AMD Zen 4 measured), else the widest.
 int preferredWidth();
+
+// One tether: if particle p (xyz, world, m) is farther than len_max from a, moves it
+// along the line to a onto the sphere of radius len_max about a; else leaves it.
+inline void pullWithin(float* p, const float* a, float len_max) {
+  const float dx = p[0] - a[0], dy = p[1] - a[1], dz = p[2] - a[2];
+  const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
+  if (len > len_max && len > 1e-20f) {
+    const float s = len_max / len;
+    p[0] = a[0] + dx * s;
+    p[1] = a[1] + dy * s;
+    p[2] = a[2] + dz * s;
+  }
+}
 
 // Tether pass: moves every free, unstuck tethered particle back onto the sphere of
 // radius tether_len about its anchor when it is outside. O(k). Does nothing once any
