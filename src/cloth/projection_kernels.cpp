@@ -255,16 +255,24 @@ __attribute__((target("avx2"))) void planned8(
     const int a = window[3 * g], b = window[3 * g + 1], e = window[3 * g + 2];
     const std::uint8_t* pm = perm + 40 * static_cast<size_t>(g);
     bool ok = kind != kPlanGeneric;
+    const bool special = kind == kPlanIdentity || kind == kPlanPairs || kind == kPlanPairs2;
     __m256i gi = _mm256_setzero_si256(), gj = gi;
     if (ok) {
-      gi = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm)));
-      gj = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm + 8)));
-      // The endpoints the plan expects: window[g / 8] + g % 8.
-      const __m256i wv = _mm256_setr_epi32(a, b, e, e, e, e, e, e);
-      const __m256i ei = _mm256_add_epi32(_mm256_permutevar8x32_epi32(wv, _mm256_srli_epi32(gi, 3)),
-                                          _mm256_and_si256(gi, seven));
-      const __m256i ej = _mm256_add_epi32(_mm256_permutevar8x32_epi32(wv, _mm256_srli_epi32(gj, 3)),
-                                          _mm256_and_si256(gj, seven));
+      __m256i ei, ej;  // the endpoints the plan expects
+      if (special) {   // from the kind's pattern; its permutations are not needed
+        const __m256i lane = kind == kPlanIdentity ? _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)
+                             : kind == kPlanPairs  ? _mm256_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14)
+                                                   : _mm256_setr_epi32(0, 1, 4, 5, 8, 9, 12, 13);
+        ei = _mm256_add_epi32(_mm256_set1_epi32(a), lane);
+        ej = kind == kPlanIdentity ? _mm256_add_epi32(_mm256_set1_epi32(b), lane)
+                                   : _mm256_add_epi32(ei, _mm256_set1_epi32(kind == kPlanPairs ? 1 : 2));
+      } else {  // window[g / 8] + g % 8
+        gi = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm)));
+        gj = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm + 8)));
+        const __m256i wv = _mm256_setr_epi32(a, b, e, e, e, e, e, e);
+        ei = _mm256_add_epi32(_mm256_permutevar8x32_epi32(wv, _mm256_srli_epi32(gi, 3)), _mm256_and_si256(gi, seven));
+        ej = _mm256_add_epi32(_mm256_permutevar8x32_epi32(wv, _mm256_srli_epi32(gj, 3)), _mm256_and_si256(gj, seven));
+      }
       const __m256i same = _mm256_and_si256(
           _mm256_cmpeq_epi32(ei, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ci + c))),
           _mm256_cmpeq_epi32(ej, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(cj + c))));
@@ -312,8 +320,11 @@ __attribute__((target("avx2"))) void planned8(
     const __m256 nxi = _mm256_add_ps(xi, _mm256_mul_ps(si, dx)), nxj = _mm256_sub_ps(xj, _mm256_mul_ps(sj, dx));
     const __m256 nyi = _mm256_add_ps(yi, _mm256_mul_ps(si, dy)), nyj = _mm256_sub_ps(yj, _mm256_mul_ps(sj, dy));
     const __m256 nzi = _mm256_add_ps(zi, _mm256_mul_ps(si, dz)), nzj = _mm256_sub_ps(zj, _mm256_mul_ps(sj, dz));
-    const __m256i qa = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm + 16)));
-    const __m256i qb = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm + 24)));
+    __m256i qa = _mm256_setzero_si256(), qb = qa;
+    if (!special) {
+      qa = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm + 16)));
+      qb = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm + 24)));
+    }
     if (three) {
       const __m256i qe = _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(pm + 32)));
       _mm256_storeu_ps(X + e, putBack8(nxi, nxj, qe, xe));
