@@ -21,12 +21,26 @@ struct StepSettings {
   float air_drag = 0.5f;
   // Over-relaxation of each projection, [1, 2): 1 = the thesis's plain projection.
   float relaxation = 1.0f;
+  // Lanes of the projection kernel: 0 = preferredWidth() (8 with AVX2, else 4); 1, 4,
+  // 8 (AVX2), 16 (AVX-512F) force one (falling back to the widest the CPU has below
+  // it). Results are bit-identical at every width: this changes speed only.
+  int simd_width = 0;
   // Long-range attachments to fixed particles (inv_mass 0), applied after each
   // substep's constraint passes: a hanging cloth then cannot stretch beyond its rest
   // length however few the iterations (plain Gauss-Seidel needs O(side^2) passes).
   // Off by default: the thesis's solver. Stuck particles are never moved by one; all
   // tethers switch off once anything has torn.
   bool tethers = false;
+  // Long-range attachments to the particles fingers and pins hold (anchor_tethers.h),
+  // applied after each substep's constraint passes (and the fixed-particle tethers):
+  // a cloth held by moving fingers then cannot sag beyond its rest shape. Off by
+  // default (the thesis's solver); like tethers, they switch off once anything tears.
+  bool anchor_tethers = false;
+  // Strain limiting (stretch_limit.h): after each substep's passes (and tethers),
+  // stretch constraints longer than (1 + stretch_limit) · rest are shortened to that,
+  // in up to stretch_limit_passes passes. 0 = off (the thesis's solver).
+  float stretch_limit = 0.0f;
+  int stretch_limit_passes = 8;
   bool floor = true;                    // collide with the floor plane z = floor_z_m
   float floor_z_m = 0.0f;
   float surface_offset_m = 0.002f;      // §2.4.3: particles are kept this far off surfaces
