@@ -17,6 +17,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(StickyTarget)
+include(StickyVersion)
 
 # ---- Dependencies (Debian packages, see tools/deps.txt) -----------------------
 find_package(PkgConfig REQUIRED)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.h"
+#include "version/version.h"
 
 namespace sticky::bench {
 
@@ -54,6 +55,8 @@ std::string rowToJson(const Row& r) {
   j["error_unit"] = r.error_unit;
   j["settings"] = r.settings;
   j["machine"] = r.machine;
+  j["sticky_version"] = kVersion;
+  j["sticky_commit"] = kGitCommit;
   return j.dump();
 }
 
@@ -73,12 +76,12 @@ static std::string csvField(const std::string& s) {
 void writeCsv(const std::string& path, const std::vector<Row>& rows) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
-  out << "suite,case,impl,size,iterations,time_us,sim_s,error,error_unit,settings,machine\n";
+  out << "suite,case,impl,size,iterations,time_us,sim_s,error,error_unit,settings,machine,sticky_version,sticky_commit\n";
   for (const Row& r : rows) {
     out << csvField(r.suite) << ',' << csvField(r.case_name) << ',' << csvField(r.impl) << ','
         << r.size << ',' << r.iterations << ',' << r.time_us << ',' << r.sim_s << ','
         << r.error << ',' << csvField(r.error_unit) << ',' << csvField(r.settings) << ','
-        << csvField(r.machine) << '\n';
+        << csvField(r.machine) << ',' << kVersion << ',' << kGitCommit << '\n';
   }
 }
 

@@ -12,6 +12,6 @@ add_executable(sticky
 )
 target_include_directories(sticky PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sticky PRIVATE STICKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(sticky PRIVATE sticky_touch sticky_touch_io sticky_touch_tuio sticky_scenario sticky_live sticky_bench CLI11::CLI11)
+target_link_libraries(sticky PRIVATE sticky_touch sticky_touch_io sticky_touch_tuio sticky_scenario sticky_live sticky_bench CLI11::CLI11 sticky_version)
 sticky_target(sticky)
 set_target_properties(sticky PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

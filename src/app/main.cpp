@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "touch/input_error.h"
+#include "version/version.h"
 
 namespace {
 // MuJoCo's default writes warnings to MUJOCO_LOG.TXT in the working directory; ours
@@ -17,8 +18,12 @@ void mujocoWarning(const char* msg) { std::fprintf(stderr, "sticky: MuJoCo warni
 
 int main(int argc, char** argv) {
   mju_user_warning = &mujocoWarning;
-  CLI::App app{"sticky: sticky-finger manipulation testbed (Verlet cloth and SDA10 + Shadow Hand teleoperation)"};
+  CLI::App app{"sticky: sticky-finger manipulation testbed (Verlet cloth and SDA10 + Shadow Hand teleoperation)",
+               "sticky"};
+  app.set_version_flag("--version", std::string("sticky ") + sticky::kVersion + " (commit " + sticky::kGitCommit + ")");
   app.require_subcommand(0, 1);
+  app.footer("With no subcommand: the default demo (the pill-bottle pick-and-place scenario, video in out/demo.mp4).\n"
+             "Reference: docs/cli.md; output formats: docs/formats.md.");
   std::map<CLI::App*, sticky::app::Runner> runners;
   auto add = [&](const char* name, const char* help, sticky::app::Runner (*fn)(CLI::App&)) {
     CLI::App* sub = app.add_subcommand(name, help);
@@ -35,6 +40,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

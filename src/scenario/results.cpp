@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "touch/input_error.h"
+#include "version/version.h"
 
 namespace sticky::scenario {
 
@@ -62,6 +63,8 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["file"] = r.file;
   j["values"] = r.values;
   j["mujoco_warnings"] = r.mujoco_warnings;
+  j["sticky_version"] = kVersion;
+  j["sticky_commit"] = kGitCommit;
   return j.dump(1);
 }
 

@@ -26,7 +26,8 @@ static OscMessage sample() {
   OscArg t;
   t.type = 'T';
   m.args.push_back(t);
-  m.args.push_back(OscArg::str("with \"quotes\" and \\ and spaces"));
+  // No spaces: they are written as '_' (see the oscsendfile case below).
+  m.args.push_back(OscArg::str("with_\"quotes\"_and_\\"));
   return m;
 }
 
@@ -71,6 +72,17 @@ TEST_CASE("oscdump: a line round-trips exactly, floats included", "[touch][oscdu
   REQUIRE(p);
   CHECK(*p->tag == tag);
   CHECK(p->message == m);
+}
+
+TEST_CASE("oscdump: every line written is sendable by oscsendfile (no spaces in strings, types on every line)",
+          "[touch][oscdump]") {
+  // oscsendfile splits a line at every space and takes the second token as the types.
+  OscMessage m{"/tuio/2Dcur", {OscArg::str("source"), OscArg::str("my tracker@host")}};
+  const TimeTag tag = TimeTag(0xeec9e367) << 32;
+  const std::string line = formatOscdumpLine(tag, m);
+  CHECK(line == "eec9e367.00000000 /tuio/2Dcur ss \"source\" \"my_tracker@host\"");
+  const OscMessage empty{"/sticky/x", {}};
+  CHECK(formatOscdumpLine(tag, empty) == "eec9e367.00000000 /sticky/x");  // no trailing space
 }
 
 TEST_CASE("oscdump: the text oscdump itself prints is read", "[touch][oscdump]") {

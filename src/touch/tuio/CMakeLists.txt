@@ -8,5 +8,5 @@ add_library(sticky_touch_tuio STATIC
   tuio_receiver.cpp
   tuio_tracker.cpp
 )
-target_link_libraries(sticky_touch_tuio PUBLIC sticky_touch Threads::Threads PRIVATE PkgConfig::LIBLO)
+target_link_libraries(sticky_touch_tuio PUBLIC sticky_touch Threads::Threads PRIVATE PkgConfig::LIBLO sticky_version)
 sticky_target(sticky_touch_tuio)

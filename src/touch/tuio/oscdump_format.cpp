@@ -40,8 +40,7 @@ std::string formatOscdumpLine(TimeTag tag, const OscMessage& m) {
                 static_cast<std::uint32_t>(tag & 0xffffffffu));
   std::string s = buf;
   s += m.path;
-  s += ' ';
-  s += m.types();
+  if (!m.args.empty()) s += ' ' + m.types();
   for (const OscArg& a : m.args) {
     s += ' ';
     switch (a.type) {
@@ -53,9 +52,11 @@ std::string formatOscdumpLine(TimeTag tag, const OscMessage& m) {
       case 's':
       case 'S':
         s += '"';
+        // liblo's oscsendfile splits lines at every space, quotes or not: a space
+        // inside a string is written as '_' so the line stays sendable.
         for (char c : a.s) {
           if (c == '"' || c == '\\') s += '\\';
-          s += c;
+          s += c == ' ' ? '_' : c;
         }
         s += '"';
         break;

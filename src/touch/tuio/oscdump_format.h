@@ -5,10 +5,15 @@
 // A line: `SSSSSSSS.FFFFFFFF /path TYPES ARG ARG ...`, the time tag as NTP seconds
 // and fraction in hex; strings in double quotes (\" and \\ escaped); T F N I as
 // #T #F #N #I; chars as 'c'.
+// Every line sticky writes is sendable by liblo's `oscsendfile`, which splits lines
+// at spaces and needs a type string on every line: a space inside a string is
+// written as '_' (the reader still accepts quoted spaces, as oscdump prints them).
 // sticky adds three kinds of marker messages that TUIO clients ignore:
-//   /sticky/start s VERSION    session start: times are measured from its tag
+//   /sticky/start sss "sticky" VERSION COMMIT   session start: times are measured
+//                                               from its tag (older files: s "sticky 0.1")
 //   /sticky/sender s ADDRESS   the sender ("ip:port") of the following messages
-//   /sticky/end                session end (touches time out up to here, no further)
+//   /sticky/end i MESSAGES     session end (touches time out up to here, no further);
+//                              the count of messages recorded (older files: no argument)
 #pragma once
 
 #include <cstdint>

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "version/version.h"
+
 namespace sticky::touch::tuio {
 
 Recorder::Recorder(const std::string& path, TimeTag start) {
@@ -9,7 +11,9 @@ Recorder::Recorder(const std::string& path, TimeTag start) {
   if (!file_) throw std::runtime_error("cannot write recording " + path);
   OscMessage m;
   m.path = "/sticky/start";
-  m.args.push_back(OscArg::str("sticky 0.1"));
+  m.args.push_back(OscArg::str("sticky"));
+  m.args.push_back(OscArg::str(kVersion));
+  m.args.push_back(OscArg::str(kGitCommit));
   std::fprintf(file_, "%s\n", formatOscdumpLine(start, m).c_str());
   std::fflush(file_);
   last_flush_ = start;
@@ -42,8 +46,11 @@ void Recorder::tick(TimeTag now) {
 
 void Recorder::close(TimeTag end) {
   if (!file_) return;
+  // One argument, the count of messages recorded: liblo's oscsendfile cannot send a
+  // line without a type string (it reuses the previous line's and fails).
   OscMessage m;
   m.path = "/sticky/end";
+  m.args.push_back(OscArg::i32(static_cast<std::int32_t>(written_)));
   std::fprintf(file_, "%s\n", formatOscdumpLine(end, m).c_str());
   std::fclose(file_);
   file_ = nullptr;
