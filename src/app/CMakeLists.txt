@@ -1,17 +1,22 @@
 # The `sticky` executable: the command line over every module.
 add_executable(sticky
+  cli_checks.cpp
   cmd_bench.cpp
   cmd_live.cpp
+  cmd_merge.cpp
   cmd_replay.cpp
   cmd_scenarios.cpp
+  cmd_sweep.cpp
   demo.cpp
   input_options.cpp
   live_options.cpp
   main.cpp
   monitor.cpp
+  sweep_files.cpp
+  sweep_table.cpp
 )
 target_include_directories(sticky PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_compile_definitions(sticky PRIVATE STICKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(sticky PRIVATE sticky_touch sticky_touch_io sticky_touch_tuio sticky_scenario sticky_live sticky_bench CLI11::CLI11 sticky_version)
+target_link_libraries(sticky PRIVATE sticky_touch sticky_touch_io sticky_touch_tuio sticky_scenario sticky_live sticky_bench CLI11::CLI11 sticky_version nlohmann_json::nlohmann_json)
 sticky_target(sticky)
 set_target_properties(sticky PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -12,6 +12,7 @@ add_library(sticky_scenario STATIC
   scene_overlay.cpp
   scripted_operator.cpp
   teleop_run.cpp
+  text_output.cpp
   towel.cpp
   video_out.cpp
 )

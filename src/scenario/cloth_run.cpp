@@ -14,6 +14,7 @@
 #include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
+#include "scenario/text_output.h"
 #include "scenario/render_scene.h"
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
@@ -52,11 +53,8 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     mj_forward(render_model.get(), render_data.get());
     video = std::make_unique<VideoOut>(render_model.get(), opt, def.camera);
   }
-  std::unique_ptr<std::ofstream> trace;
-  if (!opt.trace_path.empty()) {
-    trace = std::make_unique<std::ofstream>(opt.trace_path);
-    if (!*trace) throw std::runtime_error("cannot write trace " + opt.trace_path);
-  }
+  std::unique_ptr<std::ostream> trace;
+  if (!opt.trace_path.empty()) trace = openTextOutput(opt.trace_path, "trace");
 
   CriteriaEval eval(def.criteria);
   const MeasureFn measure_now = [&](const Criterion& c) {
@@ -65,7 +63,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   };
   const double dt = app.settings().step.frame_dt_s;
   const long n_frames = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
-  Progress progress(opt.progress);
+  Progress progress(opt.progress, def.name);
   cloth::StrokeRect last_creation = app.lastCreation();
   std::vector<std::vector<std::int32_t>> tris;  // visible triangles per cloth
   for (long k = 0; k <= n_frames; ++k) {

@@ -65,6 +65,7 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["mujoco_warnings"] = r.mujoco_warnings;
   j["sticky_version"] = kVersion;
   j["sticky_commit"] = kGitCommit;
+  if (!r.sweep_id.empty()) j["sweep_id"] = r.sweep_id;
   return j.dump(1);
 }
 
@@ -87,6 +88,7 @@ RunResult resultsFromJson(const std::string& text, const std::string& file) {
     r.wall_time_s = j.at("wall_time_s").get<double>();
     r.file = j.value("file", "");
     r.mujoco_warnings = j.value("mujoco_warnings", 0L);
+    r.sweep_id = j.value("sweep_id", "");
     return r;
   } catch (const json::exception& e) {
     throw InputError(file, 0, "", std::string("not a results file: ") + e.what());

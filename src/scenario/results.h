@@ -28,6 +28,7 @@ struct RunResult {
   std::map<std::string, double> values;  // the random values drawn from the seed
   int video_frames = 0;
   long mujoco_warnings = 0;  // teleop: warnings MuJoCo raised in the physics (d->warning)
+  std::string sweep_id;      // the sweep that ran it ("" for `sticky run`)
 };
 
 // The result of a finished run: the scenario's identity, the judged criteria

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "scenario/progress.h"
+
 namespace sticky::scenario {
 
 struct RunOptions {
@@ -11,7 +13,7 @@ struct RunOptions {
   bool shadows = true;        // --no-shadows: about 3x faster frames on a software renderer
   std::string trace_path;     // --trace: JSON lines, one per control step / cloth frame
   std::string save_scene_path;  // --save-scene: the composed MJCF (teleop)
-  bool progress = false;      // a progress bar on stderr
+  ProgressMode progress = ProgressMode::off;  // progress on stderr (progress.h)
 };
 
 }  // namespace sticky::scenario

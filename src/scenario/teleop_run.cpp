@@ -11,6 +11,7 @@
 #include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
+#include "scenario/text_output.h"
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
 #include "scenario/towel.h"
@@ -121,15 +122,12 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
 
   std::unique_ptr<VideoOut> video;
   if (!opt.video_path.empty()) video = std::make_unique<VideoOut>(const_cast<mjModel*>(m), opt, def.camera);
-  std::unique_ptr<std::ofstream> trace;
-  if (!opt.trace_path.empty()) {
-    trace = std::make_unique<std::ofstream>(opt.trace_path);
-    if (!*trace) throw std::runtime_error("cannot write trace " + opt.trace_path);
-  }
+  std::unique_ptr<std::ostream> trace;
+  if (!opt.trace_path.empty()) trace = openTextOutput(opt.trace_path, "trace");
 
   const double dt = s.ik.dt_s;
   const long n_steps = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
-  Progress progress(opt.progress);
+  Progress progress(opt.progress, def.name);
   touch::TouchFrame latest;
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * dt;
