@@ -72,7 +72,10 @@ SceneRenderer::SceneRenderer(mjModel* m, const RendererSettings& s) : model_(m),
   mjv_defaultOption(&option_);
   mjr_defaultContext(&context_);
   mjv_makeScene(m, &scene_, s.max_geoms);
-  mjr_makeContext(m, &context_, mjFONTSCALE_150);
+  // Text scales with the frame: MuJoCo's 150% font at 720 rows, the nearest of its
+  // font scales (50..300%) elsewhere, so a 640x360 video is not half text.
+  const int font = std::clamp(50 * static_cast<int>(std::floor(3.0 * s.height / 720.0 + 0.25)), 50, 300);
+  mjr_makeContext(m, &context_, font);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN)
     throw std::runtime_error("MuJoCo: no offscreen framebuffer in this GL context");

@@ -9,11 +9,14 @@ add_library(sticky_scenario STATIC
   results.cpp
   run.cpp
   scenario_file.cpp
+  scene_export.cpp
   scene_overlay.cpp
   scripted_operator.cpp
   teleop_run.cpp
   text_output.cpp
+  trace_header.cpp
   towel.cpp
+  verdict_overlay.cpp
   video_out.cpp
 )
 target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)

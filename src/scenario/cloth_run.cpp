@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -14,7 +15,10 @@
 #include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
+#include "scenario/scene_export.h"
 #include "scenario/text_output.h"
+#include "scenario/trace_header.h"
+#include "scenario/verdict_overlay.h"
 #include "scenario/render_scene.h"
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
@@ -44,6 +48,16 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
 
   // Rendering, only when a video is asked for: MuJoCo draws the floor and shapes,
   // the cloth comes as meshes in the overlay.
+  if (!opt.save_scene_path.empty()) {
+    std::ofstream out(opt.save_scene_path);
+    out << "<!-- sticky: the backdrop of cloth scenario " << def.name
+        << " (floor, shapes, lights). The cloth is sticky's own Verlet cloth, not a MuJoCo body: it is not"
+           " in this file. -->\n"
+        << withCamera(clothRenderXml(def.scene), def.camera);
+    if (!out) throw std::runtime_error("cannot write " + opt.save_scene_path);
+    std::fprintf(stderr, "sticky: %s holds the backdrop only: the cloth is sticky's own, not MuJoCo's\n",
+                 opt.save_scene_path.c_str());
+  }
   teleop::ModelPtr render_model;
   teleop::DataPtr render_data;
   std::unique_ptr<VideoOut> video;
@@ -54,7 +68,10 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     video = std::make_unique<VideoOut>(render_model.get(), opt, def.camera);
   }
   std::unique_ptr<std::ostream> trace;
-  if (!opt.trace_path.empty()) trace = openTextOutput(opt.trace_path, "trace");
+  if (!opt.trace_path.empty()) {
+    trace = openTextOutput(opt.trace_path, "trace");
+    *trace << traceHeader(def, nullptr) << '\n';
+  }
 
   CriteriaEval eval(def.criteria);
   const MeasureFn measure_now = [&](const Criterion& c) {
@@ -107,15 +124,20 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     }
     if (video && video->due(t)) {
       visibleTrianglesByCloth(app, tris);
-      video->frame(render_data.get(), clothOverlay(app, tris));
+      video->frame(render_data.get(), withName(clothOverlay(app, tris), def.name));
     }
     if (k == n_frames) break;
     // 3. simulate one frame
     app.step();
     progress.update(t + dt, def.time_limit_s);
   }
+  std::vector<CriterionResult> judged = eval.finish(measure_now);
+  if (video) {
+    visibleTrianglesByCloth(app, tris);
+    video->hold(render_data.get(), withVerdict(clothOverlay(app, tris), def.name, judged), kVerdictHoldS);
+  }
   const int frames = video ? video->close() : 0;
-  return finishRun(def, eval.finish(measure_now), static_cast<double>(n_frames) * dt, frames, wall0);
+  return finishRun(def, std::move(judged), static_cast<double>(n_frames) * dt, frames, wall0);
 }
 
 }  // namespace sticky::scenario

@@ -12,7 +12,7 @@ struct RunOptions {
   int width = 1280, height = 720, fps = 30;
   bool shadows = true;        // --no-shadows: about 3x faster frames on a software renderer
   std::string trace_path;     // --trace: JSON lines, one per control step / cloth frame
-  std::string save_scene_path;  // --save-scene: the composed MJCF (teleop)
+  std::string save_scene_path;  // --save-scene: the composed MJCF posed at the start (teleop), the backdrop (cloth)
   ProgressMode progress = ProgressMode::off;  // progress on stderr (progress.h)
 };
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <memory>
 #include <stdexcept>
 
@@ -11,7 +12,10 @@
 #include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
+#include "scenario/scene_export.h"
 #include "scenario/text_output.h"
+#include "scenario/trace_header.h"
+#include "scenario/verdict_overlay.h"
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
 #include "scenario/towel.h"
@@ -60,6 +64,9 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   if (!opt.save_scene_path.empty()) {
     std::string err;
     if (!app.saveScene(opt.save_scene_path, &err)) throw std::runtime_error("cannot save scene: " + err);
+    std::stringstream xml;
+    xml << std::ifstream(opt.save_scene_path).rdbuf();
+    std::ofstream(opt.save_scene_path) << withStartPoseAndCamera(xml.str(), m, app.data(), def.camera);
   }
   mj_forward(m, app.data());
   std::map<std::string, ObjectStart> start;
@@ -122,30 +129,43 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
 
   std::unique_ptr<VideoOut> video;
   if (!opt.video_path.empty()) video = std::make_unique<VideoOut>(const_cast<mjModel*>(m), opt, def.camera);
+  // The goals drawn in the video: a square of the tolerance around each object goal,
+  // at the object's start height.
+  std::vector<render::Overlay::Rect> goals;
+  for (const Criterion& c : def.criteria)
+    if (c.measure == "object_goal_distance" && start.count(c.object))
+      goals.push_back({{c.goal[0], c.goal[1], start.at(c.object).pos[2]}, c.max.value_or(0.02), c.max.value_or(0.02),
+                       {0.2f, 1.0f, 0.4f, 1.0f}});
+  touch::TouchFrame latest;
+  // What the video shows now: the app's overlay, the scenario's name, the goals, the towel.
+  auto overlayNow = [&] {
+    render::Overlay ov = withName(teleopOverlay(app, latest), def.name);
+    ov.regions.insert(ov.regions.end(), goals.begin(), goals.end());
+    if (towel) {
+      render::MeshView mv;
+      mv.xyz = towel->world().state.x.data();
+      mv.n_vertices = static_cast<int>(towel->world().state.x.size() / 3);
+      mv.tri = towel->world().model.tris.data();
+      mv.n_triangles = towel->world().model.triangles();
+      mv.front = {0.25f, 0.55f, 0.85f, 1};
+      mv.back = {0.16f, 0.36f, 0.55f, 1};
+      ov.meshes.push_back(mv);
+    }
+    return ov;
+  };
   std::unique_ptr<std::ostream> trace;
-  if (!opt.trace_path.empty()) trace = openTextOutput(opt.trace_path, "trace");
+  if (!opt.trace_path.empty()) {
+    trace = openTextOutput(opt.trace_path, "trace");
+    *trace << traceHeader(def, app.model()) << '\n';
+  }
 
   const double dt = s.ik.dt_s;
   const long n_steps = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
   Progress progress(opt.progress, def.name);
-  touch::TouchFrame latest;
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * dt;
     eval.sample(t, measure);
-    if (video && video->due(t)) {
-      render::Overlay ov = teleopOverlay(app, latest);
-      if (towel) {
-        render::MeshView mv;
-        mv.xyz = towel->world().state.x.data();
-        mv.n_vertices = static_cast<int>(towel->world().state.x.size() / 3);
-        mv.tri = towel->world().model.tris.data();
-        mv.n_triangles = towel->world().model.triangles();
-        mv.front = {0.25f, 0.55f, 0.85f, 1};
-        mv.back = {0.16f, 0.36f, 0.55f, 1};
-        ov.meshes.push_back(mv);
-      }
-      video->frame(app.data(), ov);
-    }
+    if (video && video->due(t)) video->frame(app.data(), overlayNow());
     if (k == n_steps) break;
     // Input: every frame up to now; the control step sees the latest.
     bool fresh = false;
@@ -166,8 +186,10 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (any) tracker.max_ik_error = std::max(tracker.max_ik_error, ik.error_m);
     progress.update(t + dt, def.time_limit_s);
   }
+  std::vector<CriterionResult> judged = eval.finish(measure);
+  if (video) video->hold(app.data(), withVerdict(overlayNow(), def.name, judged), kVerdictHoldS);
   const int frames = video ? video->close() : 0;
-  RunResult r = finishRun(def, eval.finish(measure), static_cast<double>(n_steps) * dt, frames, wall0);
+  RunResult r = finishRun(def, std::move(judged), static_cast<double>(n_steps) * dt, frames, wall0);
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;
   return r;
 }

@@ -34,6 +34,11 @@ void VideoOut::frame(const mjData* d, const render::Overlay& overlay) {
   next_t_s_ += period_s_;
 }
 
+void VideoOut::hold(const mjData* d, const render::Overlay& overlay, double seconds) {
+  const int n = static_cast<int>(seconds / period_s_ + 0.5);
+  for (int i = 0; i < n; ++i) frame(d, overlay);
+}
+
 int VideoOut::close() {
   writer_.close();
   return writer_.frames();

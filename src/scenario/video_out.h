@@ -26,6 +26,8 @@ class VideoOut {
   bool due(double t_s) const { return t_s >= next_t_s_ - 1e-9; }
   // Renders state d with the overlay, encodes it and advances the clock.
   void frame(const mjData* d, const render::Overlay& overlay);
+  // Holds state d under `overlay` for `seconds` of frames (the closing verdict).
+  void hold(const mjData* d, const render::Overlay& overlay, double seconds);
   // Finishes the file; returns the number of frames written.
   int close();
 

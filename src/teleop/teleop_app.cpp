@@ -74,7 +74,7 @@ void TeleopApp::run(touch::TouchSource& source, double max_time_s, std::ostream*
 }
 
 std::string TeleopApp::traceLine() const {
-  using nlohmann::json;
+  using json = nlohmann::ordered_json;  // keys in the documented order, "t" first
   json j;
   j["t"] = t_s_;
   j["qpos"] = std::vector<double>(d_->qpos, d_->qpos + m_->nq);

@@ -1,6 +1,7 @@
 // Running scenarios: determinism by bytes, and real MP4s checked with ffprobe.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -12,6 +13,8 @@
 #include <mujoco/mujoco.h>
 
 #include "scenario/run.h"
+#include "scenario/trace_header.h"
+#include "scenario/verdict_overlay.h"
 #include "scenario/scenario_file.h"
 
 using namespace sticky::scenario;
@@ -52,8 +55,8 @@ TEST_CASE("runs: a video has the right frame count and size (ffprobe)", "[scenar
   o.height = 180;
   o.fps = 10;
   const RunResult r = runScenario(def, o);
-  // One frame at t = 0 and one every 1/fps up to the time limit.
-  const int expected = static_cast<int>(def.time_limit_s * o.fps + 1e-9) + 1;
+  // One frame at t = 0 and one every 1/fps up to the time limit, then the verdict held.
+  const int expected = static_cast<int>(def.time_limit_s * o.fps + 1e-9) + 1 + static_cast<int>(kVerdictHoldS * o.fps + 0.5);
   CHECK(r.video_frames == expected);
   const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                           "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + o.video_path;
@@ -78,15 +81,34 @@ TEST_CASE("runs: teleop trace tips are MuJoCo's sites for the trace's qpos in th
   mjModel* m = mj_loadXML(o.save_scene_path.c_str(), nullptr, err, sizeof err);
   REQUIRE(m);
   mjData* d = mj_makeData(m);
+  // The saved scene opens posed: a "start" keyframe, and the scenario's camera as the free camera.
+  REQUIRE(m->nkey == 1);
+  CHECK(std::string(mj_id2name(m, mjOBJ_KEY, 0)) == "start");
+  for (int k = 0; k < 3; ++k) CHECK(m->stat.center[k] == Approx(def.camera.lookat[static_cast<size_t>(k)]));
+  CHECK(1.5 * m->stat.extent == Approx(def.camera.distance));
+  CHECK(m->vis.global.azimuth == Approx(def.camera.azimuth_deg));
+  std::vector<double> key(m->key_qpos, m->key_qpos + m->nq);
   std::ifstream in(o.trace_path);
   std::string line;
   int lines = 0;
-  double worst = 0;
+  double worst = 0, key_to_first_step = 0;
+  // The header names every qpos entry by the saved scene's joints.
+  REQUIRE(std::getline(in, line));
+  const auto header = nlohmann::json::parse(line);
+  CHECK(header.at("header") == "sticky trace");
+  const auto names = header.at("qpos").get<std::vector<std::string>>();
+  REQUIRE(static_cast<int>(names.size()) == m->nq);
+  CHECK(names == qposNames(m));
+  CHECK(std::find(names.begin(), names.end(), "joint0") == names.end());  // every joint has its name
   while (std::getline(in, line)) {
+    CHECK(line.rfind("{\"t\":", 0) == 0);  // a step line starts with its time
     const auto j = nlohmann::json::parse(line);
     const auto q = j.at("qpos").get<std::vector<double>>();
     REQUIRE(static_cast<int>(q.size()) == m->nq);
     for (int i = 0; i < m->nq; ++i) d->qpos[i] = q[static_cast<size_t>(i)];
+    if (lines == 0)
+      for (int i = 0; i < m->nq; ++i)
+        key_to_first_step = std::max(key_to_first_step, std::fabs(q[static_cast<size_t>(i)] - key[static_cast<size_t>(i)]));
     mj_kinematics(m, d);
     for (const auto& [finger, p] : j.at("tips").items()) {
       static const std::map<std::string, std::string> kSite = {
@@ -98,10 +120,29 @@ TEST_CASE("runs: teleop trace tips are MuJoCo's sites for the trace's qpos in th
     ++lines;
   }
   CHECK(lines == 75);  // one per 50 Hz control step
+  CHECK(key_to_first_step < 0.05);  // one 20 ms control step from the key's pose (rad, m)
   CHECK(worst < 1e-9);  // the same computation on the same numbers, through a text file
   mj_deleteData(d);
   mj_deleteModel(m);
   std::remove(o.trace_path.c_str());
+  std::remove(o.save_scene_path.c_str());
+}
+
+TEST_CASE("runs: a cloth scenario's saved scene is its backdrop, with the camera, and says so", "[scenario][cloth]") {
+  const ScenarioDef def = loadScenario(kDir + "cloth/drape.yaml");
+  RunOptions o;
+  o.save_scene_path = "test_cloth_scene.xml";
+  runScenario(def, o);
+  std::ifstream in(o.save_scene_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK_THAT(text.str(), Catch::Contains("not a MuJoCo body"));
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(o.save_scene_path.c_str(), nullptr, err, sizeof err);
+  REQUIRE(m);
+  CHECK(m->ngeom >= 2);  // the floor and the scene's sphere
+  CHECK(m->stat.center[0] == Approx(def.camera.lookat[0]));
+  mj_deleteModel(m);
   std::remove(o.save_scene_path.c_str());
 }
 
