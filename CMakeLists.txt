@@ -31,6 +31,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 
 # ---- Modules: app -> live -> scenario -> {teleop, cloth, render} -> touch -------------
+add_subdirectory(src/data)
 add_subdirectory(src/touch)
 add_subdirectory(src/cloth)
 add_subdirectory(src/teleop)

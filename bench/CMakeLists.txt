@@ -17,5 +17,5 @@ target_link_libraries(sticky_bench PRIVATE sticky_cloth mujoco::mujoco)
 find_package(orocos_kdl REQUIRED)  # Debian liborocos-kdl-dev: the IK suite's peer
 target_link_libraries(sticky_bench PRIVATE sticky_teleop ${orocos_kdl_LIBRARIES})
 target_link_libraries(sticky_bench PRIVATE sticky_render sticky_scenario)
-target_compile_definitions(sticky_bench PRIVATE STICKY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(sticky_bench PRIVATE sticky_data)
 sticky_target(sticky_bench)

@@ -47,9 +47,13 @@ const std::vector<Suite>& suites();
 double medianTimeUs(const std::function<void()>& fn, int reps, int warmup = 3);
 
 // Row writers. JSON: one object per line (.jsonl style); CSV with a header line.
+// A row as one JSON object: the Row fields, "params" (the key=value words of
+// `settings` as fields, numbers as numbers), sticky_version and sticky_commit.
 std::string rowToJson(const Row& r);
-void writeJsonLines(const std::string& path, const std::vector<Row>& rows);
-void writeCsv(const std::string& path, const std::vector<Row>& rows);
+// The writers; path "-" is standard output.
+void writeJsonArray(const std::string& path, const std::vector<Row>& rows);  // --json: one JSON document
+void writeJsonLines(const std::string& path, const std::vector<Row>& rows);  // --jsonl: one row a line
+void writeCsv(const std::string& path, const std::vector<Row>& rows);        // numbers at full precision
 // A fixed-width table for the terminal.
 std::string formatTable(const std::vector<Row>& rows);
 

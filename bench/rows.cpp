@@ -1,7 +1,9 @@
 // Timing helper and writers for bench rows.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -42,6 +44,46 @@ std::string machineDescription() {
   return buf;
 }
 
+namespace {
+
+// The key=value words of a settings text as JSON fields (numbers when the whole
+// value reads as one); other words stay only in the text.
+nlohmann::ordered_json settingsParams(const std::string& settings) {
+  nlohmann::ordered_json p = nlohmann::ordered_json::object();
+  std::istringstream words(settings);
+  for (std::string w; words >> w;) {
+    const size_t eq = w.find('=');
+    if (eq == std::string::npos || eq == 0) continue;
+    const std::string key = w.substr(0, eq), value = w.substr(eq + 1);
+    char* end = nullptr;
+    const long long n = std::strtoll(value.c_str(), &end, 10);
+    if (!value.empty() && *end == '\0') {
+      p[key] = n;  // an integer stays one
+      continue;
+    }
+    const double v = std::strtod(value.c_str(), &end);
+    if (!value.empty() && *end == '\0') p[key] = v;
+    else p[key] = value;
+  }
+  return p;
+}
+
+// A text output: the file, or standard output for "-".
+class Output {
+ public:
+  explicit Output(const std::string& path) {
+    if (path == "-") return;
+    file_.open(path);
+    if (!file_) throw std::runtime_error("cannot write " + path);
+  }
+  std::ostream& stream() { return file_.is_open() ? static_cast<std::ostream&>(file_) : std::cout; }
+
+ private:
+  std::ofstream file_;
+};
+
+}  // namespace
+
 std::string rowToJson(const Row& r) {
   nlohmann::ordered_json j;
   j["suite"] = r.suite;
@@ -54,16 +96,23 @@ std::string rowToJson(const Row& r) {
   j["error"] = r.error;
   j["error_unit"] = r.error_unit;
   j["settings"] = r.settings;
+  j["params"] = settingsParams(r.settings);
   j["machine"] = r.machine;
   j["sticky_version"] = kVersion;
   j["sticky_commit"] = kGitCommit;
   return j.dump();
 }
 
+void writeJsonArray(const std::string& path, const std::vector<Row>& rows) {
+  Output out(path);
+  out.stream() << "[\n";
+  for (size_t i = 0; i < rows.size(); ++i) out.stream() << rowToJson(rows[i]) << (i + 1 < rows.size() ? ",\n" : "\n");
+  out.stream() << "]\n";
+}
+
 void writeJsonLines(const std::string& path, const std::vector<Row>& rows) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  for (const Row& r : rows) out << rowToJson(r) << '\n';
+  Output out(path);
+  for (const Row& r : rows) out.stream() << rowToJson(r) << '\n';
 }
 
 static std::string csvField(const std::string& s) {
@@ -74,8 +123,9 @@ static std::string csvField(const std::string& s) {
 }
 
 void writeCsv(const std::string& path, const std::vector<Row>& rows) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  Output file(path);
+  std::ostream& out = file.stream();
+  out.precision(17);  // doubles read back exactly
   out << "suite,case,impl,size,iterations,time_us,sim_s,error,error_unit,settings,machine,sticky_version,sticky_commit\n";
   for (const Row& r : rows) {
     out << csvField(r.suite) << ',' << csvField(r.case_name) << ',' << csvField(r.impl) << ','

@@ -8,19 +8,17 @@
 #include <filesystem>
 
 #include "bench/bench.h"
+#include "data/data_dir.h"
 #include "scenario/run.h"
 #include "scenario/scenario_file.h"
 
-#ifndef STICKY_SOURCE_DIR
-#define STICKY_SOURCE_DIR "."
-#endif
 
 namespace sticky::bench {
 
 std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(std::string(STICKY_SOURCE_DIR) + "/scenarios"))
+  for (const auto& e : fs::recursive_directory_iterator(dataPath("scenarios")))
     if (e.path().extension() == ".yaml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   const int seeds = opt.quick ? 1 : 20;
@@ -31,8 +29,10 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
     int failed = 0;
     double sim = 0;
     std::string name;
+    size_t drawn = 0;  // values drawn from the seed: 0 means every seed gives the same run
     for (int seed = 0; seed < seeds; ++seed) {
       const auto def = scenario::loadScenario(f, seed);
+      drawn = def.values.size();
       const auto r = scenario::runScenario(def, {});
       wall.push_back(r.wall_time_s * 1e6);
       failed += r.success ? 0 : 1;
@@ -51,7 +51,7 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
     row.error = static_cast<double>(failed) / seeds;
     row.error_unit = "failure rate";
     char buf[128];
-    std::snprintf(buf, sizeof buf, "rtf=%.1f seeds=0..%d", sim / (row.time_us * 1e-6), seeds - 1);
+    std::snprintf(buf, sizeof buf, "rtf=%.1f seeds=0..%d random=%zu", sim / (row.time_us * 1e-6), seeds - 1, drawn);
     row.settings = buf;
     rows.push_back(row);
     if (opt.quick) continue;

@@ -46,6 +46,12 @@ def cloth_plot(rows, out):
         # of this size is both faster and more accurate): the settings worth picking.
         pts = ax.plot([r["time_us"] for r in rs], [max(r["error"], 1e-6) for r in rs], "o", ms=4,
                       label=f"sticky {size}x{size}")
+        # Which setting each point is: its iterations and, when not 1, its substeps.
+        for r in rs:
+            sub_steps = settings_dict(r).get("substeps", "1")
+            label = f"{r['iterations']}it" + (f"x{sub_steps}s" if sub_steps != "1" else "")
+            ax.annotate(label, (r["time_us"], max(r["error"], 1e-6)), textcoords="offset points",
+                        xytext=(3, 3), fontsize=6, color=pts[0].get_color())
         front, best = [], float("inf")
         for r in sorted(rs, key=lambda r: r["time_us"]):
             if r["error"] < best:
@@ -62,7 +68,7 @@ def cloth_plot(rows, out):
     ax.set_yscale("log")
     ax.set_xlabel("time per 1/60 s frame (us, median)")
     ax.set_ylabel("max stretch of a hanging curtain (fraction)")
-    ax.set_title("Cloth: speed against error (lower left is better)")
+    ax.set_title("Cloth: speed against error (lower left is better; labels: iterations x substeps)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
@@ -224,14 +230,22 @@ def scenario_plot(rows, out):
     if not rs:
         return False
     video = {r["case"]: r for r in rows if r["suite"] == "scenarios" and r["impl"] == "sticky+video"}
-    names = [r["case"] for r in rs]
+    # A scenario that draws nothing from its seed (random=0) gives the same run on
+    # every seed: it is one sample, whatever the number of seeds run.
+    def runs(r):
+        return 1 if settings_dict(r).get("random") == "0" else r["iterations"]
+    names = [f"{r['case']} ({'1 run, deterministic' if runs(r) == 1 else str(runs(r)) + ' seeds'})" for r in rs]
+    video_label = "with video"
+    if video:
+        v = settings_dict(next(iter(video.values())))
+        video_label = f"with {v.get('video', '?')} video, shadows {v.get('shadows', '?')}"
     ys = list(range(len(rs)))
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 0.3 * len(rs) + 1.5), sharey=True)
     a1.barh([y + 0.2 for y in ys], [scenario_rtf(r) for r in rs], height=0.4, color="tab:blue",
             label="headless")
     if video:
-        a1.barh([y - 0.2 for y in ys], [scenario_rtf(video[n]) if n in video else 0 for n in names],
-                height=0.4, color="tab:orange", label="with 640x360 video")
+        a1.barh([y - 0.2 for y in ys], [scenario_rtf(video[r["case"]]) if r["case"] in video else 0 for r in rs],
+                height=0.4, color="tab:orange", label=video_label)
     a1.axvline(1, color="k", lw=0.8)
     a1.axvline(10, color="k", lw=0.8, ls=":")
     a1.set_xscale("log")
@@ -243,6 +257,12 @@ def scenario_plot(rows, out):
     a2.axvline(0.9, color="k", lw=0.8, ls=":")
     a2.set_xlim(0, 1)
     a2.set_xlabel("success rate over the seeds run")
+    for y, r in zip(ys, rs):
+        ok = round((1 - r["error"]) * r["iterations"])
+        a2.annotate("1/1" if runs(r) == 1 and ok == r["iterations"] else
+                    ("0/1" if runs(r) == 1 and ok == 0 else f"{ok}/{r['iterations']}"),
+                    (0.02, y), va="center", fontsize=7, color="white")
+    fig.suptitle(f"Scenarios: real-time factor and success ({len(rs)} scenarios)", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)

@@ -1,6 +1,7 @@
 // `sticky bench SUITE`: benchmark suites writing DESIGN.md bench rows.
 #include <cstdio>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "bench/bench.h"
 
@@ -10,7 +11,7 @@ namespace {
 
 struct BenchOptions {
   std::string suite;
-  std::string json_path;
+  std::string json_path, jsonl_path;
   std::string csv_path;
   bench::SuiteOptions suite_options;
 };
@@ -27,6 +28,8 @@ int runBench(const BenchOptions& o) {
                  o.suite.c_str(), known.c_str());
     return 2;
   }
+  // The human-readable table goes to stderr when stdout carries rows.
+  std::FILE* table = o.json_path == "-" || o.jsonl_path == "-" || o.csv_path == "-" ? stderr : stdout;
   std::vector<bench::Row> rows;
   for (const bench::Suite* s : chosen) {
     std::fprintf(stderr, "sticky bench: running %s%s\n", s->name.c_str(),
@@ -34,11 +37,12 @@ int runBench(const BenchOptions& o) {
     std::vector<bench::Row> r = s->run(o.suite_options);
     const std::string machine = bench::machineDescription();  // load as the suite ends
     for (bench::Row& row : r) row.machine = machine;
-    std::printf("%s", bench::formatTable(r).c_str());
-    std::fflush(stdout);
+    std::fprintf(table, "%s", bench::formatTable(r).c_str());
+    std::fflush(table);
     rows.insert(rows.end(), r.begin(), r.end());
   }
-  if (!o.json_path.empty()) bench::writeJsonLines(o.json_path, rows);
+  if (!o.json_path.empty()) bench::writeJsonArray(o.json_path, rows);
+  if (!o.jsonl_path.empty()) bench::writeJsonLines(o.jsonl_path, rows);
   if (!o.csv_path.empty()) bench::writeCsv(o.csv_path, rows);
   return 0;
 }
@@ -48,8 +52,12 @@ int runBench(const BenchOptions& o) {
 Runner addBench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   app.add_option("SUITE", o->suite, "cloth | cloth-stability | ik | touch | render | scenarios | all")->required();
-  app.add_option("--json", o->json_path, "write rows as JSON lines");
-  app.add_option("--csv", o->csv_path, "write rows as CSV");
+  app.add_option("--json", o->json_path, "write rows as one JSON array ('-': standard output)")
+      ->check(outputFileCheck());
+  app.add_option("--jsonl", o->jsonl_path, "write rows as JSON lines, one a line ('-': standard output)")
+      ->check(outputFileCheck());
+  app.add_option("--csv", o->csv_path, "write rows as CSV, numbers at full precision ('-': standard output)")
+      ->check(outputFileCheck());
   app.add_flag("--quick", o->suite_options.quick, "a short run (as in CI)");
   return [o] { return runBench(*o); };
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/input_options.h"
 #include "app/live_options.h"
@@ -108,14 +109,17 @@ Runner addLive(CLI::App& app) {
   addInputOptions(app, o->input);
   addSceneOptions(app, o->scene);
   app.add_flag("--no-window", o->no_window, "run headless even when a display exists");
-  app.add_option("--stats", o->stats_path, "write frame rate and input-to-photon latency to FILE.json at the end");
-  app.add_option("--info", o->info_path, "write the window size and the pad corners' pixels to FILE.json");
+  app.add_option("--stats", o->stats_path, "write frame rate and input-to-photon latency to FILE.json at the end")
+      ->check(outputFileCheck(false));
+  app.add_option("--info", o->info_path, "write the window size and the pad corners' pixels to FILE.json")
+      ->check(outputFileCheck(false));
   app.add_option("--bind", o->receiver.bind_address, "IPv4 address to listen on")->capture_default_str();
   app.add_option("--port", o->receiver.port, "UDP port")->check(CLI::Range(0, 65535))->capture_default_str();
   app.add_option("--allow", o->allow_csv, "accept packets only from these sender IPs (comma-separated)");
   app.add_option("--duration", o->duration_s, "stop after S seconds (default: run until Ctrl-C)")
       ->check(CLI::Range(0.0, 1e7));
-  app.add_option("--record", o->receiver.record_path, "record every received OSC message (TUIO, the mouse as TUIO source \"mouse\", hot-keys as /sticky/key) to FILE.osc (oscdump text)");
+  app.add_option("--record", o->receiver.record_path, "record every received OSC message (TUIO, the mouse as TUIO source \"mouse\", hot-keys as /sticky/key) to FILE.osc (oscdump text)")
+      ->check(outputFileCheck(false));
   app.add_option("--max-packet", o->receiver.max_packet_bytes, "drop UDP packets larger than N bytes")
       ->check(CLI::Range(64, 65536))
       ->capture_default_str();

@@ -22,14 +22,26 @@ struct ReplayOptions {
   InputOptions input;
   SceneOptions scene;
   std::string path;
+  double pace_hz = touch::tuio::kDefaultPaceHz;
 };
+
+// Reads the recording; warns when it had no time and was paced.
+touch::tuio::ReplayResult readReplay(const ReplayOptions& o) {
+  touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio, o.pace_hz);
+  if (r.paced)
+    std::fprintf(stderr,
+                 "sticky replay: warning: %s has no time tags (its bundles are stamped \"immediately\"): paced at "
+                 "%g Hz, one TUIO frame (fseq) per step; --pace HZ sets the rate\n",
+                 o.path.c_str(), o.pace_hz);
+  return r;
+}
 
 int runReplayApp(ReplayOptions& o) {
   const scenario::ScenarioDef def = loadLiveScene(o.scene, o.input.app_name);
   std::unique_ptr<live::LiveScene> scene;
   if (o.input.app_name == "cloth") scene = std::make_unique<live::ClothScene>(def);
   else scene = std::make_unique<live::TeleopScene>(def);
-  const touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio);
+  const touch::tuio::ReplayResult r = readReplay(o);
   const std::vector<live::KeyEvent> keys = live::readKeyEvents(o.path);
   Monitor monitor(o.input.frames_path, false);
   for (const auto& f : r.frames) monitor.onFrame(f);
@@ -51,7 +63,7 @@ int runReplay(ReplayOptions& o) {
     std::fprintf(stderr, "sticky replay: --video needs --app cloth or teleop\n");
     return 2;
   }
-  const touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio);
+  const touch::tuio::ReplayResult r = readReplay(o);
   Monitor monitor(o.input.frames_path, !o.input.quiet);
   for (const auto& f : r.frames) monitor.onFrame(f);
   monitor.flush();
@@ -66,6 +78,10 @@ Runner addReplay(CLI::App& app) {
   app.add_option("FILE", o->path, "recording: sticky's --record output or an oscdump capture")
       ->required()
       ->check(CLI::ExistingFile);
+  app.add_option("--pace", o->pace_hz,
+                 "frames per second for a recording without time tags (bundles stamped \"immediately\")")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
   addInputOptions(app, o->input);
   addSceneOptions(app, o->scene);
   return [o] { return runReplay(*o); };

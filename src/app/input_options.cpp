@@ -1,13 +1,16 @@
 #include "app/input_options.h"
 
+#include "app/cli_checks.h"
+
 namespace sticky::app {
 
 void addInputOptions(CLI::App& app, InputOptions& o) {
   app.add_option("--app", o.app_name, "application fed by the touches")
       ->check(CLI::IsMember({"cloth", "teleop", "monitor"}))
       ->capture_default_str();
-  app.add_option("--frames", o.frames_path, "write every touch frame as a JSON line to FILE.jsonl");
-  app.add_option("--video", o.video_path, "render the session to FILE.mp4");
+  app.add_option("--frames", o.frames_path, "write every touch frame as a JSON line to FILE.jsonl")
+      ->check(outputFileCheck(false));
+  app.add_option("--video", o.video_path, "render the session to FILE.mp4")->check(outputFileCheck(false));
   app.add_option("--touch-timeout", o.tuio.touch_timeout_s,
                  "seconds without traffic from a sender after which its touches are removed")
       ->check(CLI::Range(0.0, 3600.0))

@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include "app/commands.h"
+#include "data/data_dir.h"
 #include "touch/input_error.h"
 #include "version/version.h"
 
@@ -24,6 +25,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   app.footer("With no subcommand: the default demo (the pill-bottle pick-and-place scenario, video in out/demo.mp4).\n"
              "Reference: docs/cli.md; output formats: docs/formats.md.");
+  std::string data_dir;
+  app.add_option("--data-dir", data_dir,
+                 "folder holding models/ and scenarios/ (default: $STICKY_DATA, an install's share/sticky, else "
+                 "the source tree); before the subcommand")
+      ->check(CLI::ExistingDirectory);
   std::map<CLI::App*, sticky::app::Runner> runners;
   auto add = [&](const char* name, const char* help, sticky::app::Runner (*fn)(CLI::App&)) {
     CLI::App* sub = app.add_subcommand(name, help);
@@ -47,6 +53,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
+  if (!data_dir.empty()) sticky::setDataDir(data_dir);
   try {
     for (const auto& [sub, run] : runners)
       if (sub->parsed()) return run();

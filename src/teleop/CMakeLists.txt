@@ -11,6 +11,5 @@ add_library(sticky_teleop STATIC
 target_include_directories(sticky_teleop PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_teleop
   PUBLIC mujoco::mujoco Eigen3::Eigen sticky_touch
-  PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(sticky_teleop PRIVATE STICKY_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  PRIVATE nlohmann_json::nlohmann_json sticky_data)
 sticky_target(sticky_teleop)

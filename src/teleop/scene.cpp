@@ -6,13 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#ifndef STICKY_MODELS_DIR
-#define STICKY_MODELS_DIR "models"
-#endif
+#include "data/data_dir.h"
 
 namespace sticky::teleop {
 
-std::string defaultModelsDir() { return STICKY_MODELS_DIR; }
+std::string defaultModelsDir() { return dataPath("models"); }
 
 namespace {
 

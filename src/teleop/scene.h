@@ -13,7 +13,8 @@
 
 namespace sticky::teleop {
 
-// The models directory of the source tree (compile definition STICKY_MODELS_DIR).
+// The models directory: dataPath("models") (data/data_dir.h: --data-dir, STICKY_DATA,
+// an install's share/sticky, else the source tree).
 std::string defaultModelsDir();
 
 // One object piece, models/objects/<name>.xml, placed with its footprint centre at pos.

@@ -77,4 +77,15 @@ expect_rc 2 "$sticky" sweep a/t.yaml --seeds 3..1
 expect_rc 2 "$sticky" sweep a/t.yaml --seeds 0..1 --shard 4/4
 expect_rc 0 "$sticky" run a/t.yaml --results -
 python3 -c "import json,sys; json.loads(open('out.txt').read())" || fail "--results - is not JSON on stdout"
+# 6. A trace: a header line naming the columns, then lines starting with "t".
+expect_rc 0 "$sticky" run a/t.yaml --trace tr.jsonl
+head -1 tr.jsonl | grep -q '^{"header":"sticky trace","app":"cloth",.*"measures":\["centroid_error","finite","fingers"\]' ||
+  fail "trace header: $(head -1 tr.jsonl)"
+[ "$(tail -n +2 tr.jsonl | grep -vc '^{"t":')" = 0 ] || fail "a trace line does not start with t"
+# 7. Progress without a terminal: run reports simulated time in 10% steps, sweep runs done with an ETA.
+expect_rc 0 "$sticky" run a/t.yaml
+[ "$(grep -c 'simulated (.*%), .* elapsed, ETA' err.txt)" -ge 5 ] || fail "run progress: $(cat err.txt)"
+grep -q '100%' err.txt || fail "run progress never reached 100%"
+expect_rc 0 "$sticky" sweep a/t.yaml --seeds 0..9 --results-dir p
+[ "$(grep -c 'runs done (.* passed, 0 resumed), .* elapsed, ETA' err.txt)" = 10 ] || fail "sweep progress: $(cat err.txt)"
 echo "test_sweep: all checks passed"

@@ -9,6 +9,7 @@
 #include "touch/io/track_yaml.h"
 #include "touch/tuio/osc.h"
 #include "touch/tuio/oscdump_format.h"
+#include "touch/tuio/replay.h"
 #include "touch/tuio/tuio_tracker.h"
 
 using namespace sticky;
@@ -83,6 +84,48 @@ TEST_CASE("oscdump: every line written is sendable by oscsendfile (no spaces in 
   CHECK(line == "eec9e367.00000000 /tuio/2Dcur ss \"source\" \"my_tracker@host\"");
   const OscMessage empty{"/sticky/x", {}};
   CHECK(formatOscdumpLine(tag, empty) == "eec9e367.00000000 /sticky/x");  // no trailing space
+}
+
+namespace {
+// Three TUIO frames as oscdump prints bundles a sender stamped "immediately" (or,
+// with `timed`, 0.5 s apart): one touch moving right, then all up.
+std::string writeCapture(const std::string& path, bool timed) {
+  std::ofstream out(path);
+  for (int k = 0; k < 3; ++k) {
+    static const char* kTimed[] = {"eec9e367.00000000", "eec9e367.80000000", "eec9e368.00000000"};
+    const std::string tt = timed ? kTimed[k] : "00000000.00000001";
+    if (k < 2) {
+      out << tt << " /tuio/2Dcur si \"alive\" 1\n";
+      out << tt << " /tuio/2Dcur sifffff \"set\" 1 " << 0.25 + 0.25 * k << " 0.5 0 0 0\n";
+    } else {
+      out << tt << " /tuio/2Dcur s \"alive\"\n";
+    }
+    out << tt << " /tuio/2Dcur si \"fseq\" " << k + 1 << "\n";
+  }
+  return path;
+}
+}  // namespace
+
+TEST_CASE("replay: a capture stamped \"immediately\" is paced, one TUIO frame per 1/HZ", "[touch][oscdump]") {
+  const std::string path = writeCapture("test_immediate.osc", false);
+  auto r = replayFile(path, {});
+  CHECK(r.paced);
+  REQUIRE(r.frames.size() == 3);
+  CHECK(r.frames[0].t_s == 0.0);
+  CHECK(r.frames[1].t_s == Approx(1.0 / kDefaultPaceHz));
+  CHECK(r.frames[2].t_s == Approx(2.0 / kDefaultPaceHz));
+  CHECK(r.frames[2].touches.empty());
+  r = replayFile(path, {}, 10.0);
+  REQUIRE(r.frames.size() == 3);
+  CHECK(r.frames[2].t_s == Approx(0.2));
+  // A capture with real time tags keeps its own times.
+  writeCapture(path, true);
+  r = replayFile(path, {});
+  CHECK_FALSE(r.paced);
+  REQUIRE(r.frames.size() == 3);
+  CHECK(r.frames[1].t_s == Approx(0.5));
+  CHECK(r.frames[2].t_s == Approx(1.0));
+  std::remove(path.c_str());
 }
 
 TEST_CASE("oscdump: the text oscdump itself prints is read", "[touch][oscdump]") {

@@ -9,10 +9,34 @@
 
 namespace sticky::touch::tuio {
 
+namespace {
+
+// Whether any message but /sticky/start carries a real time tag (a cheap first pass:
+// the tag is the line's first token).
+bool hasRealTimeTags(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, error;
+  while (std::getline(in, line)) {
+    if (line.find("/sticky/start") != std::string::npos) continue;
+    const auto p = parseOscdumpLine(line, error);
+    if (p && p->tag && *p->tag > kImmediate) return true;
+  }
+  return false;
+}
+
+bool isFseq(const OscMessage& m) {
+  return m.path.rfind("/tuio/", 0) == 0 && !m.args.empty() && m.args[0].isString() && m.args[0].s == "fseq";
+}
+
+}  // namespace
+
 void readRecording(const std::string& path,
-                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn) {
+                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn, double pace_hz,
+                   bool* paced) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "cannot open recording");
+  const bool pace = !hasRealTimeTags(path) && pace_hz > 0;
+  if (paced) *paced = pace;
   std::optional<TimeTag> start;
   double t = 0;
   std::string line;
@@ -33,10 +57,11 @@ void readRecording(const std::string& path,
       t = std::max(t, timeTagDiff(*parsed->tag, *start));
     }
     if (!fn(t, parsed->message, lineno)) return;
+    if (pace && isFseq(parsed->message)) t += 1.0 / pace_hz;
   }
 }
 
-ReplayResult replayFile(const std::string& path, const TuioSettings& settings) {
+ReplayResult replayFile(const std::string& path, const TuioSettings& settings, double pace_hz) {
   TuioTracker tracker(settings);
   ReplayResult out;
   std::string sender = "replay";
@@ -57,7 +82,7 @@ ReplayResult replayFile(const std::string& path, const TuioSettings& settings) {
     }
     tracker.handle(sender, t, m);
     return true;
-  });
+  }, pace_hz, &out.paced);
   out.end_s = ended ? t_last : t_last + settings.touch_timeout_s;
   if (!ended) tracker.expire(out.end_s);
   out.frames = tracker.takeFrames();

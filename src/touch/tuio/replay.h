@@ -11,26 +11,35 @@
 
 namespace sticky::touch::tuio {
 
+// The rate at which a capture without any time (every bundle stamped "immediately",
+// as most TUIO senders do) is paced: one TUIO frame (an fseq message) per 1/60 s,
+// the rate of common trackers (TuioPad, TUIOdroid, reacTIVision at 60 fps).
+constexpr double kDefaultPaceHz = 60;
+
 // Reads a recording line by line, on the session clock every reader must share:
 // seconds from the /sticky/start tag if present, else from the first real time tag; a
 // message tagged "immediately" (or 0) takes the previous message's time; time never
-// runs backwards. Calls fn(t_s, message, line) for every message but /sticky/start;
-// fn returns false to stop. Throws sticky::InputError (file, line, field) on a line
-// that is not oscdump text.
+// runs backwards. A file with no real time tag at all is paced instead: time advances
+// 1/pace_hz after each TUIO fseq message (*paced is set when given). Calls
+// fn(t_s, message, line) for every message but /sticky/start; fn returns false to
+// stop. Throws sticky::InputError (file, line, field) on a line that is not oscdump
+// text.
 void readRecording(const std::string& path,
-                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn);
+                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn,
+                   double pace_hz = kDefaultPaceHz, bool* paced = nullptr);
 
 struct ReplayResult {
   std::vector<TouchFrame> frames;
   TuioStats stats;
-  double end_s = 0;  // session length: /sticky/end, else last message + touch timeout
+  double end_s = 0;     // session length: /sticky/end, else last message + touch timeout
+  bool paced = false;   // the file had no time: frames paced at pace_hz (readRecording)
 };
 
 // Reads and replays `path`. Throws sticky::InputError (file, line, field) on a
 // line that is not oscdump text. Times: from the /sticky/start tag if present,
 // else from the first real time tag; a message tagged "immediately" (or 0, as
 // oscdump prints bundles sent without a time) takes the previous message's time.
-ReplayResult replayFile(const std::string& path, const TuioSettings& settings);
+ReplayResult replayFile(const std::string& path, const TuioSettings& settings, double pace_hz = kDefaultPaceHz);
 
 // A TouchSource over a replayed recording.
 class ReplaySource : public TouchSource {
