@@ -24,6 +24,11 @@ struct MeshView {
   Rgba front{0.85f, 0.35f, 0.25f, 1.0f};
   Rgba back{0.55f, 0.20f, 0.15f, 1.0f};
   float z_offset = 0;  // drawn this far above its positions (display layering), m
+  // Each vertex is drawn this far behind its front side (against its normal), m:
+  // where a cloth folds onto itself the two layers face opposite ways, so they are
+  // drawn 2 x fold_gap apart instead of z-fighting. Assumes the front faces up
+  // where the cloth lies flat (counter-clockwise triangles seen from above).
+  float fold_gap = 0.001f;
 };
 
 struct Overlay {

@@ -198,8 +198,12 @@ void SceneRenderer::drawMeshes(const Overlay& ov) {
           t[2] >= mv.n_vertices)
         continue;
       for (int j = 0; j < 3; ++j) {
-        glNormal3fv(&normals_[3 * static_cast<size_t>(t[j])]);
-        glVertex3fv(mv.xyz + 3 * t[j]);
+        const float* n = &normals_[3 * static_cast<size_t>(t[j])];
+        const float* p = mv.xyz + 3 * t[j];
+        const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        const float s = len > 0 ? mv.fold_gap / len : 0.0f;
+        glNormal3fv(n);
+        glVertex3f(p[0] - s * n[0], p[1] - s * n[1], p[2] - s * n[2]);
       }
     }
     glEnd();

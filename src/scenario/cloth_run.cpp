@@ -124,7 +124,12 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     }
     if (video && video->due(t)) {
       visibleTrianglesByCloth(app, tris);
-      video->frame(render_data.get(), withName(clothOverlay(app, tris), def.name));
+      render::Overlay ov = clothOverlay(app, tris);
+      char status[96];  // as the live and replay windows show them: time and fingers
+      std::snprintf(status, sizeof status, "%.2f s\n%zu", t, app.fingers().size());
+      ov.text_left = "t\nfingers";
+      ov.text_right = status;
+      video->frame(render_data.get(), withName(ov, def.name));
     }
     if (k == n_frames) break;
     // 3. simulate one frame

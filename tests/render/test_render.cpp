@@ -189,3 +189,40 @@ TEST_CASE("video: bad sizes are refused", "[render][video]") {
   vs.width = 161;
   CHECK_THROWS_AS(VideoWriter("x.mp4", vs), std::invalid_argument);
 }
+
+TEST_CASE("render: a cloth folded onto itself shows its top layer, without z-fighting", "[render]") {
+  Scene& s = scene();
+  const RendererSettings rs = size(320, 240, false);
+  SceneRenderer r(s.m, rs);
+  r.setCamera(topCamera());
+  // Two squares at z = 0.05: the lower one lies flat (front up, counter-clockwise
+  // seen from above), the upper one is folded over (reversed winding, its back up)
+  // and, as a solver leaves folded layers, 0.2 mm off, here on the wrong side. Seen
+  // from above every pixel must be the folded layer's back colour.
+  const float xyz[] = {-0.4f, -0.3f, 0.05f, -0.2f, -0.3f, 0.05f, -0.2f, -0.1f, 0.05f, -0.4f, -0.1f, 0.05f,
+                       -0.4f, -0.3f, 0.0498f, -0.2f, -0.3f, 0.0498f, -0.2f, -0.1f, 0.0498f, -0.4f, -0.1f, 0.0498f};
+  const int tri[] = {0, 1, 2, 0, 2, 3, 4, 6, 5, 4, 7, 6};
+  Overlay ov;
+  MeshView mv;
+  mv.xyz = xyz;
+  mv.n_vertices = 8;
+  mv.tri = tri;
+  mv.n_triangles = 4;
+  mv.front = {0.1f, 0.9f, 0.1f, 1};  // green: the lower layer's top side
+  mv.back = {0.1f, 0.1f, 0.9f, 1};   // blue: the folded layer's back, facing up
+  ov.meshes.push_back(mv);
+  r.render(s.d, ov);
+  std::vector<std::uint8_t> rgb;
+  r.readRgb(rgb);
+  int green = 0, blue = 0;
+  for (int i = 0; i <= 16; ++i)
+    for (int j = 0; j <= 16; ++j) {
+      double px = 0, py = 0;
+      REQUIRE(r.project({-0.38 + 0.01 * i, -0.28 + 0.01 * j, 0.05}, px, py));
+      const Pixel p = at(rgb, rs.width, px, py);
+      green += p.g > 2 * p.b ? 1 : 0;
+      blue += p.b > 2 * p.g ? 1 : 0;
+    }
+  CHECK(green == 0);
+  CHECK(blue == 17 * 17);
+}
