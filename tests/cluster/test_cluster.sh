@@ -21,7 +21,9 @@ seeds=0..3
 "$sticky" sweep "${files[@]}" --seeds $seeds --results-dir local >/dev/null 2>&1
 "$sticky" merge local >/dev/null 2>&1
 
-# Slurm: 4 array tasks, each its shard.
+# Slurm: 4 array tasks, each its shard. Ports from the build's path, so two checkouts
+# testing at once on one machine do not share a slurmctld.
+export STICKY_SLURM_PORT=$((17000 + 2 * ($(printf '%s' "$sticky" | cksum | cut -d' ' -f1) % 1000)))
 set +e; "$src/tools/slurm/local_cluster" start "$cluster" > env.sh; rc=$?; set -e
 [ $rc = 77 ] && exit 77
 [ $rc = 0 ] || fail "the local cluster did not start"
