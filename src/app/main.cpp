@@ -7,7 +7,9 @@
 #include <mujoco/mujoco.h>
 
 #include "app/commands.h"
+#include "data/data_dir.h"
 #include "touch/input_error.h"
+#include "version/version.h"
 
 namespace {
 // MuJoCo's default writes warnings to MUJOCO_LOG.TXT in the working directory; ours
@@ -17,8 +19,17 @@ void mujocoWarning(const char* msg) { std::fprintf(stderr, "sticky: MuJoCo warni
 
 int main(int argc, char** argv) {
   mju_user_warning = &mujocoWarning;
-  CLI::App app{"sticky: sticky-finger manipulation testbed (Verlet cloth and SDA10 + Shadow Hand teleoperation)"};
+  CLI::App app{"sticky: sticky-finger manipulation testbed (Verlet cloth and SDA10 + Shadow Hand teleoperation)",
+               "sticky"};
+  app.set_version_flag("--version", std::string("sticky ") + sticky::kVersion + " (commit " + sticky::kGitCommit + ")");
   app.require_subcommand(0, 1);
+  app.footer("With no subcommand: the default demo (the pill-bottle pick-and-place scenario, video in out/demo.mp4).\n"
+             "Reference: docs/cli.md; output formats: docs/formats.md.");
+  std::string data_dir;
+  app.add_option("--data-dir", data_dir,
+                 "folder holding models/ and scenarios/ (default: $STICKY_DATA, an install's share/sticky, else "
+                 "the source tree); before the subcommand")
+      ->check(CLI::ExistingDirectory);
   std::map<CLI::App*, sticky::app::Runner> runners;
   auto add = [&](const char* name, const char* help, sticky::app::Runner (*fn)(CLI::App&)) {
     CLI::App* sub = app.add_subcommand(name, help);
@@ -36,10 +47,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
   }
+  if (!data_dir.empty()) sticky::setDataDir(data_dir);
   try {
     for (const auto& [sub, run] : runners)
       if (sub->parsed()) return run();

@@ -72,7 +72,10 @@ SceneRenderer::SceneRenderer(mjModel* m, const RendererSettings& s) : model_(m),
   mjv_defaultOption(&option_);
   mjr_defaultContext(&context_);
   mjv_makeScene(m, &scene_, s.max_geoms);
-  mjr_makeContext(m, &context_, mjFONTSCALE_150);
+  // Text scales with the frame: MuJoCo's 150% font at 720 rows, the nearest of its
+  // font scales (50..300%) elsewhere, so a 640x360 video is not half text.
+  const int font = std::clamp(50 * static_cast<int>(std::floor(3.0 * s.height / 720.0 + 0.25)), 50, 300);
+  mjr_makeContext(m, &context_, font);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN)
     throw std::runtime_error("MuJoCo: no offscreen framebuffer in this GL context");
@@ -195,8 +198,12 @@ void SceneRenderer::drawMeshes(const Overlay& ov) {
           t[2] >= mv.n_vertices)
         continue;
       for (int j = 0; j < 3; ++j) {
-        glNormal3fv(&normals_[3 * static_cast<size_t>(t[j])]);
-        glVertex3fv(mv.xyz + 3 * t[j]);
+        const float* n = &normals_[3 * static_cast<size_t>(t[j])];
+        const float* p = mv.xyz + 3 * t[j];
+        const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        const float s = len > 0 ? mv.fold_gap / len : 0.0f;
+        glNormal3fv(n);
+        glVertex3f(p[0] - s * n[0], p[1] - s * n[1], p[2] - s * n[2]);
       }
     }
     glEnd();

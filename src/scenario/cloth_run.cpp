@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -14,6 +15,10 @@
 #include "scenario/cloth_measures.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
+#include "scenario/scene_export.h"
+#include "scenario/text_output.h"
+#include "scenario/trace_header.h"
+#include "scenario/verdict_overlay.h"
 #include "scenario/render_scene.h"
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
@@ -43,6 +48,16 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
 
   // Rendering, only when a video is asked for: MuJoCo draws the floor and shapes,
   // the cloth comes as meshes in the overlay.
+  if (!opt.save_scene_path.empty()) {
+    std::ofstream out(opt.save_scene_path);
+    out << "<!-- sticky: the backdrop of cloth scenario " << def.name
+        << " (floor, shapes, lights). The cloth is sticky's own Verlet cloth, not a MuJoCo body: it is not"
+           " in this file. -->\n"
+        << withCamera(clothRenderXml(def.scene), def.camera);
+    if (!out) throw std::runtime_error("cannot write " + opt.save_scene_path);
+    std::fprintf(stderr, "sticky: %s holds the backdrop only: the cloth is sticky's own, not MuJoCo's\n",
+                 opt.save_scene_path.c_str());
+  }
   teleop::ModelPtr render_model;
   teleop::DataPtr render_data;
   std::unique_ptr<VideoOut> video;
@@ -52,10 +67,10 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     mj_forward(render_model.get(), render_data.get());
     video = std::make_unique<VideoOut>(render_model.get(), opt, def.camera);
   }
-  std::unique_ptr<std::ofstream> trace;
+  std::unique_ptr<std::ostream> trace;
   if (!opt.trace_path.empty()) {
-    trace = std::make_unique<std::ofstream>(opt.trace_path);
-    if (!*trace) throw std::runtime_error("cannot write trace " + opt.trace_path);
+    trace = openTextOutput(opt.trace_path, "trace");
+    *trace << traceHeader(def, nullptr) << '\n';
   }
 
   CriteriaEval eval(def.criteria);
@@ -65,7 +80,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   };
   const double dt = app.settings().step.frame_dt_s;
   const long n_frames = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
-  Progress progress(opt.progress);
+  Progress progress(opt.progress, def.name);
   cloth::StrokeRect last_creation = app.lastCreation();
   std::vector<std::vector<std::int32_t>> tris;  // visible triangles per cloth
   for (long k = 0; k <= n_frames; ++k) {
@@ -109,15 +124,25 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     }
     if (video && video->due(t)) {
       visibleTrianglesByCloth(app, tris);
-      video->frame(render_data.get(), clothOverlay(app, tris));
+      render::Overlay ov = clothOverlay(app, tris);
+      char status[96];  // as the live and replay windows show them: time and fingers
+      std::snprintf(status, sizeof status, "%.2f s\n%zu", t, app.fingers().size());
+      ov.text_left = "t\nfingers";
+      ov.text_right = status;
+      video->frame(render_data.get(), withName(ov, def.name));
     }
     if (k == n_frames) break;
     // 3. simulate one frame
     app.step();
     progress.update(t + dt, def.time_limit_s);
   }
+  std::vector<CriterionResult> judged = eval.finish(measure_now);
+  if (video) {
+    visibleTrianglesByCloth(app, tris);
+    video->hold(render_data.get(), withVerdict(clothOverlay(app, tris), def.name, judged), kVerdictHoldS);
+  }
   const int frames = video ? video->close() : 0;
-  return finishRun(def, eval.finish(measure_now), static_cast<double>(n_frames) * dt, frames, wall0);
+  return finishRun(def, std::move(judged), static_cast<double>(n_frames) * dt, frames, wall0);
 }
 
 }  // namespace sticky::scenario

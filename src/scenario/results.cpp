@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "touch/input_error.h"
+#include "version/version.h"
 
 namespace sticky::scenario {
 
@@ -63,6 +64,9 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["values"] = r.values;
   j["mujoco_warnings"] = r.mujoco_warnings;
   if (r.stall_fraction) j["stall_fraction"] = *r.stall_fraction;
+  j["sticky_version"] = kVersion;
+  j["sticky_commit"] = kGitCommit;
+  if (!r.sweep_id.empty()) j["sweep_id"] = r.sweep_id;
   return j.dump(1);
 }
 
@@ -87,6 +91,7 @@ RunResult resultsFromJson(const std::string& text, const std::string& file) {
     r.mujoco_warnings = j.value("mujoco_warnings", 0L);
     if (j.contains("stall_fraction") && j["stall_fraction"].is_number())
       r.stall_fraction = j["stall_fraction"].get<double>();
+    r.sweep_id = j.value("sweep_id", "");
     return r;
   } catch (const json::exception& e) {
     throw InputError(file, 0, "", std::string("not a results file: ") + e.what());

@@ -30,6 +30,7 @@ struct RunResult {
   long mujoco_warnings = 0;  // teleop: warnings MuJoCo raised in the physics (d->warning)
   std::optional<double> stall_fraction;  // teleop: stalled control steps / all (ik.h: a
                                          // step refused by the §3.4 rule)
+  std::string sweep_id;      // the sweep that ran it ("" for `sticky run`)
 };
 
 // The result of a finished run: the scenario's identity, the judged criteria
