@@ -9,10 +9,13 @@ add_library(sticky_cloth STATIC
   colliders.cpp
   constraints.cpp
   creation.cpp
+  cut.cpp
   integrate.cpp
   measures.cpp
+  split_tear.cpp
   step.cpp
   tear.cpp
+  topology_edit.cpp
 )
 target_include_directories(sticky_cloth PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_cloth PUBLIC Eigen3::Eigen sticky_touch)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloth/split_tear.h"
+
 namespace sticky::cloth {
 
 namespace {
@@ -14,12 +16,21 @@ std::array<float, 3> toFloat(const std::array<double, 3>& p) {
 }  // namespace
 
 ClothApp::ClothApp(const ClothAppSettings& settings)
-    : settings_(settings), region_(settings.region), finger_radius_m_(settings.finger_radius_m) {
+    : settings_(settings),
+      region_(settings.region),
+      tear_mode_(settings.tear_mode),
+      finger_radius_m_(settings.finger_radius_m) {
   applyAspect();
 }
 
 ClothId ClothApp::addCloth(const GridDef& def) {
   return addGridCloth(world_, def, settings_.step.frame_dt_s / std::max(1, settings_.step.substeps));
+}
+
+void ClothApp::addCollider(const Collider& c) {
+  world_.colliders.resize(static_cast<size_t>(scene_colliders_));  // pushers are rebuilt per frame
+  world_.colliders.push_back(c);
+  ++scene_colliders_;
 }
 
 void ClothApp::setMode(ClothMode mode) {
@@ -96,7 +107,8 @@ void ClothApp::touchDown(const touch::Touch& t, double t_s) {
   f.p = touch::padToWorld(region_, t.u, t.v);
   f.pad_start = f.pad_last = {t.u, t.v};
   f.t_down_s = t_s;
-  if (mode_ == ClothMode::Create) {
+  f.p_stepped = f.p;
+  if (mode_ == ClothMode::Create || mode_ == ClothMode::Cut || mode_ == ClothMode::Stitch) {
     if (fingers_.empty() && stroke_uid_ < 0) {
       stroke_uid_ = t.uid;
       stroke_valid_ = true;
@@ -133,7 +145,9 @@ void ClothApp::touchMove(Finger& f, const touch::Touch& t) {
   f.pad_last = {t.u, t.v};
   f.max_move_pad = std::max(f.max_move_pad, std::hypot(t.u - f.pad_start[0], t.v - f.pad_start[1]));
   moveAnchor(world_.anchors, f.anchor, toFloat(f.p));
-  if (mode_ == ClothMode::Create && t.uid == stroke_uid_) stroke_.push_back({t.u, t.v});
+  if ((mode_ == ClothMode::Create || mode_ == ClothMode::Cut || mode_ == ClothMode::Stitch) &&
+      t.uid == stroke_uid_)
+    stroke_.push_back({t.u, t.v});
 }
 
 void ClothApp::liftOff(Finger& f, double t_s) {
@@ -174,6 +188,12 @@ void ClothApp::liftOff(Finger& f, double t_s) {
     case ClothMode::Create:
       if (f.uid == stroke_uid_) finishStroke(stroke_valid_ && fingers_.size() == 1);
       break;
+    case ClothMode::Cut:
+    case ClothMode::Stitch:
+      if (f.uid == stroke_uid_) finishSwipe(stroke_valid_ && fingers_.size() == 1);
+      break;
+    case ClothMode::Smooth:
+      break;  // a non-sticky finger holds nothing
   }
   f.anchor = {};
 }
@@ -218,6 +238,41 @@ void ClothApp::finishStroke(bool valid) {
   }
 }
 
+void ClothApp::finishSwipe(bool valid) {
+  stroke_uid_ = -1;
+  if (!valid) {
+    last_edit_ = EditReport{};
+    last_edit_.reason = "not a single continuous swipe: another finger touched during it";
+  } else {
+    std::vector<std::array<double, 2>> path;
+    for (const auto& uv : stroke_) {
+      const auto p = touch::padToWorld(region_, uv[0], uv[1]);
+      path.push_back({p[0], p[1]});
+    }
+    last_edit_ = mode_ == ClothMode::Cut ? cutAlongPath(world_, path)
+                                         : stitchAlongPath(world_, path, settings_.stitch_reach_m);
+  }
+  if (!last_edit_.ok) ++edits_refused_;
+  stroke_.clear();
+}
+
+void ClothApp::updatePushers(double dt_s) {
+  world_.colliders.resize(static_cast<size_t>(scene_colliders_));
+  if (mode_ != ClothMode::Smooth || !(dt_s > 0) || !std::isfinite(dt_s)) return;
+  const double base = settings_.step.floor ? std::max(region_.center[2], double(settings_.step.floor_z_m))
+                                           : region_.center[2];
+  // The fingertip's face lies one resting offset above the cloth resting on the
+  // plane, so the cloth under it is pressed to its resting height.
+  const float bottom = static_cast<float>(base + 2.0 * settings_.step.surface_offset_m);
+  for (Finger& f : fingers_) {
+    const std::array<float, 3> v{static_cast<float>((f.p[0] - f.p_stepped[0]) / dt_s),
+                                 static_cast<float>((f.p[1] - f.p_stepped[1]) / dt_s), 0.0f};
+    world_.colliders.push_back(pusherCollider({static_cast<float>(f.p[0]), static_cast<float>(f.p[1]), bottom},
+                                              finger_radius_m_, v, settings_.smooth_friction));
+    f.p_stepped = f.p;
+  }
+}
+
 void ClothApp::updatePinch() {
   const float d_on = settings_.pinch_distance_m;
   const float d_off = d_on * std::max(1.0f, settings_.pinch_release_factor);
@@ -244,7 +299,15 @@ void ClothApp::updatePinch() {
 StepReport ClothApp::step() { return stepDt(settings_.step.frame_dt_s); }
 
 StepReport ClothApp::stepDt(double dt_s) {
-  const StepReport r = stepWorld(world_, settings_.step, dt_s);
+  updatePushers(dt_s);
+  const bool split = tear_mode_ == TearMode::SplitParticles;
+  const bool fingers_moved = maxFingerMotion(world_.anchors) > 0;  // before the step ends the frame
+  StepSettings step = settings_.step;
+  if (split) step.tearing = false;  // the splitting tear runs after the step (it edits the model)
+  StepReport r = stepWorld(world_, step, dt_s);
+  if (split && settings_.step.tearing && r.dt_used_s > 0 &&
+      (!settings_.step.tear_only_while_fingers_move || fingers_moved))
+    r.torn += tearBySplitting(world_, settings_.step.max_tears_per_frame);
   if (dt_s > 0 && std::isfinite(dt_s)) t_s_ += dt_s;
   return r;
 }

@@ -11,6 +11,7 @@
 
 #include "cloth/cloth_world.h"
 #include "cloth/creation.h"
+#include "cloth/cut.h"
 #include "cloth/step.h"
 #include "cloth/step_settings.h"
 #include "touch/region.h"
@@ -23,6 +24,17 @@ enum class ClothMode : std::uint8_t {
   Manipulate,  // touches are sticky fingers (§2.2.2)
   Pin,         // a tap pushes a pin through the cloth (§2.2.4)
   DeletePin,   // a tap on a pin removes it
+  // Beyond the thesis (its ch. 4 future work):
+  Cut,         // a single swipe cuts the cloth under it (cut.h)
+  Stitch,      // a single swipe sews the cloth edges either side of it together
+  Smooth,      // touches are non-sticky fingers: they press the cloth down and slide
+               // over it with friction (ColliderKind::Pusher)
+};
+
+// How an overstretched constraint tears.
+enum class TearMode : std::uint8_t {
+  RemoveConstraints,  // §2.3.5: the constraint is removed (area beside it is lost)
+  SplitParticles,     // ch. 4: an end particle splits, both sides keep their triangles
 };
 
 struct ClothAppSettings {
@@ -39,6 +51,12 @@ struct ClothAppSettings {
   // adjustable fixed radius.
   bool radius_from_touch_area = false;
   float pin_radius_m = 0.015f;        // pin capture radius
+  TearMode tear_mode = TearMode::RemoveConstraints;  // the thesis's tearing by default
+  // Smooth mode: friction of a non-sticky finger on the cloth (fraction of the
+  // relative tangential motion removed, [0, 1]); its radius is the finger radius.
+  float smooth_friction = 0.9f;
+  // Stitch mode: cloth edges within this distance of the swipe are sewn, m.
+  float stitch_reach_m = 0.03f;
   // Two or more fingers over cloth closer than this (xy, m) pinch-lift (§2.2.3); the
   // group holds until they part past pinch_release_factor times it.
   float pinch_distance_m = 0.05f;
@@ -72,13 +90,15 @@ class ClothApp {
 
   // ---- scene setup ----
   ClothId addCloth(const GridDef& def);
-  void addCollider(const Collider& c) { world_.colliders.push_back(c); }
+  void addCollider(const Collider& c);
 
   // ---- mode commands ----
   void setMode(ClothMode mode);  // releases held fingers and cancels a stroke
   ClothMode mode() const { return mode_; }
   void setLiftHotkey(bool on) { lift_hotkey_ = on; }
   void setStickToTopOnly(bool on) { top_only_ = on; }
+  void setTearMode(TearMode m) { tear_mode_ = m; }
+  TearMode tearMode() const { return tear_mode_; }
   void setFingerRadius(float radius_m);
   // Capture region (§2.2.5). The aspect b/a follows the pad's unless overridden.
   void setRegion(const touch::Region& r);
@@ -108,6 +128,9 @@ class ClothApp {
   std::vector<PinView> pins() const;
   const StrokeRect& lastCreation() const { return last_creation_; }
   ClothId lastCreated() const { return last_created_; }
+  // The last cut or stitch swipe's outcome (ok, or the reason it was refused).
+  const EditReport& lastEdit() const { return last_edit_; }
+  int editsRefused() const { return edits_refused_; }
   const ClothAppSettings& settings() const { return settings_; }
 
  private:
@@ -115,6 +138,7 @@ class ClothApp {
     std::int64_t uid = 0;
     AnchorId anchor;
     std::array<double, 3> p{0, 0, 0};     // world, m
+    std::array<double, 3> p_stepped{0, 0, 0};  // p when the last frame was stepped (Smooth)
     std::array<double, 2> pad_start{0, 0}, pad_last{0, 0};
     double t_down_s = 0;
     double max_move_pad = 0;
@@ -125,6 +149,8 @@ class ClothApp {
   void liftOff(Finger& f, double t_s);
   void updatePinch();
   void finishStroke(bool valid);
+  void finishSwipe(bool valid);
+  void updatePushers(double dt_s);
   void applyAspect();
 
   ClothAppSettings settings_;
@@ -134,6 +160,10 @@ class ClothApp {
   ClothMode mode_ = ClothMode::Manipulate;
   bool lift_hotkey_ = false;
   bool top_only_ = false;
+  TearMode tear_mode_;
+  int scene_colliders_ = 0;  // world_.colliders[0, this) are the scene's; pushers follow
+  EditReport last_edit_;
+  int edits_refused_ = 0;
   float finger_radius_m_;
   std::vector<Finger> fingers_;
   std::vector<AnchorId> pins_;

@@ -19,6 +19,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   if (!finite3(def.origin) || !finite3(def.edge_u) || !finite3(def.edge_v) || !finite3(def.velocity))
     return {};
   if (!(def.mass_kg > 0) || !std::isfinite(def.mass_kg)) return {};
+  if (!std::isfinite(def.wrinkle_amplitude_m) || def.wrinkle_waves < 0 || def.wrinkle_waves > def.cols) return {};
   ClothModel& m = world.model;
   ClothState& s = world.state;
   ClothInfo info;
@@ -41,8 +42,11 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
       m.movable.push_back(fixed ? 0.0f : 1.0f);
       m.cloth_of.push_back(cloth_index);
       m.layer_of.push_back(info.layer);
+      const float lift = def.wrinkle_amplitude_m *
+                         (1.0f - std::cos(2.0f * static_cast<float>(M_PI) * static_cast<float>(def.wrinkle_waves) * fu)) / 2.0f;
       for (int k = 0; k < 3; ++k) {
-        const float p = def.origin[k] + fu * def.edge_u[k] + fv * def.edge_v[k];
+        float p = def.origin[k] + fu * def.edge_u[k] + fv * def.edge_v[k];
+        if (k == 2 && lift != 0.0f) p += lift;
         s.x.push_back(p);
         s.x_prev.push_back(p);
       }
@@ -145,6 +149,13 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
                              def.edge_v[2] * def.edge_v[2]);
   info.spacing_u_m = lu / static_cast<float>(def.cols - 1);
   info.spacing_v_m = lv / static_cast<float>(def.rows - 1);
+  {  // |edge_u x edge_v|: the grid's flat rest shape
+    const auto& a = def.edge_u;
+    const auto& b = def.edge_v;
+    const double cx = double(a[1]) * b[2] - double(a[2]) * b[1], cy = double(a[2]) * b[0] - double(a[0]) * b[2],
+                 cz = double(a[0]) * b[1] - double(a[1]) * b[0];
+    info.rest_area_m2 = std::sqrt(cx * cx + cy * cy + cz * cz);
+  }
   world.cloths.push_back(info);
   world.tear_scratch.reserve(static_cast<size_t>(m.constraints()));
   ensureAnchorScratch(world.anchors, m.particles());

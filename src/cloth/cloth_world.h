@@ -33,6 +33,12 @@ struct GridDef {
   bool bend = true;                            // add bend constraints
   bool fix_first_row = false;                  // row r = 0 fixed in space (a curtain rod)
   std::array<float, 3> velocity{0, 0, 0};      // initial velocity, m/s
+  // Wrinkles (a test bed for smoothing): particle (r, c) is raised by
+  // wrinkle_amplitude_m · (1 - cos(2π · wrinkle_waves · c/(cols-1))) / 2 along world +z,
+  // and rest lengths are those of this rippled shape, so the cloth is longer than its
+  // footprint and cannot lie flat without spreading. 0 = flat (default).
+  float wrinkle_amplitude_m = 0.0f;
+  int wrinkle_waves = 0;
 };
 
 // One cloth's slice of the world arrays.
@@ -44,6 +50,11 @@ struct ClothInfo {
   int layer = 0;
   int colors = 0;
   float spacing_u_m = 0, spacing_v_m = 0;
+  // Particles of this cloth appended after every slice by topology edits (splitting
+  // tears, cuts: topology_edit.h); cloth_of names them.
+  int split_particles = 0;
+  // Area of the cloth's triangles in its rest shape, m^2 (set when the cloth is made).
+  double rest_area_m2 = 0;
 };
 
 struct ClothWorld {

@@ -31,6 +31,17 @@ Collider capsuleCollider(const std::array<float, 3>& a, const std::array<float, 
   return c;
 }
 
+Collider pusherCollider(const std::array<float, 3>& bottom_center, float radius_m,
+                        const std::array<float, 3>& velocity_m_s, float friction) {
+  Collider c;
+  c.kind = ColliderKind::Pusher;
+  c.a = bottom_center;
+  c.radius = radius_m;
+  c.velocity = velocity_m_s;
+  c.friction = friction;
+  return c;
+}
+
 namespace {
 
 // Push p out of the ball (centre q, radius r), radially. A point exactly at the centre
@@ -73,6 +84,15 @@ bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::a
                        0.0f, 1.0f);
       const std::array<float, 3> q{c.a[0] + t * ux, c.a[1] + t * uy, c.a[2] + t * uz};
       return projectBall(q, c.radius + offset, p, n, floor_z);
+    }
+    case ColliderKind::Pusher: {
+      const float dx = p[0] - c.a[0], dy = p[1] - c.a[1];
+      // In contact down to half an offset below the pressed height, so a particle the
+      // finger has pressed flat stays in contact (and feels its friction).
+      if (!(dx * dx + dy * dy < c.radius * c.radius) || !(p[2] > c.a[2] - 1.5f * offset)) return false;
+      p[2] = c.a[2] - offset;
+      n = {0, 0, -1};
+      return true;
     }
     case ColliderKind::Box: {
       // Inside the inflated box? Remember each axis's offset from the centre.
@@ -134,6 +154,7 @@ void collideParticles(const ClothModel& model, ClothState& state,
   const float floor_block = settings.floor ? settings.floor_z_m : -INFINITY;
   float* x = state.x.data();
   const float* xp = state.x_prev.data();
+  const float h = static_cast<float>(state.h_last_s);  // this substep (set by integrate)
   for (int i = 0; i < n; ++i) {
     if (state.n_stuck[i] > 0 || model.inv_mass[i] <= 0) continue;
     float* p = x + 3 * i;
@@ -141,7 +162,9 @@ void collideParticles(const ClothModel& model, ClothState& state,
     for (const Collider& c : colliders) {
       std::array<float, 3> pp{p[0], p[1], p[2]}, nn{0, 0, 1};
       if (!projectOut(c, offset, pp, nn, q, floor_block)) continue;
-      const float vx = pp[0] - q[0], vy = pp[1] - q[1], vz = pp[2] - q[2];
+      // Motion over the substep relative to the collider (scene shapes stand still).
+      const float vx = pp[0] - q[0] - c.velocity[0] * h, vy = pp[1] - q[1] - c.velocity[1] * h,
+                  vz = pp[2] - q[2] - c.velocity[2] * h;
       const float vn = vx * nn[0] + vy * nn[1] + vz * nn[2];
       const float mc = std::clamp(c.friction, 0.0f, 1.0f);
       p[0] = pp[0] - mc * (vx - vn * nn[0]);

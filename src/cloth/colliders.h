@@ -15,7 +15,11 @@
 
 namespace sticky::cloth {
 
-enum class ColliderKind : std::uint8_t { Sphere, Box, Capsule };
+// Pusher: a non-sticky finger (thesis ch. 4, "non-sticky fingers ... for smoothing out
+// wrinkles"): the upright half-infinite cylinder over the disc of centre a, radius r;
+// a particle inside it is pushed down to a.z - offset (pressed flat under the
+// fingertip), and its friction acts on the motion relative to the finger's velocity.
+enum class ColliderKind : std::uint8_t { Sphere, Box, Capsule, Pusher };
 
 struct Collider {
   ColliderKind kind = ColliderKind::Sphere;
@@ -26,6 +30,9 @@ struct Collider {
   // Fraction of the tangential motion removed on contact, [0, 1]. Higher than the
   // floor's default: cloth draped on a shape should cling, not slide off.
   float friction = 0.9f;
+  // Velocity of the collider, world frame, m/s: friction removes the tangential part
+  // of the particle's motion relative to it (0 for scene shapes; a pusher's finger).
+  std::array<float, 3> velocity{0, 0, 0};
 };
 
 Collider sphereCollider(const std::array<float, 3>& center, float radius_m);
@@ -33,6 +40,9 @@ Collider sphereCollider(const std::array<float, 3>& center, float radius_m);
 Collider boxCollider(const std::array<float, 3>& center, const std::array<float, 3>& half_m);
 Collider capsuleCollider(const std::array<float, 3>& a, const std::array<float, 3>& b,
                          float radius_m);
+// A non-sticky finger whose fingertip disc (centre bottom_center, radius) presses down.
+Collider pusherCollider(const std::array<float, 3>& bottom_center, float radius_m,
+                        const std::array<float, 3>& velocity_m_s, float friction);
 
 // Projects one point p that lies within `offset` of (or inside) the collider onto its
 // surface inflated by offset. Returns true and sets p and the outward unit normal n

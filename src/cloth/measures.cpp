@@ -102,6 +102,38 @@ std::vector<int> pieceSizes(const ClothModel& model, const ClothState& state, Se
   return sizes;
 }
 
+double triangleArea(const ClothModel& model, const ClothState& state, Selection sel) {
+  double area = 0;
+  for (int t = 0; t < model.triangles(); ++t) {
+    const int* v = &model.tris[3 * static_cast<size_t>(t)];
+    const int* e = &model.tri_edges[3 * static_cast<size_t>(t)];
+    if (!selected(model, sel, v[0])) continue;
+    if (!state.alive[e[0]] || !state.alive[e[1]] || !state.alive[e[2]]) continue;
+    const float* a = &state.x[3 * v[0]];
+    const float* b = &state.x[3 * v[1]];
+    const float* c = &state.x[3 * v[2]];
+    const Eigen::Vector3d ab(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    const Eigen::Vector3d ac(c[0] - a[0], c[1] - a[1], c[2] - a[2]);
+    area += 0.5 * ab.cross(ac).norm();
+  }
+  return area;
+}
+
+double heightVariance(const ClothModel& model, const ClothState& state, Selection sel) {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (int i = 0; i < model.particles(); ++i) {
+    if (!selected(model, sel, i)) continue;
+    const double z = state.x[3 * i + 2];
+    sum += z;
+    sum2 += z * z;
+    ++n;
+  }
+  if (n == 0) return 0;
+  const double mean = sum / n;
+  return std::max(0.0, sum2 / n - mean * mean);
+}
+
 StretchStats stretchStats(const ClothModel& model, const ClothState& state, ConstraintType type,
                           Selection sel) {
   StretchStats s;

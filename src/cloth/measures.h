@@ -27,6 +27,14 @@ double principalAxisAngle(const ClothModel& model, const ClothState& state, Sele
 // constraints), largest first. Selected particles only.
 std::vector<int> pieceSizes(const ClothModel& model, const ClothState& state, Selection sel = {});
 
+// Total area of the selected cloth's visible triangles (no torn edge), summed in 3-D
+// over the current positions, m^2. The thesis's tearing removes constraints and so
+// drops the triangles beside a tear; splitting tears keep every triangle.
+double triangleArea(const ClothModel& model, const ClothState& state, Selection sel = {});
+
+// Variance of the selected particles' heights (z, world frame), m^2.
+double heightVariance(const ClothModel& model, const ClothState& state, Selection sel = {});
+
 struct StretchStats {
   double max = 0;   // max over alive constraints of (|d| - r)/r
   double mean = 0;  // mean over alive constraints of |(|d| - r)/r|

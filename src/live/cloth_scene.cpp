@@ -30,6 +30,9 @@ const char* modeName(cloth::ClothMode m) {
     case cloth::ClothMode::Manipulate: return "manipulate";
     case cloth::ClothMode::Pin: return "pin";
     case cloth::ClothMode::DeletePin: return "delete pin";
+    case cloth::ClothMode::Cut: return "cut";
+    case cloth::ClothMode::Stitch: return "stitch";
+    case cloth::ClothMode::Smooth: return "smooth";
   }
   return "?";
 }
@@ -53,6 +56,10 @@ ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scena
   add(GLFW_KEY_D, "d", "mode_delete_pin", "mode: delete pin (tap a pin)");
   add(GLFW_KEY_SPACE, "Space", "lift", "hold: lift hot-key (pad y lifts)", true);
   add(GLFW_KEY_T, "t", "stick_to_top", "toggle stick to top only");
+  add(GLFW_KEY_K, "k", "mode_cut", "mode: cut (swipe across the cloth)");
+  add(GLFW_KEY_J, "j", "mode_stitch", "mode: stitch (swipe along two edges)");
+  add(GLFW_KEY_N, "n", "mode_smooth", "mode: smooth (non-sticky fingers)");
+  add(GLFW_KEY_A, "a", "tear_split", "toggle tearing: remove constraints / split particles (keeps area)");
   add(GLFW_KEY_EQUAL, "=", "finger_up", "finger size up");
   add(GLFW_KEY_MINUS, "-", "finger_down", "finger size down");
   add(GLFW_KEY_LEFT, "Left", "region_left", "capture region left");
@@ -93,6 +100,12 @@ bool ClothScene::apply(const std::string& a, bool down) {
   else if (a == "mode_pin") app_->setMode(cloth::ClothMode::Pin);
   else if (a == "mode_delete_pin") app_->setMode(cloth::ClothMode::DeletePin);
   else if (a == "stick_to_top") app_->setStickToTopOnly(top_only_ = !top_only_);
+  else if (a == "mode_cut") app_->setMode(cloth::ClothMode::Cut);
+  else if (a == "mode_stitch") app_->setMode(cloth::ClothMode::Stitch);
+  else if (a == "mode_smooth") app_->setMode(cloth::ClothMode::Smooth);
+  else if (a == "tear_split")
+    app_->setTearMode(app_->tearMode() == cloth::TearMode::SplitParticles ? cloth::TearMode::RemoveConstraints
+                                                                          : cloth::TearMode::SplitParticles);
   else if (a == "finger_up") app_->setFingerRadius(finger_radius_ *= kFingerScale);
   else if (a == "finger_down") app_->setFingerRadius(finger_radius_ /= kFingerScale);
   else if (a == "region_left") app_->moveRegion(-kRegionStepM, 0);
@@ -107,11 +120,13 @@ bool ClothScene::apply(const std::string& a, bool down) {
     for (float& r : app_->world().model.tear_ratio) r *= static_cast<float>(f);
   } else if (a == "reset") {
     const cloth::ClothMode mode = app_->mode();
+    const cloth::TearMode tear_mode = app_->tearMode();
     app_ = scenario::makeClothApp(def_);
     app_->setMode(mode);
     app_->setFingerRadius(finger_radius_);
     app_->setLiftHotkey(lift_);
     app_->setStickToTopOnly(top_only_);
+    app_->setTearMode(tear_mode);
     tear_scaled_ = 0;
     scaleNewTearRatios();
   } else {
@@ -144,6 +159,8 @@ std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
   s.emplace_back("lift / top only", std::string(lift_ ? "on" : "off") + " / " + (top_only_ ? "on" : "off"));
   s.emplace_back("finger radius", fmt("%.1f cm", finger_radius_ * 100.0));
   s.emplace_back("tear threshold", fmt("x%.2f", tear_scale_));
+  s.emplace_back("tearing", app_->tearMode() == cloth::TearMode::SplitParticles ? "split (area kept)" : "remove");
+  if (!app_->lastEdit().reason.empty()) s.emplace_back("last swipe", app_->lastEdit().reason);
   s.emplace_back("touches / fingers", std::to_string(latest_.touches.size()) + " / " + std::to_string(app_->fingers().size()));
   s.emplace_back("cloths / pins", std::to_string(app_->world().cloths.size()) + " / " + std::to_string(app_->pins().size()));
   return s;

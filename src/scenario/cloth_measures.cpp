@@ -34,7 +34,8 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   const int c = k.cloth;
   const cloth::Selection sel{c};
   const bool one = c >= 0 && c < static_cast<int>(w.cloths.size());
-  if (c >= static_cast<int>(w.cloths.size()) && k.measure != "cloth_count" && k.measure != "creations_rejected")
+  if (c >= static_cast<int>(w.cloths.size()) && k.measure != "cloth_count" && k.measure != "creations_rejected" &&
+      k.measure != "edits_refused")
     return std::nan("");
   const int cc = one ? c : 0;
   auto particles = [&](auto&& fn) {  // fn(index) over the selection
@@ -125,6 +126,18 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   }
   if (m == "cloth_count") return static_cast<double>(w.cloths.size());
   if (m == "creations_rejected") return counters.creations_rejected;
+  if (m == "edits_refused") return counters.edits_refused;
+  if (m == "area_ratio") {
+    // Visible triangle area now over the same cloths' at the start (cloths added
+    // since have no baseline and are left out).
+    double a0 = 0, a1 = 0;
+    for (size_t i = 0; i < base.tri_area.size(); ++i) {
+      if (c >= 0 && static_cast<int>(i) != c) continue;
+      a0 += base.tri_area[i];
+      a1 += cloth::triangleArea(w.model, w.state, {static_cast<int>(i)});
+    }
+    return a0 > 0 ? a1 / a0 : std::nan("");
+  }
   if (m == "centroid_separation") {
     if (w.cloths.size() < 2) return std::nan("");
     const auto a = cloth::centroid(w.model, w.state, {0});
@@ -145,6 +158,7 @@ ClothBaseline clothBaseline(const cloth::ClothWorld& w) {
   for (size_t c = 0; c < w.cloths.size(); ++c) {
     b.centroid.push_back(cloth::centroid(w.model, w.state, {static_cast<int>(c)}));
     b.row_angle.push_back(rowAngle(w, static_cast<int>(c)));
+    b.tri_area.push_back(cloth::triangleArea(w.model, w.state, {static_cast<int>(c)}));
   }
   return b;
 }

@@ -15,11 +15,13 @@ namespace sticky::scenario {
 struct ClothBaseline {
   std::vector<std::array<double, 3>> centroid;  // per cloth, world, m
   std::vector<double> row_angle;                 // per cloth: middle row's xy angle, rad
+  std::vector<double> tri_area;                  // per cloth: area of its visible triangles, m^2
 };
 ClothBaseline clothBaseline(const cloth::ClothWorld& w);
 
 struct ClothCounters {
   int creations_rejected = 0;  // strokes rejected in creation mode
+  int edits_refused = 0;       // cut or stitch swipes refused
 };
 
 // The criterion's cloth measure now; NaN when it is not a cloth measure or does not

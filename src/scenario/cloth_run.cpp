@@ -82,6 +82,9 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
           app.setMode(mode == "create" ? cloth::ClothMode::Create
                       : mode == "pin"  ? cloth::ClothMode::Pin
                       : mode == "delete_pin" ? cloth::ClothMode::DeletePin
+                      : mode == "cut" ? cloth::ClothMode::Cut
+                      : mode == "stitch" ? cloth::ClothMode::Stitch
+                      : mode == "smooth" ? cloth::ClothMode::Smooth
                                              : cloth::ClothMode::Manipulate);
         } else if (e.command == "hotkey:lift") {
           app.setLiftHotkey(e.on);
@@ -95,6 +98,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
       if (!lc.ok && !lc.reason.empty()) ++counters.creations_rejected;
       last_creation = lc;
     }
+    counters.edits_refused = app.editsRefused();
     // 2. measures due at this time (before the step: the state at time t)
     eval.sample(t, measure_now);
     if (trace) {

@@ -58,6 +58,7 @@ struct SceneDef {
   std::vector<ObjectPiece> objects;
   std::optional<ClothPiece> towel;     // teleop: a Verlet towel on the table (towel.h)
   std::optional<touch::Region> region; // capture / control region (default: the app's)
+  std::string tear = "remove";         // cloth: remove (§2.3.5) | split (area kept, ch. 4)
 };
 
 // ---- the operator ----
@@ -73,7 +74,7 @@ struct Step {
     Wait,      // nothing for duration
     Tap,       // one finger down and up at a world point (pins)
     Stroke,    // one finger draws a path (creation)
-    Mode,      // application mode (cloth: create|manipulate|pin|delete_pin)
+    Mode,      // application mode (cloth: create|manipulate|pin|delete_pin|cut|stitch|smooth)
     Hotkey,    // toggles: lift (cloth), stick_to_top (cloth)
     Tilt,      // device pitch ramps to pitch_rad over duration
   } kind = Wait;

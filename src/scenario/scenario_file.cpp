@@ -243,8 +243,8 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   } else if (kind == "mode") {
     s.kind = Step::Mode;
     s.mode = string(ca, a);
-    static const std::set<std::string> modes = {"create", "manipulate", "pin", "delete_pin"};
-    if (!modes.count(s.mode)) fail(ca, a, "must be create, manipulate, pin or delete_pin");
+    static const std::set<std::string> modes = {"create", "manipulate", "pin", "delete_pin", "cut", "stitch", "smooth"};
+    if (!modes.count(s.mode)) fail(ca, a, "must be create, manipulate, pin, delete_pin, cut, stitch or smooth");
   } else if (kind == "hotkey") {
     s.kind = Step::Hotkey;
     if (!a.IsMap() || a.size() != 1) fail(ca, a, "expected one 'name: true|false'");
@@ -272,7 +272,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
       "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
       "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
       "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
-      "finite", "creations_rejected", "layer_rank",
+      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused",
       // teleop
       "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
       "longest_stall_s", "ik_error", "tip_object_distance", "held_particles"};
@@ -344,7 +344,11 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
   if (root["scene"]) {
     const YAML::Node s = root["scene"];
     const Ctx cs = c / "scene";
-    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region"});
+    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear"});
+    if (s["tear"]) {
+      d.scene.tear = string(cs / "tear", s["tear"]);
+      if (d.scene.tear != "remove" && d.scene.tear != "split") fail(cs / "tear", s["tear"], "must be remove or split");
+    }
     if (s["towel"]) d.scene.towel = readCloth(r, cs / "towel", s["towel"]);
     if (s["cloths"]) {
       const YAML::Node l = sequence(cs / "cloths", s["cloths"]);

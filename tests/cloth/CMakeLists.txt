@@ -9,4 +9,8 @@ sticky_add_test(test_cloth
     test_tasks.cpp
     test_alloc.cpp
     test_hard_cases.cpp
+    test_split_tear.cpp
+    test_cut_stitch.cpp
+    test_smooth.cpp
+    test_user_test.cpp
   LIBS sticky_cloth)
