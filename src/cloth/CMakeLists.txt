@@ -12,6 +12,9 @@ add_library(sticky_cloth STATIC
   cut.cpp
   integrate.cpp
   measures.cpp
+  mesh_cloth.cpp
+  outline.cpp
+  outline_mesh.cpp
   split_tear.cpp
   step.cpp
   tear.cpp
@@ -19,4 +22,8 @@ add_library(sticky_cloth STATIC
 )
 target_include_directories(sticky_cloth PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_cloth PUBLIC Eigen3::Eigen sticky_touch)
+# CGAL's 2D constrained Delaunay mesher (Debian libcgal-dev, header-only), used by
+# outline_mesh.cpp alone for arbitrarily shaped cloths; PRIVATE: no CGAL header leaks.
+find_package(CGAL REQUIRED)
+target_link_libraries(sticky_cloth PRIVATE CGAL::CGAL)
 sticky_target(sticky_cloth)

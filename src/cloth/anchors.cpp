@@ -15,6 +15,19 @@ void updateWeight(const ClothModel& model, ClothState& state, int i) {
   state.w[i] = state.n_stuck[i] > 0 ? 0.0f : model.inv_mass[i];
 }
 
+// Particle i joins the anchor in `slot`, at its offset from base (the anchor's
+// position the state refers to).
+void holdParticle(const ClothModel& model, ClothState& state, AnchorSet& set, int slot, int i,
+                  const std::array<float, 3>& base) {
+  StickEntry e;
+  e.particle = i;
+  e.slot = slot;
+  for (int k = 0; k < 3; ++k) e.offset[k] = state.x[3 * i + k] - base[k];
+  set.entries.push_back(e);
+  if (state.n_stuck[i] < 0xFFFF) state.n_stuck[i] += 1;
+  updateWeight(model, state, i);
+}
+
 }  // namespace
 
 void ensureAnchorScratch(AnchorSet& set, int n_particles) {
@@ -71,17 +84,53 @@ int stickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, A
   int count = 0;
   for (int i = 0; i < n; ++i) {
     if (!within(i) || (select == StickSelect::TopOnly && model.layer_of[i] != top)) continue;
-    StickEntry e;
-    e.particle = i;
-    e.slot = id.slot;
-    for (int k = 0; k < 3; ++k) e.offset[k] = state.x[3 * i + k] - a.p[k];
-    set.entries.push_back(e);
-    if (state.n_stuck[i] < 0xFFFF) state.n_stuck[i] += 1;
-    updateWeight(model, state, i);
+    holdParticle(model, state, set, id.slot, i, a.p);
     ++count;
   }
   a.stuck += count;
   return count;
+}
+
+ContactShape ellipseShape(float a, float b, float angle) {
+  ContactShape s;
+  const float c = std::cos(angle), sn = std::sin(angle);
+  const float ia = a > 0 ? 1.0f / a : 0.0f, ib = b > 0 ? 1.0f / b : 0.0f;
+  s.m = {ia * c, ia * sn, -ib * sn, ib * c};  // rows: the a-axis, the b-axis
+  return s;
+}
+
+int restickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
+                     StickSelect select, const ContactShape& shape, bool release_outside) {
+  if (!anchorAlive(set, id)) return 0;
+  Anchor& a = set.slots[id.slot];
+  const int n = model.particles();
+  // The state is at the start of the frame being prepared: the anchor is at p_start.
+  auto inside = [&](int i) { return shape.inside(state.x[3 * i] - a.p_start[0], state.x[3 * i + 1] - a.p_start[1]); };
+  std::vector<char> held(static_cast<size_t>(n), 0);  // outside the step: may allocate
+  size_t keep = 0;
+  for (size_t e = 0; e < set.entries.size(); ++e) {
+    const StickEntry s = set.entries[e];
+    if (s.slot == id.slot && release_outside && !inside(s.particle)) {
+      if (state.n_stuck[s.particle] > 0) state.n_stuck[s.particle] -= 1;
+      updateWeight(model, state, s.particle);
+      a.stuck -= 1;
+      continue;
+    }
+    if (s.slot == id.slot) held[static_cast<size_t>(s.particle)] = 1;
+    set.entries[keep++] = s;
+  }
+  set.entries.resize(keep);
+  int top = -1;
+  if (select == StickSelect::TopOnly)
+    for (int i = 0; i < n; ++i)
+      if (inside(i)) top = std::max(top, model.layer_of[i]);
+  for (int i = 0; i < n; ++i) {
+    if (held[static_cast<size_t>(i)] || !inside(i) || (select == StickSelect::TopOnly && model.layer_of[i] != top))
+      continue;
+    holdParticle(model, state, set, id.slot, i, a.p_start);
+    a.stuck += 1;
+  }
+  return a.stuck;
 }
 
 void moveAnchor(AnchorSet& set, AnchorId id, const std::array<float, 3>& p_world) {

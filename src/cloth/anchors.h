@@ -67,6 +67,27 @@ enum class StickSelect : std::uint8_t {
 int stickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
                    StickSelect select);
 
+// A contact shape in the floor plane: a particle at xy offset q from the anchor lies
+// inside when |M·q|² <= 1 (M row-major 2 x 2, 1/m). A disc of radius r is M = I/r; an
+// ellipse of semi-axes (a, b) with its a-axis at angle θ from world +x is
+// M = diag(1/a, 1/b)·R(-θ).
+struct ContactShape {
+  std::array<float, 4> m{0, 0, 0, 0};
+  bool inside(float dx, float dy) const {
+    const float s = m[0] * dx + m[1] * dy, t = m[2] * dx + m[3] * dy;
+    return s * s + t * t <= 1.0f;
+  }
+};
+ContactShape ellipseShape(float semi_a_m, float semi_b_m, float angle_rad);
+
+// Sticks every particle inside the shape around the anchor's position at the start of
+// the frame being prepared (p_start: where the state's particles saw it) (and, for TopOnly, of the
+// topmost layer there) that the anchor does not hold yet; with `release_outside`,
+// first lets go of the anchor's particles now outside it (a contact that changes
+// shape as the touch's blob does). Returns the number the anchor holds after.
+int restickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
+                     StickSelect select, const ContactShape& shape, bool release_outside);
+
 // Moves a finger (takes effect over the next stepped frame, interpolated per substep).
 void moveAnchor(AnchorSet& set, AnchorId id, const std::array<float, 3>& p_world);
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloth/mesh_cloth.h"
+#include "cloth/outline_mesh.h"
 #include "cloth/split_tear.h"
 
 namespace sticky::cloth {
@@ -19,6 +21,8 @@ ClothApp::ClothApp(const ClothAppSettings& settings)
     : settings_(settings),
       region_(settings.region),
       tear_mode_(settings.tear_mode),
+      ellipse_(settings.stick_by_contact_ellipse),
+      outline_(settings.create_outline),
       finger_radius_m_(settings.finger_radius_m) {
   applyAspect();
 }
@@ -124,14 +128,49 @@ void ClothApp::touchDown(const touch::Touch& t, double t_s) {
       radius = std::clamp(static_cast<float>(std::sqrt(*t.area * region_area / M_PI)),
                           0.25f * finger_radius_m_, 4.0f * finger_radius_m_);
     }
+    ContactShape shape;
+    const bool blob = contactShape(t, shape, radius);
     f.anchor = createAnchor(world_.anchors, AnchorKind::Finger, toFloat(f.p), radius);
-    stickParticles(world_.model, world_.state, world_.anchors, f.anchor,
-                   top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers);
+    const StickSelect sel = top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers;
+    if (blob) {
+      restickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel, shape, false);
+      f.blob = {*t.width, *t.height, t.angle.value_or(0.0)};
+    } else {
+      stickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel);
+    }
   }
   fingers_.push_back(f);
 }
 
+bool ClothApp::contactShape(const touch::Touch& t, ContactShape& shape, float& radius_m) const {
+  if (!ellipse_ || !t.width || !t.height || !(*t.width > 0) || !(*t.height > 0) || !std::isfinite(*t.width) ||
+      !std::isfinite(*t.height))
+    return false;
+  const double al = t.angle && std::isfinite(*t.angle) ? *t.angle : 0.0;
+  // Pad ellipse: |diag(2/w, 2/h)·R(-al)·d_pad| <= 1; the pad maps to the region by
+  // d_world = diag(2a, -2b)·d_pad, so M_world = M_pad·diag(1/(2a), -1/(2b)).
+  const double c = std::cos(al), s = std::sin(al);
+  const double r1[2] = {2 / *t.width * c, 2 / *t.width * s}, r2[2] = {-2 / *t.height * s, 2 / *t.height * c};
+  const double ia = 1 / (2 * region_.half_x), ib = -1 / (2 * region_.half_y);
+  shape.m = {static_cast<float>(r1[0] * ia), static_cast<float>(r1[1] * ib), static_cast<float>(r2[0] * ia),
+             static_cast<float>(r2[1] * ib)};
+  // Shown as the disc of the same area.
+  radius_m = static_cast<float>(std::sqrt(*t.width * region_.half_x * *t.height * region_.half_y));
+  return true;
+}
+
 void ClothApp::touchMove(Finger& f, const touch::Touch& t) {
+  ContactShape shape;
+  float radius = 0;
+  if (mode_ == ClothMode::Manipulate && contactShape(t, shape, radius)) {
+    const std::array<double, 3> blob{*t.width, *t.height, t.angle.value_or(0.0)};
+    if (blob != f.blob) {  // the contact changed shape: hold what lies under it now
+      restickParticles(world_.model, world_.state, world_.anchors, f.anchor,
+                       top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers, shape, true);
+      if (anchorAlive(world_.anchors, f.anchor)) world_.anchors.slots[static_cast<size_t>(f.anchor.slot)].radius = radius;
+      f.blob = blob;
+    }
+  }
   const auto a = touch::padToWorld(region_, f.pad_last[0], f.pad_last[1]);
   const auto b = touch::padToWorld(region_, t.u, t.v);
   const double dx = b[0] - a[0], dy = b[1] - a[1];
@@ -206,6 +245,10 @@ void ClothApp::finishStroke(bool valid) {
     last_creation_.reason = "not a single continuous stroke: another finger touched during it";
     return;
   }
+  if (outline_) {
+    finishOutline();
+    return;
+  }
   last_creation_ = recognizeRectangle(stroke_, settings_.creation);
   stroke_.clear();
   if (!last_creation_.ok) return;
@@ -236,6 +279,55 @@ void ClothApp::finishStroke(bool valid) {
     last_creation_.ok = false;
     last_creation_.reason = "rectangle could not be built into a cloth";
   }
+}
+
+void ClothApp::finishOutline() {
+  const StrokeOutline o = recognizeOutline(stroke_, settings_.outline);
+  stroke_.clear();
+  last_creation_ = StrokeRect{};
+  last_creation_.reason = o.reason;
+  if (!o.ok) return;
+  std::vector<std::array<double, 2>> poly;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& uv : o.polygon) {
+    const auto p = touch::padToWorld(region_, uv[0], uv[1]);
+    poly.push_back({p[0], p[1]});
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+  }
+  const PolygonMesh mesh = meshPolygon(poly, std::max(1e-3f, settings_.particle_spacing_m));
+  if (!mesh.ok) {
+    last_creation_.reason = mesh.reason;
+    return;
+  }
+  MeshDef def;
+  def.vertices = mesh.vertices;
+  def.triangles = mesh.triangles;
+  double area = 0;
+  for (const auto& t : mesh.triangles) {
+    const auto& a = mesh.vertices[static_cast<size_t>(t[0])];
+    const auto& b = mesh.vertices[static_cast<size_t>(t[1])];
+    const auto& c = mesh.vertices[static_cast<size_t>(t[2])];
+    area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+  // On top of every particle already under the outline's box, as rectangles are.
+  double z = (settings_.step.floor ? settings_.step.floor_z_m : region_.center[2]) + settings_.step.surface_offset_m;
+  const ClothState& s = world_.state;
+  for (int i = 0; i < world_.model.particles(); ++i)
+    if (s.x[3 * i] >= x0 && s.x[3 * i] <= x1 && s.x[3 * i + 1] >= y0 && s.x[3 * i + 1] <= y1)
+      z = std::max(z, static_cast<double>(s.x[3 * i + 2]) + settings_.layer_gap_m);
+  def.z_m = static_cast<float>(z);
+  def.mass_kg = static_cast<float>(std::max(1e-4, area * settings_.cloth_density_kg_m2));
+  def.material = settings_.material;
+  last_created_ = addMeshCloth(world_, def);
+  last_creation_.ok = last_created_.valid();
+  // The outline's box on the pad.
+  last_creation_.u_min = last_creation_.v_min = 1e300;
+  last_creation_.u_max = last_creation_.v_max = -1e300;
+  for (const auto& uv : o.polygon) {
+    last_creation_.u_min = std::min(last_creation_.u_min, uv[0]), last_creation_.u_max = std::max(last_creation_.u_max, uv[0]);
+    last_creation_.v_min = std::min(last_creation_.v_min, uv[1]), last_creation_.v_max = std::max(last_creation_.v_max, uv[1]);
+  }
+  if (!last_creation_.ok) last_creation_.reason = "the outline could not be built into a cloth";
 }
 
 void ClothApp::finishSwipe(bool valid) {

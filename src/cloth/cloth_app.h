@@ -12,6 +12,7 @@
 #include "cloth/cloth_world.h"
 #include "cloth/creation.h"
 #include "cloth/cut.h"
+#include "cloth/outline.h"
 #include "cloth/step.h"
 #include "cloth/step_settings.h"
 #include "touch/region.h"
@@ -50,6 +51,12 @@ struct ClothAppSettings {
   // accurate" option), clamped to [0.25, 4] x finger_radius_m. Off: the thesis's
   // adjustable fixed radius.
   bool radius_from_touch_area = false;
+  // Thesis ch. 4: "stick particles based on exact touch contact areas instead of
+  // assuming circular finger area contacts". When a touch reports its contact ellipse
+  // (TUIO 2Dblb width, height, angle), a finger holds exactly the particles inside
+  // that ellipse mapped into the capture region, and re-selects them whenever the
+  // blob changes. Touches without one keep the disc. Off: the thesis's disc.
+  bool stick_by_contact_ellipse = false;
   float pin_radius_m = 0.015f;        // pin capture radius
   TearMode tear_mode = TearMode::RemoveConstraints;  // the thesis's tearing by default
   // Smooth mode: friction of a non-sticky finger on the cloth (fraction of the
@@ -66,6 +73,11 @@ struct ClothAppSettings {
   double pad_aspect = 4.0 / 3.0;      // pad width / height (iPad landscape)
   touch::Region region;               // initial capture region (clamped to the pad aspect)
   CreationSettings creation;
+  // Thesis ch. 4: a closed stroke of any outline becomes a cloth of that shape
+  // (simplified, refused if open or self-crossing, meshed by CGAL at
+  // particle_spacing_m). Off: the thesis's rectangle of the stroke's box.
+  bool create_outline = false;
+  OutlineSettings outline;
 };
 
 // A sticky finger as a renderer sees it.
@@ -98,6 +110,10 @@ class ClothApp {
   void setLiftHotkey(bool on) { lift_hotkey_ = on; }
   void setStickToTopOnly(bool on) { top_only_ = on; }
   void setTearMode(TearMode m) { tear_mode_ = m; }
+  void setContactEllipse(bool on) { ellipse_ = on; }
+  void setCreateOutline(bool on) { outline_ = on; }
+  bool createOutline() const { return outline_; }
+  bool contactEllipse() const { return ellipse_; }
   TearMode tearMode() const { return tear_mode_; }
   void setFingerRadius(float radius_m);
   // Capture region (§2.2.5). The aspect b/a follows the pad's unless overridden.
@@ -143,7 +159,10 @@ class ClothApp {
     double t_down_s = 0;
     double max_move_pad = 0;
     bool lifting = false, pinched = false;
+    std::array<double, 3> blob{0, 0, 0};  // contact ellipse last used: width, height, angle (pad)
   };
+  // The touch's contact ellipse in the capture region's plane; false if it has none.
+  bool contactShape(const touch::Touch& t, ContactShape& shape, float& radius_m) const;
   void touchDown(const touch::Touch& t, double t_s);
   void touchMove(Finger& f, const touch::Touch& t);
   void liftOff(Finger& f, double t_s);
@@ -161,6 +180,9 @@ class ClothApp {
   bool lift_hotkey_ = false;
   bool top_only_ = false;
   TearMode tear_mode_;
+  bool ellipse_;
+  bool outline_;
+  void finishOutline();
   int scene_colliders_ = 0;  // world_.colliders[0, this) are the scene's; pushers follow
   EditReport last_edit_;
   int edits_refused_ = 0;

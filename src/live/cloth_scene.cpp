@@ -59,6 +59,8 @@ ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scena
   add(GLFW_KEY_K, "k", "mode_cut", "mode: cut (swipe across the cloth)");
   add(GLFW_KEY_J, "j", "mode_stitch", "mode: stitch (swipe along two edges)");
   add(GLFW_KEY_N, "n", "mode_smooth", "mode: smooth (non-sticky fingers)");
+  add(GLFW_KEY_O, "o", "create_outline", "toggle creation: rectangle / any closed outline (CGAL mesh)");
+  add(GLFW_KEY_E, "e", "contact_ellipse", "toggle sticking by the touch's contact ellipse (2Dblb)");
   add(GLFW_KEY_A, "a", "tear_split", "toggle tearing: remove constraints / split particles (keeps area)");
   add(GLFW_KEY_EQUAL, "=", "finger_up", "finger size up");
   add(GLFW_KEY_MINUS, "-", "finger_down", "finger size down");
@@ -100,6 +102,8 @@ bool ClothScene::apply(const std::string& a, bool down) {
   else if (a == "mode_pin") app_->setMode(cloth::ClothMode::Pin);
   else if (a == "mode_delete_pin") app_->setMode(cloth::ClothMode::DeletePin);
   else if (a == "stick_to_top") app_->setStickToTopOnly(top_only_ = !top_only_);
+  else if (a == "create_outline") app_->setCreateOutline(!app_->createOutline());
+  else if (a == "contact_ellipse") app_->setContactEllipse(!app_->contactEllipse());
   else if (a == "mode_cut") app_->setMode(cloth::ClothMode::Cut);
   else if (a == "mode_stitch") app_->setMode(cloth::ClothMode::Stitch);
   else if (a == "mode_smooth") app_->setMode(cloth::ClothMode::Smooth);
@@ -121,12 +125,16 @@ bool ClothScene::apply(const std::string& a, bool down) {
   } else if (a == "reset") {
     const cloth::ClothMode mode = app_->mode();
     const cloth::TearMode tear_mode = app_->tearMode();
+    const bool ellipse = app_->contactEllipse();
+    const bool outline = app_->createOutline();
     app_ = scenario::makeClothApp(def_);
     app_->setMode(mode);
     app_->setFingerRadius(finger_radius_);
     app_->setLiftHotkey(lift_);
     app_->setStickToTopOnly(top_only_);
     app_->setTearMode(tear_mode);
+    app_->setContactEllipse(ellipse);
+    app_->setCreateOutline(outline);
     tear_scaled_ = 0;
     scaleNewTearRatios();
   } else {
@@ -159,6 +167,8 @@ std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
   s.emplace_back("lift / top only", std::string(lift_ ? "on" : "off") + " / " + (top_only_ ? "on" : "off"));
   s.emplace_back("finger radius", fmt("%.1f cm", finger_radius_ * 100.0));
   s.emplace_back("tear threshold", fmt("x%.2f", tear_scale_));
+  s.emplace_back("create", app_->createOutline() ? "any outline" : "rectangle");
+  s.emplace_back("contact", app_->contactEllipse() ? "2Dblb ellipse" : "disc");
   s.emplace_back("tearing", app_->tearMode() == cloth::TearMode::SplitParticles ? "split (area kept)" : "remove");
   if (!app_->lastEdit().reason.empty()) s.emplace_back("last swipe", app_->lastEdit().reason);
   s.emplace_back("touches / fingers", std::to_string(latest_.touches.size()) + " / " + std::to_string(app_->fingers().size()));

@@ -12,6 +12,8 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
   cloth::ClothAppSettings settings;
   if (def.scene.region) settings.region = *def.scene.region;
   if (def.scene.tear == "split") settings.tear_mode = cloth::TearMode::SplitParticles;
+  settings.stick_by_contact_ellipse = def.scene.contact == "ellipse";
+  settings.create_outline = def.scene.create == "outline";
   auto app_ptr = std::make_unique<cloth::ClothApp>(settings);
   cloth::ClothApp& app = *app_ptr;
   if (def.scene.region) app.setAspectOverride(def.scene.region->half_y / def.scene.region->half_x);

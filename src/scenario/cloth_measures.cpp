@@ -14,6 +14,7 @@ namespace {
 // Angle (rad) of cloth c's middle row, from its first to its last particle, in xy.
 double rowAngle(const cloth::ClothWorld& w, int c) {
   const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(c)];
+  if (ci.cols < 2 || ci.rows < 1 || ci.cols * ci.rows != ci.n_particles) return 0;  // not a grid
   const int r = ci.rows / 2;
   const int a = ci.first_particle + r * ci.cols, b = a + ci.cols - 1;
   const auto& x = w.state.x;
@@ -49,7 +50,8 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
     for (size_t i = 0; i < w.cloths.size(); ++i) {
       if (c >= 0 && static_cast<int>(i) != c) continue;
       const auto& ci = w.cloths[i];
-      a0 += (ci.cols - 1) * ci.spacing_u_m * (ci.rows - 1) * ci.spacing_v_m;
+      a0 += ci.cols * ci.rows == ci.n_particles && ci.cols > 0 ? (ci.cols - 1) * ci.spacing_u_m * (ci.rows - 1) * ci.spacing_v_m
+                                                               : ci.rest_area_m2;  // a mesh cloth
     }
     return a0 > 0 ? cloth::footprintArea(w.model, w.state, sel) / a0 : std::nan("");
   }
@@ -105,6 +107,7 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   }
   if (m == "min_corner_height") {
     const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(cc)];
+    if (ci.cols < 2 || ci.cols * ci.rows != ci.n_particles) return std::nan("");  // a mesh cloth has no corners
     const int corners[4] = {0, ci.cols - 1, (ci.rows - 1) * ci.cols, ci.rows * ci.cols - 1};
     double z = 1e300;
     for (int k2 : corners) z = std::min(z, static_cast<double>(w.state.x[3 * static_cast<size_t>(ci.first_particle + k2) + 2]));
@@ -127,6 +130,7 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   if (m == "cloth_count") return static_cast<double>(w.cloths.size());
   if (m == "creations_rejected") return counters.creations_rejected;
   if (m == "edits_refused") return counters.edits_refused;
+  if (m == "cloth_area") return cloth::triangleArea(w.model, w.state, sel);
   if (m == "area_ratio") {
     // Visible triangle area now over the same cloths' at the start (cloths added
     // since have no baseline and are left out).

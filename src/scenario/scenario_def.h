@@ -59,6 +59,8 @@ struct SceneDef {
   std::optional<ClothPiece> towel;     // teleop: a Verlet towel on the table (towel.h)
   std::optional<touch::Region> region; // capture / control region (default: the app's)
   std::string tear = "remove";         // cloth: remove (§2.3.5) | split (area kept, ch. 4)
+  std::string create = "rectangle";    // cloth: rectangle (§2.2.1) | outline (any closed shape, ch. 4)
+  std::string contact = "disc";        // cloth: disc (§2.4.1) | ellipse (a touch's 2Dblb ellipse, ch. 4)
 };
 
 // ---- the operator ----

@@ -272,7 +272,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
       "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
       "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
       "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
-      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused",
+      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area",
       // teleop
       "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
       "longest_stall_s", "ik_error", "tip_object_distance", "held_particles"};
@@ -344,7 +344,15 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
   if (root["scene"]) {
     const YAML::Node s = root["scene"];
     const Ctx cs = c / "scene";
-    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear"});
+    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create"});
+    if (s["create"]) {
+      d.scene.create = string(cs / "create", s["create"]);
+      if (d.scene.create != "rectangle" && d.scene.create != "outline") fail(cs / "create", s["create"], "must be rectangle or outline");
+    }
+    if (s["contact"]) {
+      d.scene.contact = string(cs / "contact", s["contact"]);
+      if (d.scene.contact != "disc" && d.scene.contact != "ellipse") fail(cs / "contact", s["contact"], "must be disc or ellipse");
+    }
     if (s["tear"]) {
       d.scene.tear = string(cs / "tear", s["tear"]);
       if (d.scene.tear != "remove" && d.scene.tear != "split") fail(cs / "tear", s["tear"], "must be remove or split");

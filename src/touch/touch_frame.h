@@ -21,11 +21,14 @@ struct Touch {
   std::optional<double> area;    // contact area, fraction of the pad (TUIO 2Dblb), if known
   std::optional<double> width;   // contact width and height, pad units, if known
   std::optional<double> height;
+  // Contact ellipse angle, radians: its width axis turned from +u towards +v (TUIO
+  // 2Dblb "a", after the receiver's swap/flip), if known.
+  std::optional<double> angle;
 
   bool operator==(const Touch& o) const {
     return uid == o.uid && id == o.id && source == o.source && u == o.u && v == o.v &&
            du == o.du && dv == o.dv && area == o.area && width == o.width &&
-           height == o.height;
+           height == o.height && angle == o.angle;
   }
   bool operator!=(const Touch& o) const { return !(*this == o); }
 };

@@ -41,6 +41,10 @@ void validateTrack(const TrackDef& def) {
     }
     if (tt.area && (!finite(*tt.area) || *tt.area < 0 || *tt.area > 1))
       throw std::invalid_argument(where + ".area: must be in [0, 1]");
+    if (auto e = def.ellipse.find(tt.id); e != def.ellipse.end() &&
+        (!finite(e->second[0]) || e->second[0] <= 0 || e->second[0] > 1 || !finite(e->second[1]) ||
+         e->second[1] <= 0 || e->second[1] > 1 || !finite(e->second[2])))
+      throw std::invalid_argument(where + ".ellipse: width and height must be in (0, 1], the angle finite");
     for (size_t j = 0; j < i; ++j)
       if (def.touches[j].id == tt.id)
         throw std::invalid_argument(where + ".id: duplicate id " + std::to_string(tt.id));
@@ -93,6 +97,11 @@ std::vector<TouchFrame> sampleTrack(const TrackDef& def) {
       touch.id = tt.id;
       touch.source = def.source;
       touch.area = tt.area;
+      if (auto e = def.ellipse.find(tt.id); e != def.ellipse.end()) {
+        touch.width = e->second[0];
+        touch.height = e->second[1];
+        touch.angle = e->second[2];
+      }
       if (tt.keys.size() == 1) {
         touch.u = tt.keys[0].u;
         touch.v = tt.keys[0].v;

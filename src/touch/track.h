@@ -3,6 +3,8 @@
 // the same TouchFrames a live run does.
 #pragma once
 
+#include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +37,11 @@ struct TrackDef {
   double rate_hz = 60.0;            // sampling rate of the simulated pad
   double tilt_alpha = 0.1;          // eq. 3.6 filter applied to the sampled pitch
   std::string source = "script";
+  // Constant contact ellipses by touch id, for the touches the script gives one:
+  // width and height in pad units (width along its axis), angle in radians from +u
+  // towards +v (Touch::width, height, angle). Kept apart from TrackTouch so that
+  // brace-initialised TrackTouch values stay complete.
+  std::map<std::int32_t, std::array<double, 3>> ellipse;
 };
 
 // Throws std::invalid_argument naming the touch and key when the def is unusable

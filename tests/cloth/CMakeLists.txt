@@ -13,4 +13,6 @@ sticky_add_test(test_cloth
     test_cut_stitch.cpp
     test_smooth.cpp
     test_user_test.cpp
+    test_contact_ellipse.cpp
+    test_outline.cpp
   LIBS sticky_cloth)

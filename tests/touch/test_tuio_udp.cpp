@@ -263,6 +263,33 @@ TEST_CASE("tuio: 2Dblb gives area, width and height to the cursor with its sessi
   CHECK(*t.width == f32(0.05));
   CHECK(*t.height == f32(0.04));
   CHECK(r.frames.front().touches[0].area == std::nullopt);  // before the blob frame
+  REQUIRE(t.angle);
+  CHECK(*t.angle == 0.0);
+}
+
+TEST_CASE("tuio: 2Dblb angle is carried, and turned with a swapped and flipped pad", "[tuio][udp]") {
+  for (int swap = 0; swap < 2; ++swap) {
+    ReceiverSettings rs;
+    rs.tuio.swap_uv = swap == 1;
+    rs.tuio.flip_u = swap == 1;
+    LoopbackRx r(rs);
+    TuioSender s(r.rx.port());
+    s.frame(1, {{9, 0.5f, 0.5f}});
+    s.message("/tuio/2Dblb", "si", "alive", 9);
+    s.message("/tuio/2Dblb", "sifffffffffff", "set", 9, 0.5f, 0.5f, 0.3f, 0.05f, 0.04f, 0.002f, 0.f,
+              0.f, 0.f, 0.f, 0.f);
+    s.message("/tuio/2Dblb", "si", "fseq", 1);
+    r.waitPackets(4);
+    REQUIRE(r.last().touches.size() == 1);
+    const auto& t = r.last().touches[0];
+    REQUIRE(t.angle);
+    // Unswapped: as sent. Swapped then u flipped: the reported width is the raw height
+    // axis, (-sin a, cos a) -> swap (cos a, -sin a) -> flip u (-cos a, -sin a): the
+    // line at angle a again (mod pi).
+    const double expect = swap ? M_PI - (-double(0.3f)) : double(0.3f);
+    CHECK(*t.angle == Approx(expect).margin(1e-6));
+    CHECK(*t.width == f32(swap ? 0.04 : 0.05));
+  }
 }
 
 TEST_CASE("tuio: axis flip and swap", "[tuio][udp]") {

@@ -29,6 +29,7 @@ std::string frameToJson(const TouchFrame& f) {
     o["uid"] = t.uid;
     if (t.width) o["width"] = *t.width;
     if (t.height) o["height"] = *t.height;
+    if (t.angle) o["angle"] = *t.angle;
     touches.push_back(std::move(o));
   }
   j["touches"] = std::move(touches);
@@ -66,6 +67,8 @@ TouchFrame frameFromJson(const std::string& line, const std::string& file, int l
       if (o.contains("width")) t.width = o["width"].get<double>();
       field = "touches.height";
       if (o.contains("height")) t.height = o["height"].get<double>();
+      field = "touches.angle";
+      if (o.contains("angle")) t.angle = o["angle"].get<double>();
       f.touches.push_back(std::move(t));
     }
     field = "tilt";

@@ -17,12 +17,18 @@ TrackDef trackFromYaml(const Ctx& c, const YAML::Node& n) {
     for (size_t i = 0; i < list.size(); ++i) {
       const Ctx ci = (c / "touches")[i];
       const YAML::Node tn = list[i];
-      checkKeys(ci, tn, {"id", "area", "keys"});
+      checkKeys(ci, tn, {"id", "area", "ellipse", "keys"});
       TrackTouch tt;
       tt.id = static_cast<std::int32_t>(tn["id"] ? integer(ci / "id", tn["id"]) : long(i + 1));
       for (size_t j = 0; j < i; ++j)
         if (def.touches[j].id == tt.id) fail(ci / "id", tn["id"], "duplicate touch id");
       if (tn["area"]) tt.area = numberIn(ci / "area", tn["area"], 0, 1);
+      if (tn["ellipse"]) {  // [width, height, angle_deg]: a 2Dblb contact ellipse, pad units
+        const YAML::Node e = tn["ellipse"];
+        if (!e.IsSequence() || e.size() != 3) fail(ci / "ellipse", e, "expected [width, height, angle_deg]");
+        def.ellipse[tt.id] = {numberIn((ci / "ellipse")[0], e[0], 1e-6, 1), numberIn((ci / "ellipse")[1], e[1], 1e-6, 1),
+                              numberIn((ci / "ellipse")[2], e[2], -360, 360) * M_PI / 180};
+      }
       const YAML::Node keys = sequence(ci / "keys", tn["keys"]);
       if (keys.size() == 0) fail(ci / "keys", tn["keys"], "needs at least one key");
       for (size_t k = 0; k < keys.size(); ++k) {

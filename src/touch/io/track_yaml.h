@@ -6,6 +6,7 @@
 //   touches:
 //     - id: 1            # session id reported in frames, unique
 //       area: 0.002      # optional contact area (fraction of the pad)
+//       ellipse: [0.04, 0.3, 0]  # optional 2Dblb contact ellipse: width, height (pad units), angle (deg, +u towards +v)
 //       keys:            # [t, u, v]: seconds, pad coordinates in [0, 1]
 //         - [0.0, 0.5, 0.5]
 //         - [1.0, 0.7, 0.5]

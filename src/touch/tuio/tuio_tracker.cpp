@@ -156,12 +156,19 @@ void TuioTracker::handleProfile(Source& src, bool blob, const OscMessage& m, dou
         return;
       }
       double w = *v[3], h = *v[4];
-      if (settings_.swap_uv) std::swap(w, h);
+      // The width axis (cos a, sin a) in pad (u, v) under the same swap and flips as
+      // the position. A swap also exchanges width and height (as before angles were
+      // read): the width is then the raw height axis (-sin a, cos a), which the swap
+      // turns into (cos a, -sin a), angle -a. Flip u: pi - a; flip v: -a.
+      double a = std::isfinite(*v[2]) ? *v[2] : 0.0;
+      if (settings_.swap_uv) std::swap(w, h), a = -a;
+      if (settings_.flip_u) a = M_PI - a;
+      if (settings_.flip_v) a = -a;
       if (prof.pending.blobs.size() >= settings_.max_touches && !prof.pending.blobs.count(*id)) {
         ++stats_.dropped_bad_args;
         return;
       }
-      prof.pending.blobs[*id] = {*v[5], w, h};
+      prof.pending.blobs[*id] = {*v[5], w, h, a};
     }
   } else if (cmd == "fseq") {
     const auto f = sessionId(m, 1);
@@ -195,7 +202,7 @@ bool TuioTracker::commit(Source& src, bool blob, std::int32_t fseq) {
 
   if (blob) {
     if (pending.alive) {
-      std::map<std::int32_t, std::array<double, 3>> kept;
+      std::map<std::int32_t, std::array<double, 4>> kept;
       for (std::int32_t id : *pending.alive) {
         auto it = src.blob_info.find(id);
         if (it != src.blob_info.end()) kept.insert(*it);
@@ -305,6 +312,7 @@ void TuioTracker::publish(double t_s) {
         t.area = b->second[0];
         t.width = b->second[1];
         t.height = b->second[2];
+        t.angle = b->second[3];
       }
       f.touches.push_back(std::move(t));
     }

@@ -96,7 +96,7 @@ class TuioTracker {
   struct Pending {  // what a profile's frame has collected before its fseq
     std::optional<std::vector<std::int32_t>> alive;
     std::map<std::int32_t, Touch> sets;  // cursor sets: position and velocity
-    std::map<std::int32_t, std::array<double, 3>> blobs;  // blob sets: area, width, height
+    std::map<std::int32_t, std::array<double, 4>> blobs;  // blob sets: area, width, height, angle
   };
   struct Profile {
     Pending pending;
@@ -108,7 +108,7 @@ class TuioTracker {
     Profile cur, blb;
     std::map<std::int32_t, Touch> touches;     // committed, by session id (position known)
     std::vector<std::int32_t> alive_no_pos;    // alive ids not yet given a position
-    std::map<std::int32_t, std::array<double, 3>> blob_info;  // area, width, height
+    std::map<std::int32_t, std::array<double, 4>> blob_info;  // area, width, height, angle
   };
   struct Sender {
     double last_seen_s = 0;
