@@ -14,6 +14,9 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
   if (def.scene.tear == "split") settings.tear_mode = cloth::TearMode::SplitParticles;
   settings.stick_by_contact_ellipse = def.scene.contact == "ellipse";
   settings.create_outline = def.scene.create == "outline";
+  if (def.scene.iterations) settings.step.iterations = *def.scene.iterations;
+  if (def.scene.substeps) settings.step.substeps = *def.scene.substeps;
+  if (def.scene.finger_radius_m) settings.finger_radius_m = static_cast<float>(*def.scene.finger_radius_m);
   auto app_ptr = std::make_unique<cloth::ClothApp>(settings);
   cloth::ClothApp& app = *app_ptr;
   if (def.scene.region) app.setAspectOverride(def.scene.region->half_y / def.scene.region->half_x);
@@ -26,6 +29,8 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
     g.edge_u = {static_cast<float>(p.size[0]), 0, 0};
     g.edge_v = {0, static_cast<float>(p.size[1]), 0};
     g.mass_kg = static_cast<float>(p.mass_kg);
+    g.wrinkle_amplitude_m = static_cast<float>(p.wrinkles[0]);
+    g.wrinkle_waves = static_cast<int>(p.wrinkles[1]);
     if (p.tear_ratio)
       for (int i = 0; i < 3; ++i) g.material.tear_ratio[static_cast<size_t>(i)] = static_cast<float>((*p.tear_ratio)[static_cast<size_t>(i)]);
     if (p.stiffness)

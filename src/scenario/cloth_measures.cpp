@@ -130,6 +130,11 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   if (m == "cloth_count") return static_cast<double>(w.cloths.size());
   if (m == "creations_rejected") return counters.creations_rejected;
   if (m == "edits_refused") return counters.edits_refused;
+  if (m == "height_variance_ratio") {
+    // Variance of cloth cc's particle heights now over at the start (wrinkles).
+    const double v0 = base.height_var[static_cast<size_t>(cc)];
+    return v0 > 0 ? cloth::heightVariance(w.model, w.state, {cc}) / v0 : std::nan("");
+  }
   if (m == "cloth_area") return cloth::triangleArea(w.model, w.state, sel);
   if (m == "area_ratio") {
     // Visible triangle area now over the same cloths' at the start (cloths added
@@ -163,6 +168,7 @@ ClothBaseline clothBaseline(const cloth::ClothWorld& w) {
     b.centroid.push_back(cloth::centroid(w.model, w.state, {static_cast<int>(c)}));
     b.row_angle.push_back(rowAngle(w, static_cast<int>(c)));
     b.tri_area.push_back(cloth::triangleArea(w.model, w.state, {static_cast<int>(c)}));
+    b.height_var.push_back(cloth::heightVariance(w.model, w.state, {static_cast<int>(c)}));
   }
   return b;
 }

@@ -16,6 +16,7 @@ struct ClothBaseline {
   std::vector<std::array<double, 3>> centroid;  // per cloth, world, m
   std::vector<double> row_angle;                 // per cloth: middle row's xy angle, rad
   std::vector<double> tri_area;                  // per cloth: area of its visible triangles, m^2
+  std::vector<double> height_var;                // per cloth: variance of its particles' z, m^2
 };
 ClothBaseline clothBaseline(const cloth::ClothWorld& w);
 

@@ -33,6 +33,7 @@ struct ClothPiece {            // a rectangular cloth lying on the floor (or ove
   double mass_kg = 0.1;
   std::optional<std::array<double, 3>> tear_ratio;  // stretch, shear, bend; default material
   std::optional<std::array<double, 3>> stiffness;
+  std::array<double, 2> wrinkles{0, 0};  // [amplitude m, waves across x]: a rippled rest shape
 };
 
 struct ShapePiece {            // a scene shape the cloth collides with
@@ -59,6 +60,8 @@ struct SceneDef {
   std::optional<ClothPiece> towel;     // teleop: a Verlet towel on the table (towel.h)
   std::optional<touch::Region> region; // capture / control region (default: the app's)
   std::string tear = "remove";         // cloth: remove (§2.3.5) | split (area kept, ch. 4)
+  std::optional<int> iterations, substeps;  // cloth solver (default: the thesis's 5 x 1)
+  std::optional<double> finger_radius_m;    // cloth: sticky / smoothing finger radius
   std::string create = "rectangle";    // cloth: rectangle (§2.2.1) | outline (any closed shape, ch. 4)
   std::string contact = "disc";        // cloth: disc (§2.4.1) | ellipse (a touch's 2Dblb ellipse, ch. 4)
 };

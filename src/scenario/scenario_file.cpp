@@ -62,7 +62,7 @@ const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node&
 }
 
 ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness"});
+  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles"});
   ClothPiece p;
   if (n["center"]) p.center = r.vec<2>(c / "center", n["center"]);
   if (n["size"]) {
@@ -82,6 +82,12 @@ ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (n["z"]) p.z = r.numIn(c / "z", n["z"], 0, 10);
   if (n["mass"]) p.mass_kg = r.positive(c / "mass", n["mass"]);
   if (n["tear_ratio"]) p.tear_ratio = r.vec<3>(c / "tear_ratio", n["tear_ratio"]);
+  if (n["wrinkles"]) {
+    p.wrinkles = r.vec<2>(c / "wrinkles", n["wrinkles"]);
+    if (!(p.wrinkles[0] >= 0 && p.wrinkles[0] <= 0.2) || !(p.wrinkles[1] >= 0 && p.wrinkles[1] <= 64) ||
+        p.wrinkles[1] != std::floor(p.wrinkles[1]))
+      fail(c / "wrinkles", n["wrinkles"], "expected [amplitude in [0, 0.2] m, whole waves in 0..64]");
+  }
   if (n["stiffness"]) {
     p.stiffness = r.vec<3>(c / "stiffness", n["stiffness"]);
     for (double s : *p.stiffness)
@@ -272,7 +278,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
       "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
       "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
       "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
-      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area",
+      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area", "height_variance_ratio",
       // teleop
       "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
       "longest_stall_s", "ik_error", "tip_object_distance", "held_particles"};
@@ -344,7 +350,22 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
   if (root["scene"]) {
     const YAML::Node s = root["scene"];
     const Ctx cs = c / "scene";
-    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create"});
+    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create", "solver", "finger_radius"});
+    if (s["solver"]) {
+      const YAML::Node g = s["solver"];
+      checkKeys(cs / "solver", g, {"iterations", "substeps"});
+      if (g["iterations"]) {
+        const long k = integer(cs / "solver" / "iterations", g["iterations"]);
+        if (k < 1 || k > 1000) fail(cs / "solver" / "iterations", g["iterations"], "must be in 1..1000");
+        d.scene.iterations = static_cast<int>(k);
+      }
+      if (g["substeps"]) {
+        const long k = integer(cs / "solver" / "substeps", g["substeps"]);
+        if (k < 1 || k > 64) fail(cs / "solver" / "substeps", g["substeps"], "must be in 1..64");
+        d.scene.substeps = static_cast<int>(k);
+      }
+    }
+    if (s["finger_radius"]) d.scene.finger_radius_m = r.numIn(cs / "finger_radius", s["finger_radius"], 1e-3, 0.5);
     if (s["create"]) {
       d.scene.create = string(cs / "create", s["create"]);
       if (d.scene.create != "rectangle" && d.scene.create != "outline") fail(cs / "create", s["create"], "must be rectangle or outline");

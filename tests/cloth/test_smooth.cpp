@@ -47,21 +47,27 @@ TEST_CASE("a smoothing finger presses the cloth under it to its resting height",
   CHECK(app.fingers()[0].stuck == 0);
 }
 
-TEST_CASE("left alone, the stiff cloth keeps its ripple; a smoothing pass lowers it", "[cloth][smooth]") {
-  ClothApp idle(stiffSolver()), app(stiffSolver());
+TEST_CASE("smoothing fingers flatten a wrinkled cloth: height variance -80%", "[cloth][task][smooth]") {
+  ClothAppSettings st = stiffSolver();
+  // A finger wider than a quarter of the ripple's wavelength (13 cm) presses a whole
+  // crest down at once; narrower ones (3-3.5 cm) push it ahead and leave 17-80% of
+  // the variance (measured); 4-5 cm ones leave none.
+  st.finger_radius_m = 0.05f;
+  ClothApp idle(st), app(st);
   idle.addCloth(wrinkled());
   app.addCloth(wrinkled());
   const double v0 = heightVariance(app.world().model, app.world().state);
   app.setMode(ClothMode::Smooth);
   Script s(app);
   for (double y : {-0.12, -0.06, 0.0, 0.06, 0.12})
-    for (double dir : {-1.0, 1.0}) s.finger({{0.1, 0.02 * dir, y}, {1.6, 0.3 * dir, y}});
+    for (double dir : {-1.0, 1.0}) s.finger({{0.1, 0.01 * dir, y}, {1.6, 0.3 * dir, y}});
   app.play(s.frames(), s.end() + 1.5);
   idle.play({}, s.end() + 1.5);
   const double v_idle = heightVariance(idle.world().model, idle.world().state);
   const double v1 = heightVariance(app.world().model, app.world().state);
   INFO("height variance " << v0 << " -> idle " << v_idle << ", smoothed " << v1);
-  CHECK(v_idle >= 0.8 * v0);
-  CHECK(v1 <= 0.5 * v0);  // measured 0.2-0.35 of v0; the 80% is not reached
+  CHECK(v_idle >= 0.8 * v0);  // left alone, the ripple stays
+  CHECK(v1 <= 0.2 * v0);      // the 80% reduction
+  CHECK(pieceSizes(app.world().model, app.world().state).size() == 1);
   CHECK(allFinite(app.world().state));
 }
