@@ -32,9 +32,10 @@ ClothId ClothApp::addCloth(const GridDef& def) {
 }
 
 void ClothApp::addCollider(const Collider& c) {
-  world_.colliders.resize(static_cast<size_t>(scene_colliders_));  // pushers are rebuilt per frame
+  // Pushers are rebuilt every frame at the end of the list: drop them first.
+  world_.colliders.resize(world_.colliders.size() - static_cast<size_t>(pushers_));
+  pushers_ = 0;
   world_.colliders.push_back(c);
-  ++scene_colliders_;
 }
 
 void ClothApp::setMode(ClothMode mode) {
@@ -349,7 +350,9 @@ void ClothApp::finishSwipe(bool valid) {
 }
 
 void ClothApp::updatePushers(double dt_s) {
-  world_.colliders.resize(static_cast<size_t>(scene_colliders_));
+  // Last frame's pushers (and only they) come off the end of the list.
+  world_.colliders.resize(world_.colliders.size() - static_cast<size_t>(pushers_));
+  pushers_ = 0;
   if (mode_ != ClothMode::Smooth || !(dt_s > 0) || !std::isfinite(dt_s)) return;
   const double base = settings_.step.floor ? std::max(region_.center[2], double(settings_.step.floor_z_m))
                                            : region_.center[2];
@@ -361,6 +364,7 @@ void ClothApp::updatePushers(double dt_s) {
                                  static_cast<float>((f.p[1] - f.p_stepped[1]) / dt_s), 0.0f};
     world_.colliders.push_back(pusherCollider({static_cast<float>(f.p[0]), static_cast<float>(f.p[1]), bottom},
                                               finger_radius_m_, v, settings_.smooth_friction));
+    ++pushers_;
     f.p_stepped = f.p;
   }
 }

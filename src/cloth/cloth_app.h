@@ -183,7 +183,7 @@ class ClothApp {
   bool ellipse_;
   bool outline_;
   void finishOutline();
-  int scene_colliders_ = 0;  // world_.colliders[0, this) are the scene's; pushers follow
+  int pushers_ = 0;  // smoothing fingers' pushers at the end of world_.colliders (last frame)
   EditReport last_edit_;
   int edits_refused_ = 0;
   float finger_radius_m_;

@@ -71,3 +71,23 @@ TEST_CASE("smoothing fingers flatten a wrinkled cloth: height variance -80%", "[
   CHECK(pieceSizes(app.world().model, app.world().state).size() == 1);
   CHECK(allFinite(app.world().state));
 }
+
+TEST_CASE("smoothing pushers come and go at the end of the colliders; scene shapes stay", "[cloth][smooth]") {
+  ClothApp app;
+  app.addCloth(flatCloth(0, 0, 0.2, 0.2));
+  app.addCollider(sphereCollider({0.5f, 0.5f, 0.1f}, 0.05f));
+  app.setMode(ClothMode::Smooth);
+  Script s(app);
+  s.finger({{0.05, 0.0, 0.0}, {0.5, 0.05, 0.0}});
+  s.finger({{0.05, 0.05, 0.05}, {0.5, 0.05, 0.05}});
+  app.play(s.frames(), 0.3);
+  const auto& cols = app.world().colliders;
+  REQUIRE(cols.size() == 3);  // the sphere, then one pusher per finger
+  CHECK(cols[0].kind == ColliderKind::Sphere);
+  CHECK(cols[1].kind == ColliderKind::Pusher);
+  app.addCollider(sphereCollider({-0.5f, 0.5f, 0.1f}, 0.05f));  // a shape added mid-smoothing
+  app.play(s.frames(), s.end() + 0.2);
+  REQUIRE(cols.size() == 2);  // fingers gone: the two spheres remain
+  CHECK(cols[0].kind == ColliderKind::Sphere);
+  CHECK(cols[1].kind == ColliderKind::Sphere);
+}
