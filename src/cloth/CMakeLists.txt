@@ -10,16 +10,26 @@ add_library(sticky_cloth STATIC
   colliders.cpp
   constraints.cpp
   creation.cpp
+  cut.cpp
   integrate.cpp
   measures.cpp
   projection_kernels.cpp
   projection_plan.cpp
+  mesh_cloth.cpp
+  outline.cpp
+  outline_mesh.cpp
+  split_tear.cpp
   step.cpp
   stretch_limit.cpp
   tear.cpp
+  topology_edit.cpp
 )
 target_include_directories(sticky_cloth PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_cloth PUBLIC Eigen3::Eigen sticky_touch)
+# CGAL's 2D constrained Delaunay mesher (Debian libcgal-dev, header-only), used by
+# outline_mesh.cpp alone for arbitrarily shaped cloths; PRIVATE: no CGAL header leaks.
+find_package(CGAL REQUIRED)
+target_link_libraries(sticky_cloth PRIVATE CGAL::CGAL)
 sticky_target(sticky_cloth)
 # The projection kernels must round alike at every SIMD width (bit-identical results):
 # no contraction of a multiply and an add into an FMA, which GCC does by default in

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloth/mesh_cloth.h"
+#include "cloth/outline_mesh.h"
+#include "cloth/split_tear.h"
+
 namespace sticky::cloth {
 
 namespace {
@@ -14,12 +18,24 @@ std::array<float, 3> toFloat(const std::array<double, 3>& p) {
 }  // namespace
 
 ClothApp::ClothApp(const ClothAppSettings& settings)
-    : settings_(settings), region_(settings.region), finger_radius_m_(settings.finger_radius_m) {
+    : settings_(settings),
+      region_(settings.region),
+      tear_mode_(settings.tear_mode),
+      ellipse_(settings.stick_by_contact_ellipse),
+      outline_(settings.create_outline),
+      finger_radius_m_(settings.finger_radius_m) {
   applyAspect();
 }
 
 ClothId ClothApp::addCloth(const GridDef& def) {
   return addGridCloth(world_, def, settings_.step.frame_dt_s / std::max(1, settings_.step.substeps));
+}
+
+void ClothApp::addCollider(const Collider& c) {
+  // Pushers are rebuilt every frame at the end of the list: drop them first.
+  world_.colliders.resize(world_.colliders.size() - static_cast<size_t>(pushers_));
+  pushers_ = 0;
+  world_.colliders.push_back(c);
 }
 
 void ClothApp::setMode(ClothMode mode) {
@@ -96,7 +112,8 @@ void ClothApp::touchDown(const touch::Touch& t, double t_s) {
   f.p = touch::padToWorld(region_, t.u, t.v);
   f.pad_start = f.pad_last = {t.u, t.v};
   f.t_down_s = t_s;
-  if (mode_ == ClothMode::Create) {
+  f.p_stepped = f.p;
+  if (mode_ == ClothMode::Create || mode_ == ClothMode::Cut || mode_ == ClothMode::Stitch) {
     if (fingers_.empty() && stroke_uid_ < 0) {
       stroke_uid_ = t.uid;
       stroke_valid_ = true;
@@ -112,14 +129,49 @@ void ClothApp::touchDown(const touch::Touch& t, double t_s) {
       radius = std::clamp(static_cast<float>(std::sqrt(*t.area * region_area / M_PI)),
                           0.25f * finger_radius_m_, 4.0f * finger_radius_m_);
     }
+    ContactShape shape;
+    const bool blob = contactShape(t, shape, radius);
     f.anchor = createAnchor(world_.anchors, AnchorKind::Finger, toFloat(f.p), radius);
-    stickParticles(world_.model, world_.state, world_.anchors, f.anchor,
-                   top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers);
+    const StickSelect sel = top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers;
+    if (blob) {
+      restickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel, shape, false);
+      f.blob = {*t.width, *t.height, t.angle.value_or(0.0)};
+    } else {
+      stickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel);
+    }
   }
   fingers_.push_back(f);
 }
 
+bool ClothApp::contactShape(const touch::Touch& t, ContactShape& shape, float& radius_m) const {
+  if (!ellipse_ || !t.width || !t.height || !(*t.width > 0) || !(*t.height > 0) || !std::isfinite(*t.width) ||
+      !std::isfinite(*t.height))
+    return false;
+  const double al = t.angle && std::isfinite(*t.angle) ? *t.angle : 0.0;
+  // Pad ellipse: |diag(2/w, 2/h)·R(-al)·d_pad| <= 1; the pad maps to the region by
+  // d_world = diag(2a, -2b)·d_pad, so M_world = M_pad·diag(1/(2a), -1/(2b)).
+  const double c = std::cos(al), s = std::sin(al);
+  const double r1[2] = {2 / *t.width * c, 2 / *t.width * s}, r2[2] = {-2 / *t.height * s, 2 / *t.height * c};
+  const double ia = 1 / (2 * region_.half_x), ib = -1 / (2 * region_.half_y);
+  shape.m = {static_cast<float>(r1[0] * ia), static_cast<float>(r1[1] * ib), static_cast<float>(r2[0] * ia),
+             static_cast<float>(r2[1] * ib)};
+  // Shown as the disc of the same area.
+  radius_m = static_cast<float>(std::sqrt(*t.width * region_.half_x * *t.height * region_.half_y));
+  return true;
+}
+
 void ClothApp::touchMove(Finger& f, const touch::Touch& t) {
+  ContactShape shape;
+  float radius = 0;
+  if (mode_ == ClothMode::Manipulate && contactShape(t, shape, radius)) {
+    const std::array<double, 3> blob{*t.width, *t.height, t.angle.value_or(0.0)};
+    if (blob != f.blob) {  // the contact changed shape: hold what lies under it now
+      restickParticles(world_.model, world_.state, world_.anchors, f.anchor,
+                       top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers, shape, true);
+      if (anchorAlive(world_.anchors, f.anchor)) world_.anchors.slots[static_cast<size_t>(f.anchor.slot)].radius = radius;
+      f.blob = blob;
+    }
+  }
   const auto a = touch::padToWorld(region_, f.pad_last[0], f.pad_last[1]);
   const auto b = touch::padToWorld(region_, t.u, t.v);
   const double dx = b[0] - a[0], dy = b[1] - a[1];
@@ -133,7 +185,9 @@ void ClothApp::touchMove(Finger& f, const touch::Touch& t) {
   f.pad_last = {t.u, t.v};
   f.max_move_pad = std::max(f.max_move_pad, std::hypot(t.u - f.pad_start[0], t.v - f.pad_start[1]));
   moveAnchor(world_.anchors, f.anchor, toFloat(f.p));
-  if (mode_ == ClothMode::Create && t.uid == stroke_uid_) stroke_.push_back({t.u, t.v});
+  if ((mode_ == ClothMode::Create || mode_ == ClothMode::Cut || mode_ == ClothMode::Stitch) &&
+      t.uid == stroke_uid_)
+    stroke_.push_back({t.u, t.v});
 }
 
 void ClothApp::liftOff(Finger& f, double t_s) {
@@ -174,6 +228,12 @@ void ClothApp::liftOff(Finger& f, double t_s) {
     case ClothMode::Create:
       if (f.uid == stroke_uid_) finishStroke(stroke_valid_ && fingers_.size() == 1);
       break;
+    case ClothMode::Cut:
+    case ClothMode::Stitch:
+      if (f.uid == stroke_uid_) finishSwipe(stroke_valid_ && fingers_.size() == 1);
+      break;
+    case ClothMode::Smooth:
+      break;  // a non-sticky finger holds nothing
   }
   f.anchor = {};
 }
@@ -184,6 +244,10 @@ void ClothApp::finishStroke(bool valid) {
   if (!valid) {
     last_creation_ = StrokeRect{};
     last_creation_.reason = "not a single continuous stroke: another finger touched during it";
+    return;
+  }
+  if (outline_) {
+    finishOutline();
     return;
   }
   last_creation_ = recognizeRectangle(stroke_, settings_.creation);
@@ -218,6 +282,93 @@ void ClothApp::finishStroke(bool valid) {
   }
 }
 
+void ClothApp::finishOutline() {
+  const StrokeOutline o = recognizeOutline(stroke_, settings_.outline);
+  stroke_.clear();
+  last_creation_ = StrokeRect{};
+  last_creation_.reason = o.reason;
+  if (!o.ok) return;
+  std::vector<std::array<double, 2>> poly;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& uv : o.polygon) {
+    const auto p = touch::padToWorld(region_, uv[0], uv[1]);
+    poly.push_back({p[0], p[1]});
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+  }
+  const PolygonMesh mesh = meshPolygon(poly, std::max(1e-3f, settings_.particle_spacing_m));
+  if (!mesh.ok) {
+    last_creation_.reason = mesh.reason;
+    return;
+  }
+  MeshDef def;
+  def.vertices = mesh.vertices;
+  def.triangles = mesh.triangles;
+  double area = 0;
+  for (const auto& t : mesh.triangles) {
+    const auto& a = mesh.vertices[static_cast<size_t>(t[0])];
+    const auto& b = mesh.vertices[static_cast<size_t>(t[1])];
+    const auto& c = mesh.vertices[static_cast<size_t>(t[2])];
+    area += 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+  }
+  // On top of every particle already under the outline's box, as rectangles are.
+  double z = (settings_.step.floor ? settings_.step.floor_z_m : region_.center[2]) + settings_.step.surface_offset_m;
+  const ClothState& s = world_.state;
+  for (int i = 0; i < world_.model.particles(); ++i)
+    if (s.x[3 * i] >= x0 && s.x[3 * i] <= x1 && s.x[3 * i + 1] >= y0 && s.x[3 * i + 1] <= y1)
+      z = std::max(z, static_cast<double>(s.x[3 * i + 2]) + settings_.layer_gap_m);
+  def.z_m = static_cast<float>(z);
+  def.mass_kg = static_cast<float>(std::max(1e-4, area * settings_.cloth_density_kg_m2));
+  def.material = settings_.material;
+  last_created_ = addMeshCloth(world_, def);
+  last_creation_.ok = last_created_.valid();
+  // The outline's box on the pad.
+  last_creation_.u_min = last_creation_.v_min = 1e300;
+  last_creation_.u_max = last_creation_.v_max = -1e300;
+  for (const auto& uv : o.polygon) {
+    last_creation_.u_min = std::min(last_creation_.u_min, uv[0]), last_creation_.u_max = std::max(last_creation_.u_max, uv[0]);
+    last_creation_.v_min = std::min(last_creation_.v_min, uv[1]), last_creation_.v_max = std::max(last_creation_.v_max, uv[1]);
+  }
+  if (!last_creation_.ok) last_creation_.reason = "the outline could not be built into a cloth";
+}
+
+void ClothApp::finishSwipe(bool valid) {
+  stroke_uid_ = -1;
+  if (!valid) {
+    last_edit_ = EditReport{};
+    last_edit_.reason = "not a single continuous swipe: another finger touched during it";
+  } else {
+    std::vector<std::array<double, 2>> path;
+    for (const auto& uv : stroke_) {
+      const auto p = touch::padToWorld(region_, uv[0], uv[1]);
+      path.push_back({p[0], p[1]});
+    }
+    last_edit_ = mode_ == ClothMode::Cut ? cutAlongPath(world_, path)
+                                         : stitchAlongPath(world_, path, settings_.stitch_reach_m);
+  }
+  if (!last_edit_.ok) ++edits_refused_;
+  stroke_.clear();
+}
+
+void ClothApp::updatePushers(double dt_s) {
+  // Last frame's pushers (and only they) come off the end of the list.
+  world_.colliders.resize(world_.colliders.size() - static_cast<size_t>(pushers_));
+  pushers_ = 0;
+  if (mode_ != ClothMode::Smooth || !(dt_s > 0) || !std::isfinite(dt_s)) return;
+  const double base = settings_.step.floor ? std::max(region_.center[2], double(settings_.step.floor_z_m))
+                                           : region_.center[2];
+  // The fingertip's face lies one resting offset above the cloth resting on the
+  // plane, so the cloth under it is pressed to its resting height.
+  const float bottom = static_cast<float>(base + 2.0 * settings_.step.surface_offset_m);
+  for (Finger& f : fingers_) {
+    const std::array<float, 3> v{static_cast<float>((f.p[0] - f.p_stepped[0]) / dt_s),
+                                 static_cast<float>((f.p[1] - f.p_stepped[1]) / dt_s), 0.0f};
+    world_.colliders.push_back(pusherCollider({static_cast<float>(f.p[0]), static_cast<float>(f.p[1]), bottom},
+                                              finger_radius_m_, v, settings_.smooth_friction));
+    ++pushers_;
+    f.p_stepped = f.p;
+  }
+}
+
 void ClothApp::updatePinch() {
   const float d_on = settings_.pinch_distance_m;
   const float d_off = d_on * std::max(1.0f, settings_.pinch_release_factor);
@@ -244,7 +395,15 @@ void ClothApp::updatePinch() {
 StepReport ClothApp::step() { return stepDt(settings_.step.frame_dt_s); }
 
 StepReport ClothApp::stepDt(double dt_s) {
-  const StepReport r = stepWorld(world_, settings_.step, dt_s);
+  updatePushers(dt_s);
+  const bool split = tear_mode_ == TearMode::SplitParticles;
+  const bool fingers_moved = maxFingerMotion(world_.anchors) > 0;  // before the step ends the frame
+  StepSettings step = settings_.step;
+  if (split) step.tearing = false;  // the splitting tear runs after the step (it edits the model)
+  StepReport r = stepWorld(world_, step, dt_s);
+  if (split && settings_.step.tearing && r.dt_used_s > 0 &&
+      (!settings_.step.tear_only_while_fingers_move || fingers_moved))
+    r.torn += tearBySplitting(world_, settings_.step.max_tears_per_frame);
   if (dt_s > 0 && std::isfinite(dt_s)) t_s_ += dt_s;
   return r;
 }

@@ -14,6 +14,7 @@ namespace {
 // Angle (rad) of cloth c's middle row, from its first to its last particle, in xy.
 double rowAngle(const cloth::ClothWorld& w, int c) {
   const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(c)];
+  if (ci.cols < 2 || ci.rows < 1 || ci.cols * ci.rows != ci.n_particles) return 0;  // not a grid
   const int r = ci.rows / 2;
   const int a = ci.first_particle + r * ci.cols, b = a + ci.cols - 1;
   const auto& x = w.state.x;
@@ -34,7 +35,8 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   const int c = k.cloth;
   const cloth::Selection sel{c};
   const bool one = c >= 0 && c < static_cast<int>(w.cloths.size());
-  if (c >= static_cast<int>(w.cloths.size()) && k.measure != "cloth_count" && k.measure != "creations_rejected")
+  if (c >= static_cast<int>(w.cloths.size()) && k.measure != "cloth_count" && k.measure != "creations_rejected" &&
+      k.measure != "edits_refused")
     return std::nan("");
   const int cc = one ? c : 0;
   auto particles = [&](auto&& fn) {  // fn(index) over the selection
@@ -48,7 +50,8 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
     for (size_t i = 0; i < w.cloths.size(); ++i) {
       if (c >= 0 && static_cast<int>(i) != c) continue;
       const auto& ci = w.cloths[i];
-      a0 += (ci.cols - 1) * ci.spacing_u_m * (ci.rows - 1) * ci.spacing_v_m;
+      a0 += ci.cols * ci.rows == ci.n_particles && ci.cols > 0 ? (ci.cols - 1) * ci.spacing_u_m * (ci.rows - 1) * ci.spacing_v_m
+                                                               : ci.rest_area_m2;  // a mesh cloth
     }
     return a0 > 0 ? cloth::footprintArea(w.model, w.state, sel) / a0 : std::nan("");
   }
@@ -104,6 +107,7 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   }
   if (m == "min_corner_height") {
     const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(cc)];
+    if (ci.cols < 2 || ci.cols * ci.rows != ci.n_particles) return std::nan("");  // a mesh cloth has no corners
     const int corners[4] = {0, ci.cols - 1, (ci.rows - 1) * ci.cols, ci.rows * ci.cols - 1};
     double z = 1e300;
     for (int k2 : corners) z = std::min(z, static_cast<double>(w.state.x[3 * static_cast<size_t>(ci.first_particle + k2) + 2]));
@@ -125,6 +129,24 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   }
   if (m == "cloth_count") return static_cast<double>(w.cloths.size());
   if (m == "creations_rejected") return counters.creations_rejected;
+  if (m == "edits_refused") return counters.edits_refused;
+  if (m == "height_variance_ratio") {
+    // Variance of cloth cc's particle heights now over at the start (wrinkles).
+    const double v0 = base.height_var[static_cast<size_t>(cc)];
+    return v0 > 0 ? cloth::heightVariance(w.model, w.state, {cc}) / v0 : std::nan("");
+  }
+  if (m == "cloth_area") return cloth::triangleArea(w.model, w.state, sel);
+  if (m == "area_ratio") {
+    // Visible triangle area now over the same cloths' at the start (cloths added
+    // since have no baseline and are left out).
+    double a0 = 0, a1 = 0;
+    for (size_t i = 0; i < base.tri_area.size(); ++i) {
+      if (c >= 0 && static_cast<int>(i) != c) continue;
+      a0 += base.tri_area[i];
+      a1 += cloth::triangleArea(w.model, w.state, {static_cast<int>(i)});
+    }
+    return a0 > 0 ? a1 / a0 : std::nan("");
+  }
   if (m == "centroid_separation") {
     if (w.cloths.size() < 2) return std::nan("");
     const auto a = cloth::centroid(w.model, w.state, {0});
@@ -145,6 +167,8 @@ ClothBaseline clothBaseline(const cloth::ClothWorld& w) {
   for (size_t c = 0; c < w.cloths.size(); ++c) {
     b.centroid.push_back(cloth::centroid(w.model, w.state, {static_cast<int>(c)}));
     b.row_angle.push_back(rowAngle(w, static_cast<int>(c)));
+    b.tri_area.push_back(cloth::triangleArea(w.model, w.state, {static_cast<int>(c)}));
+    b.height_var.push_back(cloth::heightVariance(w.model, w.state, {static_cast<int>(c)}));
   }
   return b;
 }

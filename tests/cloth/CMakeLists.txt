@@ -10,4 +10,10 @@ sticky_add_test(test_cloth
     test_alloc.cpp
     test_hard_cases.cpp
     test_big_cloth.cpp
+    test_split_tear.cpp
+    test_cut_stitch.cpp
+    test_smooth.cpp
+    test_user_test.cpp
+    test_contact_ellipse.cpp
+    test_outline.cpp
   LIBS sticky_cloth)
