@@ -14,6 +14,11 @@
 # in the grasp and, after release, leans on the fingers, which stay in its opening
 # (opening the fingers and raising the hand before release instead dragged the cup
 # 4-7 cm on 4 of 20 seeds).
+# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
+# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
+# fit that solver. With the thesis's known world and avoidance (the default) it
+# succeeds on 12/20 of seeds 0..19 (the cup is set down short of the goal, 4-6 cm)
+# Re-scripting it for the default IK is issue 12's work.
 name: teleop_pick_place_cup
 app: teleop
 description: Four-finger rim grasp lifts a cup, carries it 0.4 m and sets it down.
@@ -22,6 +27,7 @@ random:
   cy: [-0.33, -0.27]
   a: [205, 220]
 time_limit: 17.0
+ik: {pre_wave: true}
 scene:
   robot: true
   table: true

@@ -15,6 +15,11 @@
 # No stall criterion: the IK flags stalls during the squeeze and carry (the ring's
 # middle phalanx meets the index, a non-neighbour pair) while the carry proceeds.
 # Measured: 20/20 seeds 0..19.
+# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
+# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
+# fit that solver. With the thesis's known world and avoidance (the default) it
+# succeeds on 0/20 of seeds 0..19 (the fingers now reach their targets inside the ball and squeeze it out of the pinch: it falls off the table)
+# Re-scripting it for the default IK is issue 12's work.
 name: teleop_pick_place_spongy_ball
 app: teleop
 description: Four-finger pinch lifts a spongy ball, carries it 0.4 m and sets it down.
@@ -23,6 +28,7 @@ random:
   by: [-0.33, -0.27]
   a: [205, 220]
 time_limit: 11.5
+ik: {pre_wave: true}
 scene:
   robot: true
   table: true

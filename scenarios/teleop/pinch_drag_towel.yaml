@@ -1,6 +1,11 @@
 # Pinch-and-drag a towel (thesis fig. 3.7): thumb and index press the towel's near
 # edge to the table and pull it towards the robot; the towel (our Verlet cloth beside MuJoCo) follows
 # the fingertips that squeeze it.
+# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
+# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
+# fit that solver. With the thesis's known world and avoidance (the default) it
+# succeeds on 4/20 of seeds 0..19 (the pinch no longer holds the towel particles while dragging; 11% stalled steps)
+# Re-scripting it for the default IK is issue 12's work.
 name: teleop_pinch_drag_towel
 app: teleop
 description: Thumb and index squeeze the towel's near edge against the table and pull it 0.10-0.15 m.
@@ -8,6 +13,7 @@ random:
   dx: [-0.15, -0.10]
   dy: [-0.05, 0.05]
 time_limit: 6.0
+ik: {pre_wave: true}
 scene:
   robot: true
   table: true

@@ -8,6 +8,11 @@
 # Criteria: at_goal = disk centre's xy distance from start + 0.2 m (cos a, sin a)
 # <= 0.035 m; flat = the disk stays on the table (object_rise within +-5 mm all run:
 # not flipped up onto a fingertip, not pushed off); longest_stall_s <= 1 s; finite.
+# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
+# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
+# fit that solver. With the thesis's known world and avoidance (the default) it
+# succeeds on 11/20 of seeds 0..19 (the disk ends 3.5-4.5 cm from the goal)
+# Re-scripting it for the default IK is issue 12's work.
 name: teleop_slide_floppy_disk
 app: teleop
 description: Five fingertips sliding on the table strike the floppy disk's edge and push it 0.2 m.
@@ -16,6 +21,7 @@ random:
   by: [-0.35, -0.31]
   a: [-15, 15]
 time_limit: 8.5
+ik: {pre_wave: true}
 scene:
   robot: true
   table: true

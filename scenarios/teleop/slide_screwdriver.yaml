@@ -17,6 +17,11 @@
 # turning onto the next flat of the hexagon raises the origin 6.5 mm); longest_stall_s
 # <= 1 s; finite state.
 # Measured: 20/20 seeds 0..19 (goal error <= 2.3 cm, no stall).
+# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
+# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
+# fit that solver. With the thesis's known world and avoidance (the default) it
+# succeeds on 0/20 of seeds 0..19 (the pinch slips: the screwdriver ends ~16 cm short of the goal)
+# Re-scripting it for the default IK is issue 12's work.
 name: teleop_slide_screwdriver
 app: teleop
 description: Thumb against index and middle pinch a screwdriver's handle and slide it 0.2 m across the table.
@@ -25,6 +30,7 @@ random:
   by: [-0.31, -0.29]
   a: [-60, 0]
 time_limit: 8.0
+ik: {pre_wave: true}
 scene:
   robot: true
   table: true

@@ -13,6 +13,11 @@
 # the ring finger cannot reach its target beside the ball (IK error ~35 mm) and its
 # middle phalanx meets the index (a non-neighbour pair, forbidden); the re-solve moves
 # the other fingers, so the slide proceeds. Measured: 20/20 seeds 0..19.
+# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
+# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
+# fit that solver. With the thesis's known world and avoidance (the default) it
+# succeeds on 0/20 of seeds 0..19 (the cage squeezes the ball up off the table, 6 cm)
+# Re-scripting it for the default IK is issue 12's work.
 name: teleop_slide_spongy_ball
 app: teleop
 description: A four-finger cage slides a spongy ball 0.2 m across the table.
@@ -21,6 +26,7 @@ random:
   by: [-0.33, -0.27]
   a: [200, 225]
 time_limit: 7.5
+ik: {pre_wave: true}
 scene:
   robot: true
   table: true

@@ -65,6 +65,13 @@ teleop::TeleopSettings teleopSettings(const ScenarioDef& def) {
     p.known = o.known;
     s.scene.objects.push_back(p);
   }
+  if (def.ik_pre_wave) {
+    s.scene.objects_known = true;
+    s.ik.avoidance = false;
+    s.ik.posture_gain = 0;
+    s.ik.roll_limit_rad = M_PI;
+    s.ik.stall_fallback = true;
+  }
   if (def.scene.region) {
     s.region.center = def.scene.region->center;
     s.region.half_x_m = def.scene.region->half_x;

@@ -132,6 +132,10 @@ struct ScenarioDef {
   std::vector<Criterion> criteria;
   render::CameraDef camera;
   double pad_rate_hz = 60;          // the simulated pad's sampling rate
+  // teleop: the IK's rule set. Defaults are the thesis's (ik.h); `ik: {pre_wave: true}`
+  // asks for the solver before issue 11 (objects in the IK's world, no avoidance, the
+  // stall fallbacks), for scripts tuned on it; their headers say so.
+  bool ik_pre_wave = false;
 };
 
 }  // namespace sticky::scenario

@@ -317,7 +317,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
   const YAML::Node root = loadFile(path);
   const Ctx c{path, ""};
   checkKeys(c, root, {"name", "app", "description", "seed", "random", "time_limit", "scene",
-                      "operator", "track", "success", "camera", "pad_rate_hz"});
+                      "operator", "track", "success", "camera", "pad_rate_hz", "ik"});
   ScenarioDef d;
   d.file = path;
   d.name = string(c / "name", need(c, root, root["name"], "name"));
@@ -462,6 +462,13 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     if (!found) fail((c / "success")[i] / "object", root["success"][i]["object"], "no object '" + obj + "' in the scene");
   }
 
+  if (root["ik"]) {
+    const YAML::Node g = root["ik"];
+    const Ctx ci = c / "ik";
+    checkKeys(ci, g, {"pre_wave"});
+    if (g["pre_wave"]) d.ik_pre_wave = boolean(ci / "pre_wave", g["pre_wave"]);
+    if (d.ik_pre_wave && d.app != "teleop") fail(ci / "pre_wave", g["pre_wave"], "ik settings are for app: teleop");
+  }
   if (root["camera"]) {
     const YAML::Node g = root["camera"];
     const Ctx cg = c / "camera";

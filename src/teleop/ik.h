@@ -130,6 +130,9 @@ struct IkWorldSpec {
   // fixtures the robot knows (scenario field `known: true`). Static bodies (table,
   // floor, anything welded to the world) are always known; other objects never are.
   std::vector<std::string> known_bodies;
+  // Every body in the known world, objects too: the pre-wave world (before issue 11),
+  // in which a finger's middle phalanx touching the object it squeezes stalls the IK.
+  bool objects_known = false;
 };
 
 // The robot tree as flat arrays: nodes in topological order (parent before child).

@@ -21,7 +21,8 @@ Eigen::Matrix3d quatToMat(const double* q) {
 std::vector<char> knownBodies(const mjModel* m, const RobotView& v, const IkWorldSpec& world) {
   std::vector<char> known(static_cast<size_t>(m->nbody), 0);
   for (int b = 0; b < m->nbody; ++b)
-    known[static_cast<size_t>(b)] = v.body_is_robot[static_cast<size_t>(b)] || m->body_weldid[b] == 0;
+    known[static_cast<size_t>(b)] =
+        world.objects_known || v.body_is_robot[static_cast<size_t>(b)] || m->body_weldid[b] == 0;
   for (const std::string& name : world.known_bodies) {
     const int b = mj_name2id(m, mjOBJ_BODY, name.c_str());
     if (b < 0) throw std::runtime_error("known fixture \"" + name + "\" is not a body of the scene");

@@ -32,6 +32,7 @@ struct SceneSpec {
   bool table = true;
   bool floor = true;
   std::vector<ObjectPlacement> objects;
+  bool objects_known = false;                // every object in the IK's world (IkWorldSpec)
 };
 
 // The composed scene as one self-contained MJCF string (no includes left).

@@ -19,6 +19,7 @@ TeleopApp::TeleopApp(const TeleopSettings& s, const mjModel* scene) : s_(s), m_(
 void TeleopApp::init() {
   d_.reset(mj_makeData(m_));
   IkWorldSpec world;
+  world.objects_known = s_.scene.objects_known;
   for (const ObjectPlacement& o : s_.scene.objects)
     if (o.known) world.known_bodies.push_back(o.name);
   ik_ = std::make_unique<IkModel>(makeIkModel(m_, world));
