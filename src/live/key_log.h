@@ -1,7 +1,8 @@
-// Hot-keys in a recording: a live window sends each hot-key action it applies as a
-// /sticky/key s ACTION i DOWN marker through its loopback sender, so `--record`
-// keeps it next to the touches; a replay reads them back with the same times as the
-// touch frames (from /sticky/start, as touch::tuio::replayFile does).
+// Hot-keys in a recording: a live window writes each hot-key action it applies as a
+// /sticky/key s ACTION i DOWN marker into the recording (TuioReceiver::recordMarker;
+// never taken from the network, so a packet cannot inject one); a replay reads them
+// back with the same times as the touch frames (from /sticky/start, as
+// touch::tuio::replayFile does).
 #pragma once
 
 #include <string>

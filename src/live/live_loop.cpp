@@ -156,8 +156,13 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
   double render_ms = 0, present_ms = 0;
   std::array<std::array<double, 2>, 4> info_corners{};
 
-  auto sendKey = [&](const std::string& action, bool down) {
-    if (sender) sender->sendKey(action, down);
+  // Hot-keys go into the recording as markers of the session (never over the
+  // network: the receiver drops /sticky/ messages from packets).
+  auto recordKey = [&](const std::string& action, bool down) {
+    touch::tuio::OscMessage m;
+    m.path = "/sticky/key";
+    m.args = {touch::tuio::OscArg::str(action), touch::tuio::OscArg::i32(down ? 1 : 0)};
+    rx.recordMarker(m);
   };
   while (!stop && !quit) {
     double now = rx.now();
@@ -188,7 +193,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
               for (const KeyBinding& b : scene.keys())
                 if (b.key == e.key && (e.down || b.hold)) {
                   scene.apply(b.action, e.down);
-                  sendKey(b.action, e.down);
+                  recordKey(b.action, e.down);
                   dirty = true;
                 }
             break;

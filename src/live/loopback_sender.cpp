@@ -45,8 +45,4 @@ void LoopbackSender::sendTilt(double pitch_rad, int axis, double sign) {
   lo_send(static_cast<lo_address>(to_), "/acxyz", "fff", a[0], a[1], a[2]);
 }
 
-void LoopbackSender::sendKey(const std::string& name, bool down) {
-  lo_send(static_cast<lo_address>(to_), "/sticky/key", "si", name.c_str(), down ? 1 : 0);
-}
-
 }  // namespace sticky::live

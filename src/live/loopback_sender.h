@@ -27,9 +27,6 @@ class LoopbackSender {
   // An accelerometer sample (/acxyz) whose pitch is pitch_rad for the receiver's
   // tilt settings (touch::pitchFromAccel with this axis and sign).
   void sendTilt(double pitch_rad, int axis, double sign);
-  // A hot-key as a marker message /sticky/key s NAME i DOWN (TUIO clients ignore it;
-  // `sticky replay` applies it, so a replay repeats the session's mode changes).
-  void sendKey(const std::string& name, bool down);
 
  private:
   void* to_ = nullptr;  // lo_address

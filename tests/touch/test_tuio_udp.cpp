@@ -355,6 +355,8 @@ TEST_CASE("tuio: an oscdump capture replays", "[tuio][udp][replay]") {
 }
 
 TEST_CASE("tuio: a flood of sources or touches cannot grow state without bound", "[tuio][udp]") {
+  // Sources beyond the cap evict the least recently heard ones (issue 14: refusing
+  // them locked every new client out); an alive list over max_touches is refused.
   ReceiverSettings rs;
   rs.tuio.max_sources = 3;
   rs.tuio.max_touches = 4;
@@ -365,10 +367,14 @@ TEST_CASE("tuio: a flood of sources or touches cannot grow state without bound",
     s.frame(1, {{1, 0.5f, 0.5f}});
   }
   r.waitPackets(5);
-  CHECK(r.last().touches.size() == 3);  // sources 4 and 5 refused
-  s.src = "flood0";
+  REQUIRE(r.last().touches.size() == 3);  // flood0 and flood1 evicted
+  CHECK(r.last().touches[0].source == "flood2");
+  CHECK(r.rx.stats().sources == 3);
+  CHECK(r.rx.stats().sources_evicted == 2);
+  CHECK(r.rx.stats().touches_evicted == 2);
+  s.src = "flood4";
   s.frame(2, {{1, 0.1f, 0.1f}, {2, 0.2f, 0.2f}, {3, 0.3f, 0.3f}, {4, 0.4f, 0.4f}, {5, 0.5f, 0.5f}});
   r.waitPackets(6);
   CHECK(r.last().touches.size() == 3);  // the five-touch alive list was refused: unchanged
-  CHECK(r.rx.stats().dropped_bad_args >= 2 * 3 + 1);
+  CHECK(r.rx.stats().dropped_bad_args >= 1);
 }

@@ -1,5 +1,7 @@
 #include "touch/io/frames_jsonl.h"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -33,7 +35,9 @@ std::string frameToJson(const TouchFrame& f) {
   }
   j["touches"] = std::move(touches);
   j["tilt"] = optionalNumber(f.tilt_rad);
-  return j.dump();
+  // Source names come from the network: bytes that are not UTF-8 become U+FFFD
+  // instead of failing the whole session.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 TouchFrame frameFromJson(const std::string& line, const std::string& file, int lineno) {
@@ -89,19 +93,40 @@ std::vector<TouchFrame> readFramesJsonl(const std::string& path) {
   return out;
 }
 
-FramesWriter::FramesWriter(const std::string& path) {
+FramesWriter::FramesWriter(const std::string& path, std::uint64_t max_bytes) : path_(path), max_bytes_(max_bytes) {
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write frames file " + path);
+  if (!file_) throw std::runtime_error("cannot write frames file " + path + ": " + std::strerror(errno));
 }
 
 FramesWriter::~FramesWriter() {
   if (file_) std::fclose(file_);
 }
 
-void FramesWriter::write(const TouchFrame& f) {
-  std::fprintf(file_, "%s\n", frameToJson(f).c_str());
+void FramesWriter::check(int rc) {
+  if ((rc < 0 || std::ferror(file_)) && error_.empty())
+    error_ = "cannot write frames file " + path_ + ": " + std::strerror(errno);
 }
 
-void FramesWriter::flush() { std::fflush(file_); }
+void FramesWriter::write(const TouchFrame& f) {
+  const std::string line = frameToJson(f);
+  if (!error_.empty() || bytes_ + line.size() + 1 > max_bytes_) {
+    ++dropped_;
+    return;
+  }
+  check(std::fprintf(file_, "%s\n", line.c_str()));
+  bytes_ += line.size() + 1;
+}
+
+void FramesWriter::flush() {
+  if (error_.empty()) check(std::fflush(file_));
+}
+
+void FramesWriter::close() {
+  if (!file_) return;
+  flush();
+  if (std::fclose(file_) != 0 && error_.empty())
+    error_ = "cannot write frames file " + path_ + ": " + std::strerror(errno);
+  file_ = nullptr;
+}
 
 }  // namespace sticky::touch

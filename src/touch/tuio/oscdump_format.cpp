@@ -8,6 +8,8 @@
 #include <cctype>
 #include <cerrno>
 
+#include "touch/text.h"
+
 namespace sticky::touch::tuio {
 
 namespace {
@@ -54,8 +56,18 @@ std::string formatOscdumpLine(TimeTag tag, const OscMessage& m) {
       case 'S':
         s += '"';
         for (char c : a.s) {
-          if (c == '"' || c == '\\') s += '\\';
-          s += c;
+          const auto u = static_cast<unsigned char>(c);
+          if (c == '\n') {
+            s += "\\n";
+          } else if (c == '\r') {
+            s += "\\r";
+          } else if (u < 0x20 && c != '\t') {  // no control character breaks the line
+            std::snprintf(buf, sizeof buf, "\\x%02X", u);
+            s += buf;
+          } else {
+            if (c == '"' || c == '\\') s += '\\';
+            s += c;
+          }
         }
         s += '"';
         break;
@@ -84,8 +96,23 @@ bool nextToken(const std::string& line, size_t& pos, std::string& tok, bool& quo
     quoted = true;
     ++pos;
     while (pos < line.size() && line[pos] != '"') {
-      if (line[pos] == '\\' && pos + 1 < line.size()) ++pos;
-      tok += line[pos++];
+      if (line[pos] != '\\' || pos + 1 >= line.size()) {
+        tok += line[pos++];
+        continue;
+      }
+      // Escapes: \n \r \xHH as written by formatOscdumpLine; \c is c.
+      const char e = line[pos + 1];
+      if (e == 'n') {
+        tok += '\n', pos += 2;
+      } else if (e == 'r') {
+        tok += '\r', pos += 2;
+      } else if (e == 'x' && pos + 3 < line.size() && std::isxdigit(static_cast<unsigned char>(line[pos + 2])) &&
+                 std::isxdigit(static_cast<unsigned char>(line[pos + 3]))) {
+        tok += static_cast<char>(std::strtoul(line.substr(pos + 2, 2).c_str(), nullptr, 16));
+        pos += 4;
+      } else {
+        tok += e, pos += 2;
+      }
     }
     if (pos >= line.size()) return false;  // unterminated string
     ++pos;
@@ -105,7 +132,7 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
   std::string tok;
   bool quoted = false;
   if (!nextToken(line, pos, tok, quoted)) {
-    error = "empty line";
+    error = "line: empty";
     return std::nullopt;
   }
   if (tok.size() == 17 && tok[8] == '.' && isHex8(tok.substr(0, 8)) && isHex8(tok.substr(9))) {
@@ -116,6 +143,9 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
       error = "path: missing";
       return std::nullopt;
     }
+  } else if (!quoted && !tok.empty() && tok[0] != '/') {
+    error = "time tag: expected SSSSSSSS.FFFFFFFF in hex, got '" + text::printable(tok, 40) + "'";
+    return std::nullopt;
   }
   if (quoted || tok.empty() || tok[0] != '/') {
     error = "path: must start with '/'";
@@ -135,7 +165,7 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
   }
   for (size_t k = 0; k < types.size(); ++k) {
     const char t = types[k];
-    const std::string field = "argument " + std::to_string(k + 1) + " (" + std::string(1, t) + ")";
+    const std::string field = "argument " + std::to_string(k + 1) + " (" + text::printable(std::string(1, t)) + ")";
     if (!nextToken(line, pos, tok, quoted)) {
       error = field + ": missing";
       return std::nullopt;
@@ -150,7 +180,7 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
         const long long v = std::strtoll(tok.c_str(), &end, 10);
         if (quoted || end == tok.c_str() || *end != '\0' || errno == ERANGE ||
             (t == 'i' && (v < INT32_MIN || v > INT32_MAX))) {
-          error = field + ": not an integer: " + tok;
+          error = field + ": not an integer: " + text::printable(tok, 40);
           return std::nullopt;
         }
         a.i = v;
@@ -161,7 +191,7 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
         const double v = t == 'f' ? static_cast<double>(std::strtof(tok.c_str(), &end))
                                   : std::strtod(tok.c_str(), &end);
         if (quoted || end == tok.c_str() || *end != '\0') {
-          error = field + ": not a number: " + tok;
+          error = field + ": not a number: " + text::printable(tok, 40);
           return std::nullopt;
         }
         a.d = v;
@@ -192,13 +222,13 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
         }
         break;
       default:
-        error = "types: unsupported type '" + std::string(1, t) + "'";
+        error = "types: unsupported type '" + text::printable(std::string(1, t)) + "'";
         return std::nullopt;
     }
     out.message.args.push_back(std::move(a));
   }
   if (nextToken(line, pos, tok, quoted)) {
-    error = "extra text after the arguments: " + tok;
+    error = "arguments: extra text after the last one: " + text::printable(tok, 40);
     return std::nullopt;
   }
   return out;

@@ -3,12 +3,18 @@
 // enough digits to round-trip exactly (oscdump itself prints floats with %f).
 //
 // A line: `SSSSSSSS.FFFFFFFF /path TYPES ARG ARG ...`, the time tag as NTP seconds
-// and fraction in hex; strings in double quotes (\" and \\ escaped); T F N I as
-// #T #F #N #I; chars as 'c'.
+// and fraction in hex; strings in double quotes (\" and \\ escaped, and so that no
+// string can break its line: newline as \n, carriage return as \r, other control
+// bytes but tab as \xHH); T F N I as #T #F #N #I; chars as 'c'. A first token that
+// is neither a time tag nor a path is a "time tag" error.
 // sticky adds three kinds of marker messages that TUIO clients ignore:
 //   /sticky/start s VERSION    session start: times are measured from its tag
 //   /sticky/sender s ADDRESS   the sender ("ip:port") of the following messages
 //   /sticky/end                session end (touches time out up to here, no further)
+//   /sticky/settings s NAME d|i VALUE ...  the receiver settings of the session (replay.h)
+//   /sticky/key s ACTION i DOWN  a hot-key the live window applied (live/key_log.h)
+// Markers are written by sticky itself; a /sticky/ message arriving from the network
+// is dropped and never recorded.
 #pragma once
 
 #include <cstdint>

@@ -1,22 +1,45 @@
 #include "touch/tuio/recorder.h"
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
+
+#include "touch/tuio/replay.h"
 
 namespace sticky::touch::tuio {
 
-Recorder::Recorder(const std::string& path, TimeTag start) {
+Recorder::Recorder(const std::string& path, TimeTag start, const TuioSettings& settings,
+                   std::uint64_t max_bytes)
+    : path_(path), max_bytes_(max_bytes) {
   file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write recording " + path);
+  if (!file_) throw std::runtime_error("cannot write recording " + path + ": " + std::strerror(errno));
   OscMessage m;
   m.path = "/sticky/start";
   m.args.push_back(OscArg::str("sticky 0.1"));
-  std::fprintf(file_, "%s\n", formatOscdumpLine(start, m).c_str());
-  std::fflush(file_);
+  put(formatOscdumpLine(start, m), false);
+  put(formatOscdumpLine(start, settingsMarker(settings)), false);
+  check(std::fflush(file_));
   last_flush_ = start;
 }
 
 Recorder::~Recorder() {
   if (file_) std::fclose(file_);
+}
+
+void Recorder::check(int rc) {
+  if (rc >= 0 && !std::ferror(file_)) return;
+  if (error_.empty()) error_ = "cannot write recording " + path_ + ": " + std::strerror(errno);
+}
+
+// One line, unless the file is full or broken; `counted` lines are messages.
+void Recorder::put(const std::string& line, bool counted) {
+  if (!file_ || !error_.empty() || bytes_ + line.size() + 1 > max_bytes_) {
+    dropped_ += counted;
+    return;
+  }
+  check(std::fprintf(file_, "%s\n", line.c_str()));
+  bytes_ += line.size() + 1;
+  written_ += counted;
 }
 
 void Recorder::write(TimeTag tag, const std::string& sender, const OscMessage& m) {
@@ -25,17 +48,21 @@ void Recorder::write(TimeTag tag, const std::string& sender, const OscMessage& m
     OscMessage s;
     s.path = "/sticky/sender";
     s.args.push_back(OscArg::str(sender));
-    std::fprintf(file_, "%s\n", formatOscdumpLine(tag, s).c_str());
+    put(formatOscdumpLine(tag, s), false);
     last_sender_ = sender;
   }
-  std::fprintf(file_, "%s\n", formatOscdumpLine(tag, m).c_str());
-  ++written_;
+  put(formatOscdumpLine(tag, m), true);
+  tick(tag);
+}
+
+void Recorder::writeMarker(TimeTag tag, const OscMessage& m) {
+  put(formatOscdumpLine(tag, m), true);
   tick(tag);
 }
 
 void Recorder::tick(TimeTag now) {
   if (file_ && timeTagDiff(now, last_flush_) >= 1.0) {
-    std::fflush(file_);
+    check(std::fflush(file_));
     last_flush_ = now;
   }
 }
@@ -44,8 +71,11 @@ void Recorder::close(TimeTag end) {
   if (!file_) return;
   OscMessage m;
   m.path = "/sticky/end";
-  std::fprintf(file_, "%s\n", formatOscdumpLine(end, m).c_str());
-  std::fclose(file_);
+  max_bytes_ = UINT64_MAX;  // the end marker always fits: the cap is on messages
+  put(formatOscdumpLine(end, m), false);
+  check(std::fflush(file_));
+  if (std::fclose(file_) != 0 && error_.empty())
+    error_ = "cannot write recording " + path_ + ": " + std::strerror(errno);
   file_ = nullptr;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,13 +18,33 @@ namespace sticky::touch::tuio {
 // runs backwards. Calls fn(t_s, message, line) for every message but /sticky/start;
 // fn returns false to stop. Throws sticky::InputError (file, line, field) on a line
 // that is not oscdump text.
+// A last line cut short (a session killed mid-write: no newline at the end of the
+// file) is skipped with a warning in `notes`, so the complete lines still replay.
+// Lines longer than kMaxRecordingLine bytes are errors (memory stays bounded).
+struct RecordingNotes {
+  std::vector<std::string> warnings;  // "file:line: ..." for what was skipped
+  int last_time_line = 0;             // line of the latest time tag (the session's end)
+};
+constexpr std::size_t kMaxRecordingLine = 1 << 20;
 void readRecording(const std::string& path,
-                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn);
+                   const std::function<bool(double t_s, const OscMessage& m, int line)>& fn,
+                   RecordingNotes* notes = nullptr);
+
+// The receiver settings a session ran with, as the /sticky/settings marker its
+// recording keeps after /sticky/start: pairs of (name s, value i|d) for
+// touch_timeout_s, flip_u, flip_v, swap_uv, tilt_axis, tilt_sign, tilt_alpha.
+OscMessage settingsMarker(const TuioSettings& s);
+// The settings of a recording's /sticky/settings marker applied over `base`
+// (names it does not know are ignored), or nullopt when the recording has none.
+// Throws sticky::InputError (file, line, field) on a malformed marker.
+std::optional<TuioSettings> recordedSettings(const std::string& path, const TuioSettings& base);
 
 struct ReplayResult {
   std::vector<TouchFrame> frames;
   TuioStats stats;
   double end_s = 0;  // session length: /sticky/end, else last message + touch timeout
+  int end_line = 0;  // the line whose time tag sets end_s (for a budget error)
+  std::vector<std::string> warnings;  // lines skipped (an incomplete last line)
 };
 
 // Reads and replays `path`. Throws sticky::InputError (file, line, field) on a

@@ -42,7 +42,8 @@ TuioReceiver::TuioReceiver(const ReceiverSettings& settings)
   start_tag_ = timeTagNow();
   if (!settings.record_path.empty()) {
     try {
-      recorder_ = std::make_unique<Recorder>(settings.record_path, start_tag_);
+      recorder_ = std::make_unique<Recorder>(settings.record_path, start_tag_, settings.tuio,
+                                             settings.max_record_bytes);
     } catch (...) {
       ::close(fd_);
       throw;
@@ -144,6 +145,10 @@ void TuioReceiver::onPacket(const std::uint8_t* data, std::size_t n, std::size_t
     case DecodeStatus::ok: break;
   }
   for (const OscMessage& m : msgs) {
+    if (m.path.rfind("/sticky/", 0) == 0) {  // our markers are never taken from the network
+      ++st.dropped_unknown;
+      continue;
+    }
     if (recorder_) recorder_->write(tag, sender, m);
     tracker_.handle(sender, t, m);
   }
@@ -155,6 +160,21 @@ std::vector<TouchFrame> TuioReceiver::take(double) {
   std::vector<TouchFrame> out;
   out.swap(frames_);
   return out;
+}
+
+void TuioReceiver::recordMarker(const OscMessage& m) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (recorder_) recorder_->writeMarker(timeTagAdd(start_tag_, now()), m);
+}
+
+std::string TuioReceiver::recordingError() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return recorder_ ? recorder_->error() : std::string();
+}
+
+std::uint64_t TuioReceiver::recordingDropped() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return recorder_ ? recorder_->messagesDropped() : 0;
 }
 
 TuioStats TuioReceiver::stats() const {

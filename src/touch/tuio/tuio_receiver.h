@@ -24,6 +24,7 @@ struct ReceiverSettings {
   std::vector<std::string> allow;          // sender IPs to accept; empty = everyone
   std::size_t max_packet_bytes = 16384;    // larger packets are dropped (TUIO's are < 2 KiB)
   std::string record_path;                 // if set, write an oscdump recording here
+  std::uint64_t max_record_bytes = 1ull << 30;  // the recording's size budget (recorder.h)
   TuioSettings tuio;
 };
 
@@ -47,6 +48,14 @@ class TuioReceiver : public TouchSource {
   TuioStats stats() const;
   // Stops the thread, expires touches up to now and closes the recording.
   void stop();
+  // Writes a marker of the session itself (a hot-key: /sticky/key) into the recording
+  // at the current time. Markers never come from the network: a /sticky/... message
+  // in a packet is dropped (counted as unknown) and not recorded.
+  void recordMarker(const OscMessage& m);
+  // Empty, or the recording's write error (recorder.h); valid after stop().
+  std::string recordingError() const;
+  // Messages not recorded because the recording reached max_record_bytes.
+  std::uint64_t recordingDropped() const;
 
  private:
   void run();

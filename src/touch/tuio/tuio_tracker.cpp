@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "touch/text.h"
+
 namespace sticky::touch::tuio {
 
 std::string TuioStats::summary() const {
@@ -14,7 +16,10 @@ std::string TuioStats::summary() const {
     << " bad_args=" << dropped_bad_args << " unknown=" << dropped_unknown
     << " sender=" << dropped_sender << " late=" << dropped_late << " kernel=" << dropped_kernel
     << ") restarts=" << restarts
-    << " timeouts=" << timeouts << " tilt_samples=" << tilt_samples;
+    << " timeouts=" << timeouts << " tilt_samples=" << tilt_samples << " senders=" << senders
+    << " sources=" << sources << " senders_expired=" << senders_expired
+    << " senders_evicted=" << senders_evicted << " sources_evicted=" << sources_evicted
+    << " touches_evicted=" << touches_evicted;
   return s.str();
 }
 
@@ -43,7 +48,9 @@ TuioTracker::TuioTracker(const TuioSettings& settings)
     : settings_(settings), tilt_filter_(settings.tilt.alpha) {}
 
 bool TuioTracker::mapPoint(double x, double y, double X, double Y, Touch& out) const {
-  if (!inUnit(x) || !inUnit(y) || !std::isfinite(X) || !std::isfinite(Y)) return false;
+  if (!inUnit(x) || !inUnit(y) || !(std::fabs(X) <= settings_.max_speed) ||
+      !(std::fabs(Y) <= settings_.max_speed))
+    return false;
   if (settings_.swap_uv) {
     std::swap(x, y);
     std::swap(X, Y);
@@ -57,49 +64,126 @@ bool TuioTracker::mapPoint(double x, double y, double X, double Y, Touch& out) c
   return true;
 }
 
+TuioTracker::Sender& TuioTracker::touchSender(const std::string& addr, double t_s) {
+  auto it = senders_.find(addr);
+  if (it == senders_.end()) {
+    if (senders_.size() >= settings_.max_senders && !senders_by_seen_.empty()) {
+      // The least recently heard sender without touches, else the least recent one.
+      auto victim = senders_by_seen_.begin();
+      for (auto v = victim; v != senders_by_seen_.end(); ++v)
+        if (!hasTouches(senders_.at(v->second))) {
+          victim = v;
+          break;
+        }
+      const std::string gone = victim->second;
+      const std::size_t removed = removeSender(gone);
+      ++stats_.senders_evicted;
+      stats_.touches_evicted += removed;
+      if (removed) publish(t_s);
+    }
+    it = senders_.emplace(addr, Sender{}).first;
+  } else {
+    senders_by_seen_.erase({it->second.last_seen_s, addr});
+  }
+  it->second.last_seen_s = t_s;
+  senders_by_seen_.insert({t_s, addr});
+  return it->second;
+}
+
+TuioTracker::SourceMap::iterator TuioTracker::touchSource(const std::string& addr, Sender& snd, double t_s) {
+  const std::string key = addr + '\n' + snd.source_name;
+  auto it = sources_.find(key);
+  if (it == sources_.end()) {
+    if (sources_.size() >= settings_.max_sources && !sources_.empty()) {
+      // The least recently heard source, preferring one without touches.
+      auto victim = sources_.end();
+      for (auto v = sources_.begin(); v != sources_.end(); ++v) {
+        if (victim == sources_.end()) {
+          victim = v;
+          continue;
+        }
+        const bool v_idle = v->second.touches.empty(), best_idle = victim->second.touches.empty();
+        if ((v_idle && !best_idle) || (v_idle == best_idle && v->second.last_seen_s < victim->second.last_seen_s))
+          victim = v;
+      }
+      const std::size_t removed = removeSource(victim);
+      ++stats_.sources_evicted;
+      stats_.touches_evicted += removed;
+      if (removed) publish(t_s);
+    }
+    Source src;
+    src.sender = addr;
+    src.name = snd.source_name;
+    it = sources_.emplace(key, std::move(src)).first;
+    snd.source_keys.push_back(key);
+  }
+  it->second.last_seen_s = t_s;
+  return it;
+}
+
+bool TuioTracker::hasTouches(const Sender& snd) const {
+  for (const std::string& key : snd.source_keys) {
+    const Source& src = sources_.at(key);
+    if (!src.touches.empty() || !src.alive_no_pos.empty()) return true;
+  }
+  return false;
+}
+
+std::size_t TuioTracker::removeSource(SourceMap::iterator it) {
+  const std::size_t n = it->second.touches.size();
+  auto snd = senders_.find(it->second.sender);
+  if (snd != senders_.end()) {
+    auto& keys = snd->second.source_keys;
+    keys.erase(std::remove(keys.begin(), keys.end(), it->first), keys.end());
+  }
+  sources_.erase(it);
+  return n;
+}
+
+std::size_t TuioTracker::removeSender(const std::string& addr) {
+  auto it = senders_.find(addr);
+  if (it == senders_.end()) return 0;
+  std::size_t n = 0;
+  for (const std::string& key : it->second.source_keys) {
+    auto src = sources_.find(key);
+    if (src == sources_.end()) continue;
+    n += src->second.touches.size();
+    sources_.erase(src);
+  }
+  senders_by_seen_.erase({it->second.last_seen_s, addr});
+  senders_.erase(it);
+  return n;
+}
+
+void TuioTracker::updateGauges() {
+  stats_.senders = senders_.size();
+  stats_.sources = sources_.size();
+}
+
 void TuioTracker::handle(const std::string& sender, double t_s, const OscMessage& m) {
   t_s = std::max(t_s, now_s_);  // time never runs backwards inside the tracker
   expire(t_s);
   now_s_ = t_s;
   ++stats_.messages;
-  Sender& snd = senders_[sender];
-  snd.last_seen_s = t_s;  // any traffic is a sign of life
+  Sender& snd = touchSender(sender, t_s);  // any traffic is a sign of life
 
   const bool cur = m.path == "/tuio/2Dcur";
   const bool blb = m.path == "/tuio/2Dblb";
   if (cur || blb) {
     if (m.args.empty() || !m.args[0].isString()) {
       ++stats_.dropped_bad_args;
-      return;
+    } else if (m.args[0].s == "source") {
+      if (m.args.size() < 2 || !m.args[1].isString()) ++stats_.dropped_bad_args;
+      else snd.source_name = text::sanitizeUtf8(m.args[1].s, settings_.max_source_name_bytes);
+    } else {
+      handleProfile(touchSource(sender, snd, t_s)->second, blb, m, t_s);
     }
-    if (m.args[0].s == "source") {
-      if (m.args.size() < 2 || !m.args[1].isString()) {
-        ++stats_.dropped_bad_args;
-        return;
-      }
-      snd.source_name = m.args[1].s;
-      return;
-    }
-    const std::string key = sender + '\n' + snd.source_name;
-    auto it = sources_.find(key);
-    if (it == sources_.end()) {
-      if (sources_.size() >= settings_.max_sources) {
-        ++stats_.dropped_bad_args;
-        return;
-      }
-      Source src;
-      src.sender = sender;
-      src.name = snd.source_name;
-      it = sources_.emplace(key, std::move(src)).first;
-    }
-    handleProfile(it->second, blb, m, t_s);
-    return;
-  }
-  if (m.path == "/msaremote/accelerometer" || m.path == "/accxyz" || m.path == "/acxyz") {
+  } else if (m.path == "/msaremote/accelerometer" || m.path == "/accxyz" || m.path == "/acxyz") {
     handleAccel(m, t_s);
-    return;
+  } else {
+    ++stats_.dropped_unknown;
   }
-  ++stats_.dropped_unknown;
+  updateGauges();
 }
 
 void TuioTracker::handleProfile(Source& src, bool blob, const OscMessage& m, double t_s) {
@@ -179,10 +263,13 @@ bool TuioTracker::commit(Source& src, bool blob, std::int32_t fseq) {
   Profile& prof = blob ? src.blb : src.cur;
   Pending pending = std::move(prof.pending);
   prof.pending = Pending{};
-  if (fseq > 0 && prof.last_fseq) {
-    const std::int64_t last = *prof.last_fseq;
-    if (fseq < last) {
-      if (last - fseq > settings_.restart_jump) {
+  const bool redundant = fseq == -1;
+  if (!redundant && prof.last_fseq) {
+    // Serial-number order: how far fseq is ahead of the last, modulo 2^32.
+    const auto ahead = static_cast<std::int32_t>(static_cast<std::uint32_t>(fseq) -
+                                                 static_cast<std::uint32_t>(*prof.last_fseq));
+    if (ahead < 0) {
+      if (-static_cast<std::int64_t>(ahead) > settings_.restart_jump) {
         ++stats_.restarts;
       } else {
         ++stats_.dropped_late;
@@ -190,7 +277,7 @@ bool TuioTracker::commit(Source& src, bool blob, std::int32_t fseq) {
       }
     }
   }
-  if (fseq > 0) prof.last_fseq = fseq;
+  if (!redundant) prof.last_fseq = fseq;
   ++stats_.frames_committed;
 
   if (blob) {
@@ -262,35 +349,18 @@ void TuioTracker::handleAccel(const OscMessage& m, double t_s) {
 
 void TuioTracker::expire(double t_s) {
   if (!(settings_.touch_timeout_s > 0)) return;
-  // Senders whose touches expire by t_s, in order of expiry time.
-  for (;;) {
-    const std::string* victim = nullptr;
-    double when = 0;
-    for (const auto& [addr, snd] : senders_) {
-      const double deadline = snd.last_seen_s + settings_.touch_timeout_s;
-      if (deadline > t_s) continue;
-      bool has = false;
-      for (const auto& kv : sources_)
-        if (kv.second.sender == addr && (!kv.second.touches.empty() || !kv.second.alive_no_pos.empty()))
-          has = true;
-      if (has && (!victim || deadline < when)) {
-        victim = &addr;
-        when = deadline;
-      }
-    }
-    if (!victim) return;
-    for (auto& kv : sources_) {
-      if (kv.second.sender != *victim) continue;
-      stats_.timeouts += kv.second.touches.size();
-      kv.second.touches.clear();
-      kv.second.alive_no_pos.clear();
-      kv.second.blob_info.clear();
-      kv.second.cur.pending = Pending{};
-      kv.second.blb.pending = Pending{};
-    }
+  // Senders whose deadline (last_seen + timeout) has passed, in order of deadline.
+  while (!senders_by_seen_.empty()) {
+    const auto [seen, addr] = *senders_by_seen_.begin();
+    const double when = seen + settings_.touch_timeout_s;
+    if (when > t_s) break;
+    const std::size_t removed = removeSender(addr);
+    stats_.timeouts += removed;
+    ++stats_.senders_expired;
     now_s_ = std::max(now_s_, when);
-    publish(when);
+    if (removed) publish(when);
   }
+  updateGauges();
 }
 
 void TuioTracker::publish(double t_s) {
