@@ -6,5 +6,5 @@ add_library(sticky_render STATIC
   video_writer.cpp
 )
 target_include_directories(sticky_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(sticky_render PUBLIC mujoco::mujoco PRIVATE PkgConfig::OSMESA)
+target_link_libraries(sticky_render PUBLIC mujoco::mujoco PRIVATE PkgConfig::OSMESA sticky_touch)
 sticky_target(sticky_render)

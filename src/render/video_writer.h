@@ -1,9 +1,14 @@
 // Encodes RGB frames to an H.264 MP4 by piping raw video into FFmpeg (Debian's
-// ffmpeg, libx264, yuv420p so every player opens it).
+// ffmpeg, libx264, yuv420p so every player opens it). FFmpeg is started with
+// posix_spawnp (no shell: the path is one argument, given as "file:PATH" so a name
+// starting with '-' or holding "://" is still a plain file). SIGPIPE is ignored, so
+// an encoder that dies (a full disk, a bad path) is an error we report, not a signal
+// that kills sticky.
 #pragma once
 
+#include <sys/types.h>
+
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
 namespace sticky::render {
@@ -16,6 +21,11 @@ struct VideoSettings {
   std::string preset = "veryfast";    // x264 speed/size trade-off
 };
 
+// Checks before anything runs that a video can be written at `path` (its folder
+// exists and is writable, it is not a folder). Throws sticky::InputError naming
+// `option` (e.g. "--video") otherwise.
+void checkVideoPath(const std::string& path, const std::string& option = "--video");
+
 class VideoWriter {
  public:
   // Starts ffmpeg writing `path`. Throws std::runtime_error if it cannot start.
@@ -24,14 +34,19 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // One frame, top row first, width·height·3 bytes.
+  // One frame, top row first, width·height·3 bytes. Throws std::runtime_error
+  // (with ffmpeg's exit status) if ffmpeg has stopped reading.
   void write(const std::uint8_t* rgb);
   // Finishes the file; throws std::runtime_error if ffmpeg failed.
   void close();
   int frames() const { return frames_; }
 
  private:
-  std::FILE* pipe_ = nullptr;
+  // Waits for ffmpeg; returns its status as text ("" when it exited 0).
+  std::string reap();
+
+  int fd_ = -1;     // the write end of ffmpeg's stdin
+  pid_t pid_ = -1;  // ffmpeg
   std::string path_;
   VideoSettings settings_;
   int frames_ = 0;
