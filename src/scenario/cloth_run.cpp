@@ -20,6 +20,7 @@
 #include "scenario/video_out.h"
 #include "teleop/scene.h"
 #include "touch/track.h"
+#include "touch/io/output_file.h"
 
 namespace sticky::scenario {
 
@@ -116,6 +117,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     app.step();
     progress.update(t + dt, def.time_limit_s);
   }
+  if (trace) io::closeOutput(*trace, opt.trace_path);
   const int frames = video ? video->close() : 0;
   return finishRun(def, eval.finish(measure_now), static_cast<double>(n_frames) * dt, frames, wall0);
 }

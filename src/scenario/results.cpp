@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "touch/input_error.h"
+#include "touch/text.h"
 
 namespace sticky::scenario {
 
@@ -62,7 +63,8 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["file"] = r.file;
   j["values"] = r.values;
   j["mujoco_warnings"] = r.mujoco_warnings;
-  return j.dump(1);
+  // Names are checked at load; replace still guards a RunResult built elsewhere.
+  return j.dump(1, ' ', false, json::error_handler_t::replace);
 }
 
 RunResult resultsFromJson(const std::string& text, const std::string& file) {
@@ -91,16 +93,16 @@ RunResult resultsFromJson(const std::string& text, const std::string& file) {
 }
 
 std::string verdictLine(const RunResult& r) {
-  std::string s = std::string(r.success ? "PASS " : "FAIL ") + r.scenario + " seed " + std::to_string(r.seed) + ":";
+  std::string s = std::string(r.success ? "PASS " : "FAIL ") + text::printable(r.scenario) + " seed " + std::to_string(r.seed) + ":";
   char buf[160];
   for (size_t i = 0; i < r.criteria.size(); ++i) {
     const CriterionResult& c = r.criteria[i];
     const char* op = c.min && c.max ? "in" : (c.min ? ">=" : "<=");
     if (c.min && c.max)
-      std::snprintf(buf, sizeof buf, "%s %s %.4g in [%.4g, %.4g]%s", i ? "," : "", c.name.c_str(), c.value, *c.min,
+      std::snprintf(buf, sizeof buf, "%s %s %.4g in [%.4g, %.4g]%s", i ? "," : "", text::printable(c.name, 80).c_str(), c.value, *c.min,
                     *c.max, c.pass ? "" : " (FAIL)");
     else
-      std::snprintf(buf, sizeof buf, "%s %s %.4g %s %.4g%s", i ? "," : "", c.name.c_str(), c.value, op, c.limit,
+      std::snprintf(buf, sizeof buf, "%s %s %.4g %s %.4g%s", i ? "," : "", text::printable(c.name, 80).c_str(), c.value, op, c.limit,
                     c.pass ? "" : " (FAIL)");
     s += buf;
   }

@@ -3,10 +3,14 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <cctype>
+#include <fstream>
 #include <set>
 
 #include "scenario/expression.h"
+#include "teleop/scene.h"
 #include "touch/input_error.h"
+#include "touch/text.h"
 #include "touch/io/track_yaml.h"
 #include "touch/io/yaml_read.h"
 
@@ -29,7 +33,7 @@ struct Reader {
       try {
         x = evaluate(n.Scalar(), values);
       } catch (const std::invalid_argument& e) {
-        fail(c, n, e.what());
+        fail(c, n, text::printable(e.what()));
       }
     }
     if (!std::isfinite(x)) fail(c, n, "must be finite");
@@ -54,7 +58,42 @@ struct Reader {
     for (size_t i = 0; i < N; ++i) v[i] = num(c[i], n[i]);
     return v;
   }
+  // A list of N numbers each in [lo, hi] (world coordinates: within kWorld_m).
+  template <size_t N>
+  std::array<double, N> vecIn(const Ctx& c, const YAML::Node& n, double lo, double hi) const {
+    std::array<double, N> v = vec<N>(c, n);
+    for (size_t i = 0; i < N; ++i)
+      if (v[i] < lo || v[i] > hi) numIn(c[i], n[i], lo, hi);  // throws, naming the element
+    return v;
+  }
 };
+
+// Every length, position and size in a scene lies within this many metres of the
+// origin: large enough for any table-top task, small enough that float arithmetic
+// in the solvers stays finite (1e300 would become inf as a float).
+constexpr double kWorld_m = 100;
+
+// A name printed in verdicts and written to results: no control characters (they
+// would reach a terminal), at most 200 bytes. (UTF-8 is checked by the pre-pass.)
+std::string label(const Ctx& c, const YAML::Node& n) {
+  const std::string s = string(c, n);
+  if (s.empty() || s.size() > 200) fail(c, n, "must be 1 to 200 characters");
+  for (unsigned char ch : s)
+    if (ch < 0x20 || ch == 0x7f) fail(c, n, "must not hold control characters: '" + text::printable(s, 60) + "'");
+  return s;
+}
+
+// An object name names models/objects/NAME.xml: letters, digits and '_' only (no
+// path, nothing a regex or XML would read), and the model must exist.
+std::string objectName(const Ctx& c, const YAML::Node& n) {
+  const std::string s = string(c, n);
+  bool ok = !s.empty() && s.size() <= 64;
+  for (char ch : s) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_');
+  if (!ok) fail(c, n, "an object name is 1 to 64 letters, digits or '_', got '" + text::printable(s, 60) + "'");
+  const std::string model = teleop::defaultModelsDir() + "/objects/" + s + ".xml";
+  if (!std::ifstream(model)) fail(c, n, "no object model '" + s + "' (models/objects/" + s + ".xml)");
+  return s;
+}
 
 const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node& n, const std::string& key) {
   if (!n.IsDefined()) fail(c, parent, "missing required key '" + key + "'");
@@ -64,7 +103,7 @@ const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node&
 ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
   checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness"});
   ClothPiece p;
-  if (n["center"]) p.center = r.vec<2>(c / "center", n["center"]);
+  if (n["center"]) p.center = r.vecIn<2>(c / "center", n["center"], -kWorld_m, kWorld_m);
   if (n["size"]) {
     p.size = r.vec<2>(c / "size", n["size"]);
     if (!(p.size[0] > 0.01 && p.size[1] > 0.01 && p.size[0] <= 20 && p.size[1] <= 20))
@@ -80,8 +119,8 @@ ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
     }
   }
   if (n["z"]) p.z = r.numIn(c / "z", n["z"], 0, 10);
-  if (n["mass"]) p.mass_kg = r.positive(c / "mass", n["mass"]);
-  if (n["tear_ratio"]) p.tear_ratio = r.vec<3>(c / "tear_ratio", n["tear_ratio"]);
+  if (n["mass"]) p.mass_kg = r.numIn(c / "mass", n["mass"], 1e-6, 1e3);
+  if (n["tear_ratio"]) p.tear_ratio = r.vecIn<3>(c / "tear_ratio", n["tear_ratio"], 1e-3, 1e6);
   if (n["stiffness"]) {
     p.stiffness = r.vec<3>(c / "stiffness", n["stiffness"]);
     for (double s : *p.stiffness)
@@ -96,15 +135,16 @@ ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
   s.type = string(c / "type", need(c, n, n["type"], "type"));
   if (s.type != "sphere" && s.type != "box" && s.type != "capsule")
     fail(c / "type", n["type"], "must be sphere, box or capsule");
-  s.center = r.vec<3>(c / "center", need(c, n, n["center"], "center"));
+  s.center = r.vecIn<3>(c / "center", need(c, n, n["center"], "center"), -kWorld_m, kWorld_m);
   if (s.type == "box") {
-    s.half = r.vec<3>(c / "half", need(c, n, n["half"], "half"));
+    s.half = r.vecIn<3>(c / "half", need(c, n, n["half"], "half"), 0, kWorld_m);
     for (double h : s.half)
       if (!(h > 0)) fail(c / "half", n["half"], "half extents must be > 0");
   } else {
     s.radius = r.positive(c / "radius", need(c, n, n["radius"], "radius"));
+    if (s.radius > kWorld_m) r.numIn(c / "radius", n["radius"], 0, kWorld_m);
   }
-  if (s.type == "capsule") s.end = r.vec<3>(c / "end", need(c, n, n["end"], "end"));
+  if (s.type == "capsule") s.end = r.vecIn<3>(c / "end", need(c, n, n["end"], "end"), -kWorld_m, kWorld_m);
   if (n["friction"]) s.friction = r.numIn(c / "friction", n["friction"], 0, 1);
   return s;
 }
@@ -113,13 +153,14 @@ ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
 void readPoints(const Reader& r, const Ctx& c, const YAML::Node& n, Step& s) {
   if (!n.IsMap() || n.size() == 0) fail(c, n, "expected finger: [x, y] pairs");
   for (const auto& kv : n) {
-    const std::string f = kv.first.as<std::string>();
+    const std::string f = key(c, kv.first);
     if (kv.second.IsMap()) {
       checkKeys(c / f, kv.second, {"on", "offset"});
-      s.on_object[f] = string(c / f / "on", need(c / f, kv.second, kv.second["on"], "on"));
-      s.points[f] = kv.second["offset"] ? r.vec<2>(c / f / "offset", kv.second["offset"]) : std::array<double, 2>{0, 0};
+      s.on_object[f] = objectName(c / f / "on", need(c / f, kv.second, kv.second["on"], "on"));
+      s.points[f] = kv.second["offset"] ? r.vecIn<2>(c / f / "offset", kv.second["offset"], -kWorld_m, kWorld_m)
+                                        : std::array<double, 2>{0, 0};
     } else {
-      s.points[f] = r.vec<2>(c / f, kv.second);
+      s.points[f] = r.vecIn<2>(c / f, kv.second, -kWorld_m, kWorld_m);
     }
   }
 }
@@ -145,8 +186,8 @@ std::vector<Step> readPinch(const Reader& r, const Ctx& ca, const YAML::Node& a,
   if (a["on"].IsDefined() == a["at"].IsDefined()) fail(ca, a, "give exactly one of 'on' (an object) or 'at' (a point)");
   std::string object;
   std::array<double, 2> at{0, 0};
-  if (a["on"]) object = string(ca / "on", a["on"]);
-  else at = r.vec<2>(ca / "at", a["at"]);
+  if (a["on"]) object = objectName(ca / "on", a["on"]);
+  else at = r.vecIn<2>(ca / "at", a["at"], -kWorld_m, kWorld_m);
   const double width = r.numIn(ca / "width", need(ca, a, a["width"], "width"), 1e-3, 2);
   const size_t n = fingers.size();
   const double angle = (a["angle_deg"] ? r.numIn(ca / "angle_deg", a["angle_deg"], -360, 360) : 0) * M_PI / 180;
@@ -192,7 +233,7 @@ std::vector<Step> readPinch(const Reader& r, const Ctx& ca, const YAML::Node& a,
 
 Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (!n.IsMap() || n.size() != 1) fail(c, n, "a step is one 'kind: arguments' pair");
-  const std::string kind = n.begin()->first.as<std::string>();
+  const std::string kind = key(c, n.begin()->first);
   const YAML::Node a = n.begin()->second;
   const Ctx ca = c / kind;
   Step s;
@@ -220,7 +261,7 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
     s.kind = Step::Rotate;
     checkKeys(ca, a, {"fingers", "about", "angle_deg", "duration"});
     s.fingers = readFingers(ca / "fingers", need(ca, a, a["fingers"], "fingers"));
-    s.about = r.vec<2>(ca / "about", need(ca, a, a["about"], "about"));
+    s.about = r.vecIn<2>(ca / "about", need(ca, a, a["about"], "about"), -kWorld_m, kWorld_m);
     s.angle_rad = r.numIn(ca / "angle_deg", need(ca, a, a["angle_deg"], "angle_deg"), -720, 720) * M_PI / 180;
     duration(true);
   } else if (kind == "up") {
@@ -231,14 +272,15 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
     s.duration_s = r.numIn(ca, a, 0, 3600);
   } else if (kind == "tap") {
     s.kind = Step::Tap;
-    s.path = {r.vec<2>(ca, a)};
+    s.path = {r.vecIn<2>(ca, a, -kWorld_m, kWorld_m)};
     s.duration_s = 0.1;
   } else if (kind == "stroke") {
     s.kind = Step::Stroke;
     checkKeys(ca, a, {"path", "duration"});
     const YAML::Node p = sequence(ca / "path", need(ca, a, a["path"], "path"));
     if (p.size() < 2) fail(ca / "path", p, "a stroke needs at least two points");
-    for (size_t i = 0; i < p.size(); ++i) s.path.push_back(r.vec<2>((ca / "path")[i], p[i]));
+    if (p.size() > 10000) fail(ca / "path", p, "a stroke of more than 10000 points");
+    for (size_t i = 0; i < p.size(); ++i) s.path.push_back(r.vecIn<2>((ca / "path")[i], p[i], -kWorld_m, kWorld_m));
     duration(true);
   } else if (kind == "mode") {
     s.kind = Step::Mode;
@@ -248,9 +290,9 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   } else if (kind == "hotkey") {
     s.kind = Step::Hotkey;
     if (!a.IsMap() || a.size() != 1) fail(ca, a, "expected one 'name: true|false'");
-    s.hotkey = a.begin()->first.as<std::string>();
+    s.hotkey = key(ca, a.begin()->first);
     if (s.hotkey != "lift" && s.hotkey != "stick_to_top")
-      fail(ca / s.hotkey, a, "unknown hot-key (known: lift, stick_to_top)");
+      fail(ca / text::printable(s.hotkey, 60), a, "unknown hot-key (known: lift, stick_to_top)");
     s.on = boolean(ca / s.hotkey, a.begin()->second);
   } else if (kind == "tilt") {
     s.kind = Step::Tilt;
@@ -258,13 +300,13 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
     s.pitch_rad = r.numIn(ca / "pitch_deg", need(ca, a, a["pitch_deg"], "pitch_deg"), -90, 90) * M_PI / 180;
     duration(true);
   } else {
-    fail(c / kind, n, "unknown step '" + kind +
+    fail(c / text::printable(kind, 60), n, "unknown step '" + text::printable(kind, 60) +
                           "' (known: down, pinch, move, raise, rotate, up, wait, tap, stroke, mode, hotkey, tilt)");
   }
   return s;
 }
 
-Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
+Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, const Budgets& b) {
   checkKeys(c, n, {"measure", "min", "max", "at", "during", "cloth", "object", "goal", "name"});
   Criterion k;
   k.measure = string(c / "measure", need(c, n, n["measure"], "measure"));
@@ -279,7 +321,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (!measures.count(k.measure)) {
     std::string list;
     for (const auto& m : measures) list += (list.empty() ? "" : ", ") + m;
-    fail(c / "measure", n["measure"], "unknown measure '" + k.measure + "' (known: " + list + ")");
+    fail(c / "measure", n["measure"], "unknown measure '" + text::printable(k.measure, 60) + "' (known: " + list + ")");
   }
   if (n["min"]) k.min = r.num(c / "min", n["min"]);
   if (n["max"]) k.max = r.num(c / "max", n["max"]);
@@ -287,15 +329,20 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (k.min && k.max && *k.min > *k.max) fail(c / "min", n["min"], "min is larger than max");
   if (n["at"]) k.at_s = r.numIn(c / "at", n["at"], 0, 3600);
   if (n["during"]) {
-    k.during_s = r.vec<2>(c / "during", n["during"]);
+    k.during_s = r.vecIn<2>(c / "during", n["during"], 0, 1e5);
     if ((*k.during_s)[0] > (*k.during_s)[1]) fail(c / "during", n["during"], "the window ends before it starts");
     if (k.at_s) fail(c / "during", n["during"], "give at or during, not both");
   }
   if (n["object"]) k.object = string(c / "object", n["object"]);
   if (k.measure.rfind("object_", 0) == 0 && k.object.empty()) fail(c, n, "an object measure needs object: NAME");
-  if (n["cloth"]) k.cloth = static_cast<int>(integer(c / "cloth", n["cloth"]));
-  if (n["goal"]) k.goal = r.vec<2>(c / "goal", n["goal"]);
-  k.name = n["name"] ? string(c / "name", n["name"]) : k.measure;
+  if (n["cloth"]) {
+    const long i = integer(c / "cloth", n["cloth"]);
+    if (i < -1 || i >= b.max_cloths)
+      fail(c / "cloth", n["cloth"], "must be -1 (all) or a cloth index below " + std::to_string(b.max_cloths));
+    k.cloth = static_cast<int>(i);
+  }
+  if (n["goal"]) k.goal = r.vecIn<2>(c / "goal", n["goal"], -kWorld_m, kWorld_m);
+  k.name = n["name"] ? label(c / "name", n["name"]) : k.measure;
   return k;
 }
 
@@ -305,16 +352,46 @@ double uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * u;
 }
 
+// Fingers must be down before they move, raise, rotate or lift: a script that moves
+// a finger it never put down is a mistake, not a no-op.
+void checkFingerOrder(const std::string& path, const std::vector<Step>& steps) {
+  std::set<std::string> down;
+  for (const Step& s : steps) {
+    std::vector<std::string> used = s.fingers;
+    if (s.kind == Step::Move)
+      for (const auto& kv : s.points) used.push_back(kv.first);
+    if (s.kind == Step::Move || s.kind == Step::Raise || s.kind == Step::Rotate || s.kind == Step::Up)
+      for (const std::string& f : used)
+        if (!down.count(f))
+          throw InputError(path, s.line, s.field, "finger '" + text::printable(f, 60) + "' is not down (no earlier down or pinch)");
+    if (s.kind == Step::Down)
+      for (const auto& kv : s.points) down.insert(kv.first);
+    if (s.kind == Step::Up)
+      for (const std::string& f : s.fingers) down.erase(f);
+  }
+}
+
+// Samples a raw track asks for, checked against the budget before it is sampled.
+void checkTrackBudget(const Ctx& c, const YAML::Node& n, const touch::TrackDef& t, const Budgets& b) {
+  const double samples = touch::trackSamples(t);
+  if (samples > static_cast<double>(b.max_track_samples))
+    fail(c, n, "the track needs " + std::to_string(static_cast<double>(samples)) + " samples (rate_hz x length), more than the budget of " +
+                   std::to_string(b.max_track_samples) + " (--max-samples)");
+}
+
 }  // namespace
 
-ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
-  const YAML::Node root = loadFile(path);
+ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, const Budgets& b) {
+  const YAML::Node root = loadFile(path, b.yaml);
   const Ctx c{path, ""};
+  if (!root.IsMap())
+    throw InputError(path, std::max(1, root.Mark().line + 1), "top level",
+                     "expected a mapping (name:, app:, scene:, operator:, success: ...)");
   checkKeys(c, root, {"name", "app", "description", "seed", "random", "time_limit", "scene",
                       "operator", "track", "success", "camera", "pad_rate_hz"});
   ScenarioDef d;
   d.file = path;
-  d.name = string(c / "name", need(c, root, root["name"], "name"));
+  d.name = label(c / "name", need(c, root, root["name"], "name"));
   d.app = string(c / "app", need(c, root, root["app"], "app"));
   if (d.app != "cloth" && d.app != "teleop") fail(c / "app", root["app"], "must be cloth or teleop");
   if (root["description"]) d.description = string(c / "description", root["description"]);
@@ -328,7 +405,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     if (!rn.IsMap()) fail(c / "random", rn, "expected name: [lo, hi] pairs");
     std::mt19937_64 rng(static_cast<std::uint64_t>(d.seed));
     for (const auto& kv : rn) {  // in file order: adding a value later keeps earlier draws
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = key(c / "random", kv.first);
       const Ctx cv = c / "random" / name;
       if (!kv.second.IsSequence() || kv.second.size() != 2) fail(cv, kv.second, "expected [lo, hi]");
       const double lo = number(cv[0], kv.second[0]), hi = number(cv[1], kv.second[1]);
@@ -338,18 +415,42 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     }
   }
   const Reader r{d.values};
-  if (root["time_limit"]) d.time_limit_s = r.numIn(c / "time_limit", root["time_limit"], 0.01, 36000);
+  if (root["time_limit"]) {
+    d.time_limit_s = r.numIn(c / "time_limit", root["time_limit"], 0.01, 36000);
+    if (d.time_limit_s > b.max_time_limit_s)
+      fail(c / "time_limit", root["time_limit"], "more than the budget of " + std::to_string(b.max_time_limit_s) +
+                                                     " s (--max-time-limit)");
+  }
   if (root["pad_rate_hz"]) d.pad_rate_hz = r.numIn(c / "pad_rate_hz", root["pad_rate_hz"], 1, 1000);
 
   if (root["scene"]) {
     const YAML::Node s = root["scene"];
     const Ctx cs = c / "scene";
     checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region"});
-    if (s["towel"]) d.scene.towel = readCloth(r, cs / "towel", s["towel"]);
+    // Particles of every cloth and the towel, counted before any is made.
+    long particles = 0;
+    auto count = [&](const ClothPiece& p, const Ctx& cp, const YAML::Node& n) {
+      particles += static_cast<long>(p.particles[0]) * p.particles[1];
+      if (particles > b.max_particles)
+        fail(cp / "particles", n["particles"] ? n["particles"] : n,
+             std::to_string(particles) + " particles so far, more than the budget of " +
+                 std::to_string(b.max_particles) + " (--max-particles)");
+    };
+    if (s["towel"]) {
+      d.scene.towel = readCloth(r, cs / "towel", s["towel"]);
+      count(*d.scene.towel, cs / "towel", s["towel"]);
+    }
     if (s["cloths"]) {
       const YAML::Node l = sequence(cs / "cloths", s["cloths"]);
-      for (size_t i = 0; i < l.size(); ++i) d.scene.cloths.push_back(readCloth(r, (cs / "cloths")[i], l[i]));
+      if (static_cast<long>(l.size()) > b.max_cloths)
+        fail(cs / "cloths", l, std::to_string(l.size()) + " cloths, more than the budget of " +
+                                   std::to_string(b.max_cloths) + " (--max-cloths)");
+      for (size_t i = 0; i < l.size(); ++i) {
+        d.scene.cloths.push_back(readCloth(r, (cs / "cloths")[i], l[i]));
+        count(d.scene.cloths.back(), (cs / "cloths")[i], l[i]);
+      }
     }
+
     if (s["shapes"]) {
       const YAML::Node l = sequence(cs / "shapes", s["shapes"]);
       for (size_t i = 0; i < l.size(); ++i) d.scene.shapes.push_back(readShape(r, (cs / "shapes")[i], l[i]));
@@ -362,9 +463,9 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
         const Ctx co = (cs / "objects")[i];
         checkKeys(co, l[i], {"name", "pos", "yaw_deg"});
         ObjectPiece o;
-        o.name = string(co / "name", need(co, l[i], l[i]["name"], "name"));
-        if (l[i]["pos"]) o.pos = r.vec<3>(co / "pos", l[i]["pos"]);
-        if (l[i]["yaw_deg"]) o.yaw_rad = r.num(co / "yaw_deg", l[i]["yaw_deg"]) * M_PI / 180;
+        o.name = objectName(co / "name", need(co, l[i], l[i]["name"], "name"));
+        if (l[i]["pos"]) o.pos = r.vecIn<3>(co / "pos", l[i]["pos"], -kWorld_m, kWorld_m);
+        if (l[i]["yaw_deg"]) o.yaw_rad = r.numIn(co / "yaw_deg", l[i]["yaw_deg"], -3600, 3600) * M_PI / 180;
         d.scene.objects.push_back(o);
       }
     }
@@ -373,9 +474,9 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
       const Ctx cg = cs / "region";
       checkKeys(cg, g, {"center", "half"});
       touch::Region reg;
-      if (g["center"]) reg.center = r.vec<3>(cg / "center", g["center"]);
+      if (g["center"]) reg.center = r.vecIn<3>(cg / "center", g["center"], -kWorld_m, kWorld_m);
       if (g["half"]) {
-        const auto h = r.vec<2>(cg / "half", g["half"]);
+        const auto h = r.vecIn<2>(cg / "half", g["half"], 0, kWorld_m);
         if (!(h[0] > 0 && h[1] > 0)) fail(cg / "half", g["half"], "half sizes must be > 0");
         reg.half_x = h[0];
         reg.half_y = h[1];
@@ -384,15 +485,20 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     }
   }
   if (d.app == "cloth" && d.scene.robot) fail(c / "scene" / "robot", root["scene"]["robot"], "a cloth scenario has no robot");
-  if (d.app == "teleop" && !d.scene.robot) fail(c / "scene", root["scene"], "a teleop scenario needs robot: true");
+  if (d.app == "teleop" && !d.scene.robot)
+    fail(c / "scene", root["scene"] ? root["scene"] : root["app"], "a teleop scenario needs robot: true");
   if (d.scene.towel && !(d.app == "teleop" && d.scene.table))
     fail(c / "scene" / "towel", root["scene"]["towel"], "a towel lies on the table of a teleop scene (table: true)");
 
   if (root["operator"]) {
     const YAML::Node l = sequence(c / "operator", root["operator"]);
+    if (static_cast<long>(l.size()) > b.max_steps)
+      fail(c / "operator", l, std::to_string(l.size()) + " steps, more than the budget of " +
+                                  std::to_string(b.max_steps) + " (--max-steps)");
     for (size_t i = 0; i < l.size(); ++i) {
       const Ctx ci = (c / "operator")[i];
-      if (l[i].IsMap() && l[i].size() == 1 && l[i].begin()->first.as<std::string>() == "pinch") {
+      if (l[i].IsMap() && l[i].size() == 1 && l[i].begin()->first.IsScalar() &&
+          l[i].begin()->first.Scalar() == "pinch") {
         for (Step& s : readPinch(r, ci / "pinch", l[i].begin()->second, l[i].Mark().line + 1))
           d.steps.push_back(s);
       } else {
@@ -400,6 +506,10 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
       }
     }
   }
+  if (static_cast<long>(d.steps.size()) > b.max_steps)
+    fail(c / "operator", root["operator"], std::to_string(d.steps.size()) + " steps (pinches count twice), more than the budget of " +
+                                               std::to_string(b.max_steps) + " (--max-steps)");
+  checkFingerOrder(path, d.steps);
   for (size_t i = 0; i < d.steps.size(); ++i)
     for (const auto& [finger, obj] : d.steps[i].on_object) {
       bool found = false;
@@ -415,10 +525,12 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     } catch (const std::invalid_argument& e) {
       fail(c / "track", root["track"], e.what());
     }
+    checkTrackBudget(c / "track", root["track"], *d.track, b);
   }
   if (root["success"]) {
     const YAML::Node l = sequence(c / "success", root["success"]);
-    for (size_t i = 0; i < l.size(); ++i) d.criteria.push_back(readCriterion(r, (c / "success")[i], l[i]));
+    if (l.size() > 1000) fail(c / "success", l, "more than 1000 criteria");
+    for (size_t i = 0; i < l.size(); ++i) d.criteria.push_back(readCriterion(r, (c / "success")[i], l[i], b));
   }
   if (d.criteria.empty()) fail(c / "success", root, "a scenario needs at least one success criterion");
   for (size_t i = 0; i < d.criteria.size(); ++i) {
@@ -432,9 +544,9 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed) {
     const YAML::Node g = root["camera"];
     const Ctx cg = c / "camera";
     checkKeys(cg, g, {"lookat", "distance", "azimuth", "elevation"});
-    if (g["lookat"]) d.camera.lookat = r.vec<3>(cg / "lookat", g["lookat"]);
-    if (g["distance"]) d.camera.distance = r.positive(cg / "distance", g["distance"]);
-    if (g["azimuth"]) d.camera.azimuth_deg = r.num(cg / "azimuth", g["azimuth"]);
+    if (g["lookat"]) d.camera.lookat = r.vecIn<3>(cg / "lookat", g["lookat"], -kWorld_m, kWorld_m);
+    if (g["distance"]) d.camera.distance = r.numIn(cg / "distance", g["distance"], 1e-3, 10 * kWorld_m);
+    if (g["azimuth"]) d.camera.azimuth_deg = r.numIn(cg / "azimuth", g["azimuth"], -3600, 3600);
     if (g["elevation"]) d.camera.elevation_deg = r.numIn(cg / "elevation", g["elevation"], -90, 90);
   }
   return d;

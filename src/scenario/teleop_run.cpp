@@ -16,6 +16,7 @@
 #include "scenario/towel.h"
 #include "scenario/video_out.h"
 #include "teleop/teleop_app.h"
+#include "touch/io/output_file.h"
 
 namespace sticky::scenario {
 
@@ -168,6 +169,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (any) tracker.max_ik_error = std::max(tracker.max_ik_error, ik.error_m);
     progress.update(t + dt, def.time_limit_s);
   }
+  if (trace) io::closeOutput(*trace, opt.trace_path);
   const int frames = video ? video->close() : 0;
   RunResult r = finishRun(def, eval.finish(measure), static_cast<double>(n_steps) * dt, frames, wall0);
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;

@@ -65,14 +65,22 @@ double trackEnd(const TrackDef& def) {
   return end + 2.0 / def.rate_hz;
 }
 
-std::vector<TouchFrame> sampleTrack(const TrackDef& def) {
-  validateTrack(def);
+double trackSamples(const TrackDef& def) {
   const double dt = 1.0 / def.rate_hz;
   // Samples run to the end plus time for the tilt filter to settle within 1e-6 rad.
   double settle_s = 0;
   if (!def.tilt.empty() && def.tilt_alpha < 1)
-    settle_s = std::ceil(std::log(1e-6) / std::log(1 - def.tilt_alpha)) * dt;
-  const long n_samples = static_cast<long>(std::ceil((trackEnd(def) + settle_s) / dt)) + 1;
+    settle_s = std::ceil(std::log(1e-6) / std::log1p(-def.tilt_alpha)) * dt;
+  return std::ceil((trackEnd(def) + settle_s) / dt) + 1;
+}
+
+std::vector<TouchFrame> sampleTrack(const TrackDef& def) {
+  validateTrack(def);
+  const double dt = 1.0 / def.rate_hz;
+  const double samples = trackSamples(def);
+  // A last guard for callers that skipped the budget check (scenario files check it).
+  if (!(samples <= 1e9)) throw std::invalid_argument("the track needs more than 1e9 samples");
+  const long n_samples = static_cast<long>(samples);
 
   std::vector<std::int64_t> uid(def.touches.size(), -1);
   std::int64_t next_uid = 1;

@@ -47,6 +47,9 @@ std::vector<TouchFrame> sampleTrack(const TrackDef& def);
 
 // Time of the last sample at which anything changes (end of the script).
 double trackEnd(const TrackDef& def);
+// How many samples sampleTrack takes: rate_hz x (end + tilt settling), + 1. A double:
+// a hostile rate and length overflow any integer (callers check it against a budget).
+double trackSamples(const TrackDef& def);
 
 // A TouchSource over a pre-sampled track.
 class ScriptedTrack : public TouchSource {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "touch/input_error.h"
+#include "touch/text.h"
 
 namespace sticky::yamlread {
 
@@ -12,24 +13,31 @@ void fail(const Ctx& c, const YAML::Node& n, const std::string& what) {
   throw InputError(c.file, line, c.field, what);
 }
 
-YAML::Node loadFile(const std::string& path) {
+YAML::Node loadFile(const std::string& path, const YamlLimits& limits) {
+  checkYamlFile(path, limits);
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw InputError(path, 0, "", "cannot open file");
   } catch (const YAML::ParserException& e) {
-    throw InputError(path, e.mark.line + 1, "", "YAML syntax: " + e.msg);
+    throw InputError(path, e.mark.line + 1, "", "YAML syntax: " + text::printable(e.msg, 120));
   }
+}
+
+std::string key(const Ctx& c, const YAML::Node& k) {
+  if (!k.IsScalar()) fail(c, k, "a map key must be a plain string");
+  return k.Scalar();
 }
 
 void checkKeys(const Ctx& c, const YAML::Node& n, const std::vector<std::string>& allowed) {
   if (!n.IsMap()) fail(c, n, "expected a mapping");
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+    const std::string k = key(c, kv.first);
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(c / key, kv.first, "unknown key '" + key + "' (known: " + list + ")");
+      const std::string shown = text::printable(k, 60);
+      fail(c / shown, kv.first, "unknown key '" + shown + "' (known: " + list + ")");
     }
   }
 }
@@ -40,7 +48,7 @@ double number(const Ctx& c, const YAML::Node& n) {
   try {
     x = n.as<double>();
   } catch (const YAML::Exception&) {
-    fail(c, n, "expected a number, got '" + n.Scalar() + "'");
+    fail(c, n, "expected a number, got '" + text::printable(n.Scalar(), 60) + "'");
   }
   if (!std::isfinite(x)) fail(c, n, "must be finite");
   return x;
@@ -58,7 +66,7 @@ long integer(const Ctx& c, const YAML::Node& n) {
   try {
     return n.as<long>();
   } catch (const YAML::Exception&) {
-    fail(c, n, "expected an integer, got '" + n.Scalar() + "'");
+    fail(c, n, "expected an integer, got '" + text::printable(n.Scalar(), 60) + "'");
   }
 }
 
@@ -67,7 +75,7 @@ bool boolean(const Ctx& c, const YAML::Node& n) {
   try {
     return n.as<bool>();
   } catch (const YAML::Exception&) {
-    fail(c, n, "expected true or false, got '" + n.Scalar() + "'");
+    fail(c, n, "expected true or false, got '" + text::printable(n.Scalar(), 60) + "'");
   }
 }
 

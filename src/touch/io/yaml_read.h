@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "touch/io/yaml_limits.h"
+
 namespace sticky::yamlread {
 
 // Where a node is: its file and its dotted field path.
@@ -18,8 +20,12 @@ struct Ctx {
 };
 
 [[noreturn]] void fail(const Ctx& c, const YAML::Node& n, const std::string& what);
-// Loads a YAML file; parse errors become InputErrors with the parser's line.
-YAML::Node loadFile(const std::string& path);
+// Loads a YAML file after checkYamlFile (yaml_limits.h): a file over its limits,
+// with duplicate keys or bad encoding is refused before it is built into nodes;
+// parse errors become InputErrors with the parser's line.
+YAML::Node loadFile(const std::string& path, const YamlLimits& limits = {});
+// A map key as a string (the pre-pass guarantees keys are scalars).
+std::string key(const Ctx& c, const YAML::Node& k);
 
 // Throws if `n` is a map with a key not in `allowed` (or is not a map).
 void checkKeys(const Ctx& c, const YAML::Node& n, const std::vector<std::string>& allowed);
