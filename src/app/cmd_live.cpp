@@ -1,6 +1,8 @@
 // `sticky live`: a live session from TUIO touches on UDP: the monitor, or the cloth
 // or teleop application in a window (mouse and TUIO input, hot-keys), headless
 // without a display, optionally recorded to a video.
+#include <arpa/inet.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -16,6 +18,9 @@
 #include "live/cloth_scene.h"
 #include "live/live_loop.h"
 #include "live/teleop_scene.h"
+#include "render/video_writer.h"
+#include "touch/input_error.h"
+#include "touch/text.h"
 #include "touch/tuio/tuio_receiver.h"
 
 namespace sticky::app {
@@ -37,18 +42,54 @@ struct LiveOptions {
 
 int runApp(LiveOptions& o);
 
+// --allow: comma-separated IPv4 addresses ("localhost" is 127.0.0.1). Anything else
+// would match no sender and silently drop all input, so it is a usage error.
+std::vector<std::string> parseAllowList(const std::string& csv) {
+  std::vector<std::string> out;
+  std::stringstream ss(csv);
+  for (std::string a; std::getline(ss, a, ',');) {
+    if (a.empty()) continue;
+    if (a == "localhost") a = "127.0.0.1";
+    in_addr addr{};
+    if (inet_pton(AF_INET, a.c_str(), &addr) != 1)
+      throw InputError("", 0, "--allow", "'" + text::printable(a, 60) +
+                                             "' is not an IPv4 address (the receiver listens on IPv4 only)");
+    out.push_back(a);
+  }
+  return out;
+}
+
+// Says so when the socket is reachable from other hosts and nobody is kept out.
+void warnExposure(const touch::tuio::ReceiverSettings& r) {
+  if (r.bind_address.rfind("127.", 0) == 0 || !r.allow.empty()) return;
+  std::fprintf(stderr,
+               "sticky live: warning: listening on %s accepts touches from any host that can reach it; "
+               "--allow ADDR,... limits the senders\n",
+               r.bind_address.c_str());
+}
+
+// After the session: a write error of the recording or the frames file is exit 2.
+int finishOutputs(touch::tuio::TuioReceiver& rx, Monitor& monitor) {
+  monitor.finish();
+  if (rx.recordingDropped())
+    std::fprintf(stderr, "sticky live: warning: %llu messages not recorded: the recording reached its size budget (--max-output-mb)\n",
+                 static_cast<unsigned long long>(rx.recordingDropped()));
+  const std::string err = rx.recordingError();
+  if (!err.empty()) throw std::runtime_error(err);
+  return 0;
+}
+
 int runLive(LiveOptions& o) {
-  o.receiver.allow.clear();
-  std::stringstream ss(o.allow_csv);
-  for (std::string a; std::getline(ss, a, ',');)
-    if (!a.empty()) o.receiver.allow.push_back(a);
+  o.receiver.allow = parseAllowList(o.allow_csv);
   o.receiver.tuio = o.input.tuio;
+  o.receiver.max_record_bytes = o.input.maxOutputBytes();
+  warnExposure(o.receiver);
   if (o.input.app_name != "monitor") return runApp(o);
   if (!o.input.video_path.empty()) {
     std::fprintf(stderr, "sticky live: --video needs --app cloth or teleop\n");
     return 2;
   }
-  Monitor monitor(o.input.frames_path, !o.input.quiet);
+  Monitor monitor(o.input.frames_path, !o.input.quiet, o.input.maxOutputBytes());
   touch::tuio::TuioReceiver rx(o.receiver);
   std::fprintf(stderr, "sticky live: listening for TUIO on %s:%d%s\n", o.receiver.bind_address.c_str(),
                rx.port(), o.duration_s > 0 ? "" : " (Ctrl-C to stop)");
@@ -64,7 +105,7 @@ int runLive(LiveOptions& o) {
   for (const auto& f : rx.take(rx.now())) monitor.onFrame(f);
   monitor.flush();
   std::fprintf(stderr, "sticky live: %s\n", rx.stats().summary().c_str());
-  return 0;
+  return finishOutputs(rx, monitor);
 }
 
 // The cloth or teleop application: the scene from --scene, a window when a display
@@ -72,11 +113,12 @@ int runLive(LiveOptions& o) {
 // admits 127.0.0.1), the fixed-rate loop.
 int runApp(LiveOptions& o) {
   const scenario::ScenarioDef def = loadLiveScene(o.scene, o.input.app_name);
+  if (!o.input.video_path.empty()) render::checkVideoPath(o.input.video_path);
   std::unique_ptr<live::LiveScene> scene;
   if (o.input.app_name == "cloth") scene = std::make_unique<live::ClothScene>(def);
   else scene = std::make_unique<live::TeleopScene>(def);
   if (!o.receiver.allow.empty() && !o.no_window) o.receiver.allow.push_back("127.0.0.1");
-  Monitor monitor(o.input.frames_path, false);
+  Monitor monitor(o.input.frames_path, false, o.input.maxOutputBytes());
   touch::tuio::TuioReceiver rx(o.receiver);
   std::fprintf(stderr, "sticky live: %s, listening for TUIO on %s:%d%s\n", o.input.app_name.c_str(),
                o.receiver.bind_address.c_str(), rx.port(), o.duration_s > 0 ? "" : " (Ctrl-C, q or Esc to stop)");
@@ -98,7 +140,7 @@ int runApp(LiveOptions& o) {
   for (const auto& f : rx.take(rx.now())) monitor.onFrame(f);
   monitor.flush();
   std::fprintf(stderr, "sticky live: %s\nsticky live: %s\n", st.summary().c_str(), rx.stats().summary().c_str());
-  return 0;
+  return finishOutputs(rx, monitor);
 }
 
 }  // namespace
@@ -110,9 +152,12 @@ Runner addLive(CLI::App& app) {
   app.add_flag("--no-window", o->no_window, "run headless even when a display exists");
   app.add_option("--stats", o->stats_path, "write frame rate and input-to-photon latency to FILE.json at the end");
   app.add_option("--info", o->info_path, "write the window size and the pad corners' pixels to FILE.json");
-  app.add_option("--bind", o->receiver.bind_address, "IPv4 address to listen on")->capture_default_str();
+  app.add_option("--bind", o->receiver.bind_address,
+                 "IPv4 address to listen on (0.0.0.0: every interface; then use --allow)")
+      ->capture_default_str();
   app.add_option("--port", o->receiver.port, "UDP port")->check(CLI::Range(0, 65535))->capture_default_str();
-  app.add_option("--allow", o->allow_csv, "accept packets only from these sender IPs (comma-separated)");
+  app.add_option("--allow", o->allow_csv,
+                 "accept packets only from these sender IPv4 addresses (comma-separated; localhost = 127.0.0.1)");
   app.add_option("--duration", o->duration_s, "stop after S seconds (default: run until Ctrl-C)")
       ->check(CLI::Range(0.0, 1e7));
   app.add_option("--record", o->receiver.record_path, "record every received OSC message (TUIO, the mouse as TUIO source \"mouse\", hot-keys as /sticky/key) to FILE.osc (oscdump text)");

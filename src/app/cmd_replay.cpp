@@ -12,6 +12,8 @@
 #include "live/key_log.h"
 #include "live/replay_video.h"
 #include "live/teleop_scene.h"
+#include "render/video_writer.h"
+#include "touch/input_error.h"
 #include "touch/tuio/replay.h"
 
 namespace sticky::app {
@@ -22,18 +24,35 @@ struct ReplayOptions {
   InputOptions input;
   SceneOptions scene;
   std::string path;
+  double max_duration_s = 86400;  // budget: longest session the apps simulate (docs/budgets.md)
+  const CLI::App* app = nullptr;
 };
+
+// The recording read with its own receiver settings (unless overridden), its
+// warnings (an incomplete last line) printed.
+touch::tuio::ReplayResult readReplay(ReplayOptions& o) {
+  applyRecordedSettings(*o.app, o.path, o.input);
+  touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio);
+  for (const std::string& w : r.warnings) std::fprintf(stderr, "sticky replay: warning: %s\n", w.c_str());
+  return r;
+}
 
 int runReplayApp(ReplayOptions& o) {
   const scenario::ScenarioDef def = loadLiveScene(o.scene, o.input.app_name);
+  if (!o.input.video_path.empty()) render::checkVideoPath(o.input.video_path);
+  const touch::tuio::ReplayResult r = readReplay(o);
+  // Simulating a session is the costly part: a time tag days ahead would step for ever.
+  if (r.end_s > o.max_duration_s)
+    throw InputError(o.path, r.end_line, "time tag",
+                     "the session lasts " + std::to_string(r.end_s) + " s, more than the replay budget of " +
+                         std::to_string(o.max_duration_s) + " s (--max-duration)");
   std::unique_ptr<live::LiveScene> scene;
   if (o.input.app_name == "cloth") scene = std::make_unique<live::ClothScene>(def);
   else scene = std::make_unique<live::TeleopScene>(def);
-  const touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio);
   const std::vector<live::KeyEvent> keys = live::readKeyEvents(o.path);
-  Monitor monitor(o.input.frames_path, false);
+  Monitor monitor(o.input.frames_path, false, o.input.maxOutputBytes());
   for (const auto& f : r.frames) monitor.onFrame(f);
-  monitor.flush();
+  monitor.finish();
   live::ReplayVideoSettings vs;
   vs.video_path = o.input.video_path;
   vs.width = o.scene.width, vs.height = o.scene.height, vs.fps = o.scene.fps;
@@ -51,10 +70,10 @@ int runReplay(ReplayOptions& o) {
     std::fprintf(stderr, "sticky replay: --video needs --app cloth or teleop\n");
     return 2;
   }
-  const touch::tuio::ReplayResult r = touch::tuio::replayFile(o.path, o.input.tuio);
-  Monitor monitor(o.input.frames_path, !o.input.quiet);
+  const touch::tuio::ReplayResult r = readReplay(o);
+  Monitor monitor(o.input.frames_path, !o.input.quiet, o.input.maxOutputBytes());
   for (const auto& f : r.frames) monitor.onFrame(f);
-  monitor.flush();
+  monitor.finish();
   std::fprintf(stderr, "sticky replay: %.3f s, %s\n", r.end_s, r.stats.summary().c_str());
   return 0;
 }
@@ -68,6 +87,11 @@ Runner addReplay(CLI::App& app) {
       ->check(CLI::ExistingFile);
   addInputOptions(app, o->input);
   addSceneOptions(app, o->scene);
+  app.add_option("--max-duration", o->max_duration_s,
+                 "longest session (s) replayed through cloth or teleop; a later time tag is an error")
+      ->check(CLI::Range(0.001, 1e9))
+      ->capture_default_str();
+  o->app = &app;
   return [o] { return runReplay(*o); };
 }
 

@@ -12,6 +12,8 @@
 #include "scenario/run.h"
 #include "scenario/scenario_file.h"
 #include "touch/input_error.h"
+#include "touch/io/output_file.h"
+#include "render/video_writer.h"
 
 namespace sticky::app {
 
@@ -23,7 +25,24 @@ struct RunCmd {
   std::string scenario, size = "1280x720", results;
   long seed = -1;
   scenario::RunOptions opt;
+  scenario::Budgets budgets;
 };
+
+// The --max-... overrides of the resource budgets (docs/budgets.md).
+void addBudgetOptions(CLI::App& app, scenario::Budgets& b) {
+  app.add_option("--max-particles", b.max_particles, "budget: particles of all cloths and the towel")
+      ->check(CLI::Range(4L, 1L << 40))->capture_default_str();
+  app.add_option("--max-cloths", b.max_cloths, "budget: cloths in a scene")->check(CLI::Range(1L, 1L << 20))->capture_default_str();
+  app.add_option("--max-time-limit", b.max_time_limit_s, "budget: a scenario's time_limit, s")
+      ->check(CLI::Range(0.01, 1e7))->capture_default_str();
+  app.add_option("--max-steps", b.max_steps, "budget: operator steps")->check(CLI::Range(1L, 1L << 40))->capture_default_str();
+  app.add_option("--max-samples", b.max_track_samples, "budget: samples of a raw track")
+      ->check(CLI::Range(1L, 1L << 40))->capture_default_str();
+  app.add_option_function<double>(
+         "--max-file-kb", [&b](double kb) { b.yaml.max_bytes = static_cast<std::size_t>(kb * 1024); },
+         "budget: scenario file size, KB (default 1024)")
+      ->check(CLI::Range(1.0, 1e9));
+}
 
 void parseSize(const std::string& s, int& w, int& h) {
   int a = 0, b = 0;
@@ -39,13 +58,15 @@ void writeFile(const std::string& path, const std::string& text) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << text << '\n';
+  io::closeOutput(out, path);
 }
 
 int runOne(RunCmd& c) {
   parseSize(c.size, c.opt.width, c.opt.height);
+  if (!c.opt.video_path.empty()) render::checkVideoPath(c.opt.video_path);
   c.opt.progress = isatty(STDERR_FILENO) != 0;
   const scenario::ScenarioDef def =
-      scenario::loadScenario(c.scenario, c.seed >= 0 ? std::optional<long>(c.seed) : std::nullopt);
+      scenario::loadScenario(c.scenario, c.seed >= 0 ? std::optional<long>(c.seed) : std::nullopt, c.budgets);
   const scenario::RunResult r = scenario::runScenario(def, c.opt);
   std::printf("%s\n", scenario::verdictLine(r).c_str());
   if (!c.results.empty()) writeFile(c.results, scenario::resultsToJson(r));
@@ -101,20 +122,21 @@ void printTable(const std::vector<scenario::RunResult>& rs) {
 struct SweepCmd {
   std::vector<std::string> files;
   std::string seeds, shard, dir = "sweep";
+  scenario::Budgets budgets;
 };
 
 int runSweep(const SweepCmd& c) {
   const auto [a, b] = parseSeeds(c.seeds);
   const auto [shard, shards] = parseShard(c.shard);
   // Validate every file before running anything: a typo fails fast, with exit 2.
-  for (const auto& f : c.files) scenario::loadScenario(f);
+  for (const auto& f : c.files) scenario::loadScenario(f, std::nullopt, c.budgets);
   fs::create_directories(c.dir);
   std::vector<scenario::RunResult> all;
   long job = 0;
   for (const auto& f : c.files)
     for (long seed = a; seed <= b; ++seed, ++job) {
       if (job % shards != shard) continue;
-      const auto def = scenario::loadScenario(f, seed);
+      const auto def = scenario::loadScenario(f, seed, c.budgets);
       const auto r = scenario::runScenario(def, {});
       std::printf("%s\n", scenario::verdictLine(r).c_str());
       std::fflush(stdout);
@@ -160,6 +182,7 @@ Runner addRun(CLI::App& app) {
   app.add_option("--results", o->results, "write results to FILE.json");
   app.add_option("--trace", o->opt.trace_path, "write a trace to FILE.jsonl");
   app.add_option("--save-scene", o->opt.save_scene_path, "write the composed scene to FILE.xml");
+  addBudgetOptions(app, o->budgets);
   return [o] { return runOne(*o); };
 }
 
@@ -169,6 +192,7 @@ Runner addSweep(CLI::App& app) {
   app.add_option("--seeds", o->seeds, "seed range A..B")->required();
   app.add_option("--shard", o->shard, "run only jobs J with J mod N = I (I/N)");
   app.add_option("--results-dir", o->dir, "directory for the JSON results")->capture_default_str();
+  addBudgetOptions(app, o->budgets);
   return [o] { return runSweep(*o); };
 }
 

@@ -1,5 +1,7 @@
 #include "app/input_options.h"
 
+#include "touch/tuio/replay.h"
+
 namespace sticky::app {
 
 void addInputOptions(CLI::App& app, InputOptions& o) {
@@ -9,7 +11,7 @@ void addInputOptions(CLI::App& app, InputOptions& o) {
   app.add_option("--frames", o.frames_path, "write every touch frame as a JSON line to FILE.jsonl");
   app.add_option("--video", o.video_path, "render the session to FILE.mp4");
   app.add_option("--touch-timeout", o.tuio.touch_timeout_s,
-                 "seconds without traffic from a sender after which its touches are removed")
+                 "seconds without traffic from a sender after which its touches are removed (0 = never)")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
   app.add_flag("--flip-u", o.tuio.flip_u, "mirror touches left-right");
@@ -25,6 +27,24 @@ void addInputOptions(CLI::App& app, InputOptions& o) {
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
   app.add_flag("--quiet,-q", o.quiet, "do not print each frame");
+  app.add_option("--max-output-mb", o.max_output_mb,
+                 "size budget of the --record and --frames files, MB each (later input is counted, not written)")
+      ->check(CLI::Range(0.001, 1e7))
+      ->capture_default_str();
+}
+
+void applyRecordedSettings(const CLI::App& app, const std::string& recording, InputOptions& o) {
+  const auto rec = touch::tuio::recordedSettings(recording, o.tuio);
+  if (!rec) return;
+  touch::tuio::TuioSettings& s = o.tuio;
+  auto given = [&](const char* flag) { return app.count(flag) > 0; };
+  if (!given("--touch-timeout")) s.touch_timeout_s = rec->touch_timeout_s;
+  if (!given("--flip-u")) s.flip_u = rec->flip_u;
+  if (!given("--flip-v")) s.flip_v = rec->flip_v;
+  if (!given("--swap-uv")) s.swap_uv = rec->swap_uv;
+  if (!given("--tilt-axis")) s.tilt.axis = rec->tilt.axis;
+  if (!given("--tilt-sign")) s.tilt.sign = rec->tilt.sign;
+  if (!given("--tilt-alpha")) s.tilt.alpha = rec->tilt.alpha;
 }
 
 }  // namespace sticky::app

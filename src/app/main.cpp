@@ -1,5 +1,6 @@
 // sticky: the command line. Subcommands and their options are the public interface
 // described in DESIGN.md; exit codes 0 done, 1 task failed, 2 bad input or usage.
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -17,6 +18,8 @@ void mujocoWarning(const char* msg) { std::fprintf(stderr, "sticky: MuJoCo warni
 
 int main(int argc, char** argv) {
   mju_user_warning = &mujocoWarning;
+  // A pipe whose reader died (ffmpeg) must be a write error we report, not a signal.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"sticky: sticky-finger manipulation testbed (Verlet cloth and SDA10 + Shadow Hand teleoperation)"};
   app.require_subcommand(0, 1);
   std::map<CLI::App*, sticky::app::Runner> runners;

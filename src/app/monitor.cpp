@@ -1,6 +1,9 @@
 #include "app/monitor.h"
 
 #include <cstdio>
+#include <stdexcept>
+
+#include "touch/text.h"
 
 namespace sticky::app {
 
@@ -10,7 +13,7 @@ std::string describeFrame(const touch::TouchFrame& f) {
   std::string s = buf;
   for (const touch::Touch& t : f.touches) {
     std::snprintf(buf, sizeof buf, " [#%lld %s:%d u=%.3f v=%.3f]", static_cast<long long>(t.uid),
-                  t.source.c_str(), t.id, t.u, t.v);
+                  text::printable(t.source, 64).c_str(), t.id, t.u, t.v);
     s += buf;
   }
   if (f.tilt_rad) {
@@ -20,8 +23,8 @@ std::string describeFrame(const touch::TouchFrame& f) {
   return s;
 }
 
-Monitor::Monitor(const std::string& frames_path, bool print) : print_(print) {
-  if (!frames_path.empty()) writer_ = std::make_unique<touch::FramesWriter>(frames_path);
+Monitor::Monitor(const std::string& frames_path, bool print, std::uint64_t max_frames_bytes) : print_(print) {
+  if (!frames_path.empty()) writer_ = std::make_unique<touch::FramesWriter>(frames_path, max_frames_bytes);
 }
 
 void Monitor::onFrame(const touch::TouchFrame& f) {
@@ -33,6 +36,16 @@ void Monitor::onFrame(const touch::TouchFrame& f) {
 void Monitor::flush() {
   if (writer_) writer_->flush();
   std::fflush(stdout);
+}
+
+void Monitor::finish() {
+  std::fflush(stdout);
+  if (!writer_) return;
+  writer_->close();
+  if (!writer_->error().empty()) throw std::runtime_error(writer_->error());
+  if (writer_->dropped())
+    std::fprintf(stderr, "sticky: warning: %llu frames not written: the frames file reached its size budget (--max-output-mb)\n",
+                 static_cast<unsigned long long>(writer_->dropped()));
 }
 
 }  // namespace sticky::app

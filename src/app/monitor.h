@@ -12,10 +12,14 @@ namespace sticky::app {
 
 class Monitor {
  public:
-  Monitor(const std::string& frames_path, bool print);
+  // max_frames_bytes: the --frames file's size budget.
+  Monitor(const std::string& frames_path, bool print, std::uint64_t max_frames_bytes = UINT64_MAX);
   void onFrame(const touch::TouchFrame& f);
   std::uint64_t frames() const { return n_; }
   void flush();
+  // Closes the frames file; throws std::runtime_error if any of it could not be
+  // written. Warns on stderr when frames were dropped by the size budget.
+  void finish();
 
  private:
   std::unique_ptr<touch::FramesWriter> writer_;

@@ -1,0 +1,4 @@
+name: c
+app: 3
+success:
+  - {measure: finite, min: 1}

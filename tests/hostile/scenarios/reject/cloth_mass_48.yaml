@@ -1,0 +1,7 @@
+name: c
+app: cloth
+scene:
+  cloths:
+    - {mass: 1e300}
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,7 @@
+name: c
+app: cloth
+scene:
+  cloths:
+    - {particles: [2]}
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,71 @@
+name: c
+app: cloth
+scene:
+  cloths:
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+    - {particles: [2, 2]}
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,4 @@
+name: c
+app: cloth
+success:
+  - {measure: bogus, min: 1}

@@ -1,0 +1,4 @@
+name: c
+app: cloth
+success:
+  - {measure: finite, min: 2, max: 1}

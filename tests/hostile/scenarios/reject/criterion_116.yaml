@@ -1,0 +1,4 @@
+name: c
+app: cloth
+success:
+  - {measure: object_rise, min: 1}

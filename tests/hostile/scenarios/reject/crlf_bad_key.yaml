@@ -1,0 +1,5 @@
+name: c
+app: cloth
+colour: red
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,6 @@
+name: c
+app: cloth
+time_limit: 2
+time_limit: 3
+success:
+  - {measure: finite, min: 1}

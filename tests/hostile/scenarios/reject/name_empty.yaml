@@ -1,0 +1,4 @@
+name: ""
+app: cloth
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,4 @@
+name: [x]
+app: cloth
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,4 @@
+name: {a: b}
+app: cloth
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,4 @@
+name: "two\nlines"
+app: cloth
+success:
+  - {measure: finite, min: 1}

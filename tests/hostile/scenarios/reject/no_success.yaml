@@ -1,0 +1,2 @@
+name: c
+app: cloth

@@ -1,0 +1,9 @@
+name: c
+app: cloth
+scene:
+  cloths:
+    - {center: [0, 0], size: [0.3, 0.3], particles: [6, 6]}
+operator:
+  - hotkey: {lift: maybe}
+success:
+  - {measure: finite, min: 1}

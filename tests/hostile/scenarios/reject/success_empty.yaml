@@ -1,0 +1,3 @@
+name: c
+app: cloth
+success: []

@@ -1,0 +1,4 @@
+name: t
+app: teleop
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,5 @@
+name: c
+app: cloth
+scene: 3
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,5 @@
+name: c
+app: cloth
+scene: []
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,5 @@
+name: c
+app: cloth
+seed: abc
+success:
+  - {measure: finite, min: 1}

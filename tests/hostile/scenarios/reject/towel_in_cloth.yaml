@@ -1,0 +1,6 @@
+name: c
+app: cloth
+scene:
+  towel: {}
+success:
+  - {measure: finite, min: 1}

@@ -1,0 +1,5 @@
+name: c
+app: cloth
+description: "café"
+success:
+  - {measure: finite, min: 1}
