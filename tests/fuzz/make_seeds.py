@@ -47,3 +47,8 @@ lines = {
 for name, l in lines.items():
     with open(os.path.join(here, "seeds/line", name), "w") as f:
         f.write(l)
+expressions = {"sum": "$x0 + 0.2 * cos($angle)", "nested": "-(1 + (2 * (3 - sqrt(abs($a)))))", "deg": "deg(90) / 2"}
+os.makedirs(os.path.join(here, "seeds/expression"), exist_ok=True)
+for name, e in expressions.items():
+    with open(os.path.join(here, "seeds/expression", name), "w") as f:
+        f.write(e)
