@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cloth/colliders.h"
+#include "touch/input_error.h"
 
 namespace sticky::scenario {
 
@@ -14,7 +15,8 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
   auto app_ptr = std::make_unique<cloth::ClothApp>(settings);
   cloth::ClothApp& app = *app_ptr;
   if (def.scene.region) app.setAspectOverride(def.scene.region->half_y / def.scene.region->half_x);
-  for (const ClothPiece& p : def.scene.cloths) {
+  for (size_t k = 0; k < def.scene.cloths.size(); ++k) {
+    const ClothPiece& p = def.scene.cloths[k];
     cloth::GridDef g;
     g.cols = p.particles[0];
     g.rows = p.particles[1];
@@ -27,7 +29,9 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
       for (int i = 0; i < 3; ++i) g.material.tear_ratio[static_cast<size_t>(i)] = static_cast<float>((*p.tear_ratio)[static_cast<size_t>(i)]);
     if (p.stiffness)
       for (int i = 0; i < 3; ++i) g.material.stiffness[static_cast<size_t>(i)] = static_cast<float>((*p.stiffness)[static_cast<size_t>(i)]);
-    if (!app.addCloth(g).valid()) throw std::runtime_error(def.file + ": a cloth could not be made");
+    // The reader bounds every value, so this names a gap in its checks.
+    if (!app.addCloth(g).valid())
+      throw InputError(def.file, 0, "scene.cloths[" + std::to_string(k) + "]", "this cloth could not be made");
   }
   for (const ShapePiece& s : def.scene.shapes) {
     const std::array<float, 3> c{static_cast<float>(s.center[0]), static_cast<float>(s.center[1]), static_cast<float>(s.center[2])};
