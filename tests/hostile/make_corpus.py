@@ -212,6 +212,8 @@ rec_replay = {
     "blob_bad": S + "00000001.00000000 /tuio/2Dblb sifffffffffff \"set\" 1 0.5 0.5 0 9 9 9 0 0 0 0 0\n" + FRAME,
     "oscdump_style": "00000001.00000000 /tuio/2Dcur ss \"source\" \"oscdump\"\n" + FRAME.replace("0.5 0.5", "0.500000 0.500000"),
     "crlf": (S + FRAME).replace("\n", "\r\n"),
+    # The session ran with --flip-u: a replay without flags mirrors u as live did.
+    "settings_flip_u": S + '00000001.00000000 /sticky/settings si "flip_u" 1\n' + FRAME.replace("0.5 0.5", "0.25 0.5"),
 }
 # Replayed through the cloth app: a time tag far in the future is refused by the
 # replay budget instead of stepping for ever.
