@@ -2,8 +2,14 @@
 # `sticky` by run_case.py (exit code, "file:line: field: what", peak memory < 500 MB,
 # < 60 s, no terminal control bytes in the output). make_corpus.py writes the files.
 # Label "hostile": `ctest -L hostile` runs only these.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(run_case ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_case.py)
+# Debian's python3 (tools/deps.txt) first: a version-manager shim in PATH can cost
+# seconds per start, and the corpus starts it once per case.
+find_program(STICKY_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT STICKY_PYTHON3)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  set(STICKY_PYTHON3 ${Python3_EXECUTABLE})
+endif()
+set(run_case ${STICKY_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/run_case.py)
 
 # sticky_hostile_case(NAME MODE ARGS...): one case; MODE as run_case.py's.
 function(sticky_hostile_case name mode)
