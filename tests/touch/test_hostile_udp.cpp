@@ -97,11 +97,14 @@ TEST_CASE("tuio hostile: the session survives, stays bounded, replays, and admit
   r.collect();
   CHECK(r.rx.stats().senders <= 1);
   TuioSender fresh(r.rx.port(), "fresh-ipad");
+  const size_t before = r.frames.size();
   fresh.frame(1, {{7, 0.25f, 0.75f}});
   r.waitPackets(r.rx.stats().packets + 1);
-  REQUIRE(r.last().touches.size() == 1);
-  CHECK(r.last().touches[0].source == "fresh-ipad");
-  CHECK(r.last().touches[0].u == Approx(0.25));
+  // Its touch appears (and, 0.2 s later, may already have timed out again).
+  REQUIRE(r.frames.size() > before);
+  REQUIRE(r.frames[before].touches.size() == 1);
+  CHECK(r.frames[before].touches[0].source == "fresh-ipad");
+  CHECK(r.frames[before].touches[0].u == Approx(0.25));
 
   // The recording (newlines and bad bytes included) replays to the live frames.
   r.rx.stop();
