@@ -49,6 +49,9 @@ sticky_hostile_case("cli: --allow ::1" "usage;--contains;not an IPv4 address" li
 sticky_hostile_case("cli: --allow localhost" ok live --port 0 --duration 0.1 --allow localhost)
 sticky_hostile_case("cli: --max-particles is the budget" reject run ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/run/edge_values.yaml --max-particles 1000)
 sticky_hostile_case("cli: --max-steps lifts the budget" run run ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/reject/steps_over_budget.yaml --max-steps 20000 --max-file-kb 2048)
+sticky_hostile_case("cli: --frames with a source that is not UTF-8" ok replay
+                    ${CMAKE_CURRENT_SOURCE_DIR}/recordings/replay/invalid_utf8_source.osc --app monitor
+                    --frames ${PROJECT_BINARY_DIR}/hostile_invalid_utf8.jsonl)
 sticky_hostile_case("cli: replay uses the recorded --flip-u" "ok;--contains;u=0.750" replay
                     ${CMAKE_CURRENT_SOURCE_DIR}/recordings/replay/settings_flip_u.osc --app monitor)
 add_test(NAME "hostile: cli: --bind 0.0.0.0 warns"
