@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 #include <cctype>
 #include <fstream>
@@ -19,6 +20,13 @@ namespace sticky::scenario {
 using namespace sticky::yamlread;
 
 namespace {
+
+// x in at most 7 significant digits ("1e+300", not 301 digits).
+std::string shortNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", x);
+  return buf;
+}
 
 // Reads scenario numbers: plain numbers or expressions over the drawn values.
 struct Reader {
@@ -42,7 +50,7 @@ struct Reader {
   double numIn(const Ctx& c, const YAML::Node& n, double lo, double hi) const {
     const double x = num(c, n);
     if (x < lo || x > hi)
-      fail(c, n, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+      fail(c, n, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + shortNumber(x));
     return x;
   }
   double positive(const Ctx& c, const YAML::Node& n) const {
@@ -375,8 +383,13 @@ void checkFingerOrder(const std::string& path, const std::vector<Step>& steps) {
 void checkTrackBudget(const Ctx& c, const YAML::Node& n, const touch::TrackDef& t, const Budgets& b) {
   const double samples = touch::trackSamples(t);
   if (samples > static_cast<double>(b.max_track_samples))
-    fail(c, n, "the track needs " + std::to_string(static_cast<double>(samples)) + " samples (rate_hz x length), more than the budget of " +
+  {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", samples);
+    fail(c, n, std::string("the track needs ") + count +
+                   " samples (rate_hz x length, with the tilt filter's settling), more than the budget of " +
                    std::to_string(b.max_track_samples) + " (--max-samples)");
+  }
 }
 
 }  // namespace

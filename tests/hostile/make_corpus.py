@@ -84,13 +84,13 @@ for v in ["- jump: 3", "- move: {to: {a: [0, 0]}}", "- move: {to: {a: [0, 0]}, d
 rj("steps_over_budget", H + "operator:\n" + "  - wait: 0\n" * 10001 + OK)
 
 # ---- tracks ----
-key = "[{t: 0, u: 0.5, v: 0.5}, {t: 1, u: 0.6, v: 0.5}]"
+key = "[[0, 0.5, 0.5], [1, 0.6, 0.5]]"
 for v in ["rate_hz: 0", "rate_hz: 100000", "tilt_alpha: 0", "tilt_alpha: 2"]:
     rj(f"track_{len(reject)}", H + f"track:\n  {v}\n  touches:\n    - {{id: 1, keys: {key}}}\n" + OK)
-rj("track_1e10_samples", H + "track:\n  rate_hz: 10000\n  touches:\n    - {id: 1, keys: [{t: 0, u: 0.5, v: 0.5}, {t: 1e6, u: 0.6, v: 0.5}]}\n" + OK)
-rj("track_tiny_alpha", H + "track:\n  tilt_alpha: 1e-12\n  tilt: [{t: 0, pitch: 0.1}]\n" + OK)
-rj("track_keys_backwards", H + "track:\n  touches:\n    - {id: 1, keys: [{t: 1, u: 0.5, v: 0.5}, {t: 0, u: 0.6, v: 0.5}]}\n" + OK)
-rj("track_u_out", H + "track:\n  touches:\n    - {id: 1, keys: [{t: 0, u: 2, v: 0.5}]}\n" + OK)
+rj("track_1e10_samples", H + "track:\n  rate_hz: 10000\n  touches:\n    - {id: 1, keys: [[0, 0.5, 0.5], [1e6, 0.6, 0.5]]}\n" + OK)
+rj("track_tiny_alpha", H + "track:\n  tilt_alpha: 1e-6\n  tilt: [[0, 0.1]]\n" + OK)
+rj("track_keys_backwards", H + "track:\n  touches:\n    - {id: 1, keys: [[1, 0.5, 0.5], [0, 0.6, 0.5]]}\n" + OK)
+rj("track_u_out", H + "track:\n  touches:\n    - {id: 1, keys: [[0, 2, 0.5]]}\n" + OK)
 rj("track_dup_id", H + f"track:\n  touches:\n    - {{id: 1, keys: {key}}}\n    - {{id: 1, keys: {key}}}\n" + OK)
 rj("track_and_operator", H + f"operator:\n  - wait: 1\ntrack:\n  touches:\n    - {{id: 1, keys: {key}}}\n" + OK)
 

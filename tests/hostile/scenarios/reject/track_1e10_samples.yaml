@@ -3,6 +3,6 @@ app: cloth
 track:
   rate_hz: 10000
   touches:
-    - {id: 1, keys: [{t: 0, u: 0.5, v: 0.5}, {t: 1e6, u: 0.6, v: 0.5}]}
+    - {id: 1, keys: [[0, 0.5, 0.5], [1e6, 0.6, 0.5]]}
 success:
   - {measure: finite, min: 1}

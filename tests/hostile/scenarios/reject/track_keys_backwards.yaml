@@ -2,6 +2,6 @@ name: c
 app: cloth
 track:
   touches:
-    - {id: 1, keys: [{t: 1, u: 0.5, v: 0.5}, {t: 0, u: 0.6, v: 0.5}]}
+    - {id: 1, keys: [[1, 0.5, 0.5], [0, 0.6, 0.5]]}
 success:
   - {measure: finite, min: 1}

@@ -2,6 +2,6 @@ name: c
 app: cloth
 track:
   touches:
-    - {id: 1, keys: [{t: 0, u: 2, v: 0.5}]}
+    - {id: 1, keys: [[0, 2, 0.5]]}
 success:
   - {measure: finite, min: 1}
