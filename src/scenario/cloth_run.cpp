@@ -25,6 +25,7 @@
 #include "scenario/video_out.h"
 #include "teleop/scene.h"
 #include "touch/track.h"
+#include "touch/io/output_file.h"
 
 namespace sticky::scenario {
 
@@ -145,6 +146,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     visibleTrianglesByCloth(app, tris);
     video->hold(render_data.get(), withVerdict(clothOverlay(app, tris), def.name, judged), kVerdictHoldS);
   }
+  if (trace) io::closeOutput(*trace, opt.trace_path);
   const int frames = video ? video->close() : 0;
   return finishRun(def, std::move(judged), static_cast<double>(n_frames) * dt, frames, wall0);
 }

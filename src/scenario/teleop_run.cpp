@@ -21,6 +21,7 @@
 #include "scenario/towel.h"
 #include "scenario/video_out.h"
 #include "teleop/teleop_app.h"
+#include "touch/io/output_file.h"
 
 namespace sticky::scenario {
 
@@ -193,6 +194,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   }
   std::vector<CriterionResult> judged = eval.finish(measure);
   if (video) video->hold(app.data(), withVerdict(overlayNow(), def.name, judged), kVerdictHoldS);
+  if (trace) io::closeOutput(*trace, opt.trace_path);
   const int frames = video ? video->close() : 0;
   RunResult r = finishRun(def, std::move(judged), static_cast<double>(n_steps) * dt, frames, wall0);
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;

@@ -1,0 +1,8 @@
+name: c
+app: cloth
+track:
+  rate_hz: 100000
+  touches:
+    - {id: 1, keys: [[0, 0.5, 0.5], [1, 0.6, 0.5]]}
+success:
+  - {measure: finite, min: 1}
