@@ -22,7 +22,8 @@
 //    its previous solution, with maxiter Newton iterations.
 //  - Our rows with "collision" include the §3.4 MuJoCo collision check; the others do not.
 //    Rows with "avoidance" add ik.h's levels 0, 3 and 4 (contact constraints with the
-//    near pairs, avoidance, posture): "track+avoidance+collision" is the teleop default.
+//    near pairs, avoidance, posture at its default, off): "track+avoidance+collision" is
+//    the teleop default.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -75,6 +75,7 @@ teleop::TeleopSettings teleopSettings(const ScenarioDef& def) {
     s.ik.posture_gain = 0;
     s.ik.roll_limit_rad = M_PI;
     s.ik.stall_fallback = true;
+    s.ik.bound_each_level = false;
   }
   if (def.scene.region) {
     s.region.center = def.scene.region->center;

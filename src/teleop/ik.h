@@ -9,9 +9,11 @@
 //      roll within its limit;
 //   1. fingertip targets (damped least squares, singular-region damping);
 //   2. palm roll held level (eq. 3.5);
-//   3. collision avoidance: every such pair within an activation distance is pushed
-//      apart, faster the closer it is (Maciejewski & Klein 1985);
-//   4. posture: arm and wrist joints drift towards the start pose.
+//   3. collision avoidance: a pair within an activation distance may approach only
+//      ever more slowly as it closes in (a velocity damper; Maciejewski & Klein 1985
+//      put avoidance in the nullspace, Faverjon & Tournassoud 1987 the damper);
+//   4. posture (optional, off by default): arm and wrist joints drift towards the start
+//      pose.
 // Joint limits clamp and clamped joints leave the solve; steps are bounded by the
 // joints' velocity limits; a step whose result would make a forbidden contact with the
 // IK's known world is not executed at all (the thesis's rule).
@@ -65,7 +67,8 @@ struct IkSettings {
   double roll_limit_rad = 0.3;   // the tips may tip the palm (level 1 is above level 2),
                                  // but never beyond this: a level-0 constraint. Without it
                                  // the hand rolls ~1 rad at the arm's full outward stretch
-                                 // to gain 2-5 cm (test_ik_hard "edge of reach")
+                                 // to gain 2-5 cm (test_ik_hard "edge of reach");
+                                 // >= pi/2: no limit
   int max_halvings = 4;          // step halvings when a step would raise the tip error
 
   // ---- the known world and the §3.4 rule
@@ -82,6 +85,11 @@ struct IkSettings {
   // objects out of the IK's world and the avoidance task they are not needed (see the
   // module README). Off by default; kept to compare.
   bool stall_fallback = false;
+  // Levels 2-4 never move a variable by more than its velocity bound on their own (a
+  // nearly vanishing row in the nullspace of the levels above asks for a huge move, and
+  // the uniform bound scaling would then shrink the fingertips' step). The pre-wave
+  // solver had no such bound (false reproduces it).
+  bool bound_each_level = true;
 
   // ---- level 0 and 3: contact constraints and avoidance (distances between the IK's
   // simple shapes: capsules, boxes, spheres, planes; see ik_geometry.h)
@@ -90,16 +98,19 @@ struct IkSettings {
   double avoid_min_m = 0.0005;    // level 0 keeps a forbidden-capable pair this far apart
   double tip_press_m = 0.0;       // level 0 lets a fingertip go this deep into a known
                                   // surface (0: it settles on the surface)
-  double avoid_speed_m = 0.002;   // level 3 separation per control step at distance 0
-                                  // (0.1 m/s at 50 Hz), falling as ((a - d) / a)^2
+  double avoid_speed_m = 0.002;   // level 3 (a velocity damper): the approach a pair may
+                                  // make per control step at the activation distance (0.1
+                                  // m/s at 50 Hz), falling linearly to 0 at its minimum
   double avoid_lambda_m = 1e-3;   // damping of level 0 (rows are metres per radian)
   double avoid_soft_lambda_m = 0.02;  // damping of level 3: its rows are what the levels
                                   // above leave of them, often nearly nothing; heavier
                                   // damping keeps them from asking for large moves
   // ---- level 4: posture
-  double posture_gain = 0.02;     // fraction of the arm's and wrist's offset from the start
+  double posture_gain = 0.0;      // fraction of the arm's and wrist's offset from the start
                                   // pose removed per step in the nullspace of levels 0-3
-                                  // (0: off)
+                                  // (0: off, the default: acting only while the tips move,
+                                  // 0.02 left the arm creeping 0.08 rad over 500 s of a
+                                  // repeated stroke, test_long_run)
 };
 
 // One geom as the IK sees it: a core (point, segment, box or plane) swept by a radius,

@@ -104,10 +104,15 @@ void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState
 constexpr double kPushTol_m = 2.5e-4;
 
 // Level-3 separation rate of a near pair at distance dist (per control step).
-double avoidRate(const IkSettings& s, double dist) {
-  const double a = s.avoid_activation_m;
-  const double u = std::clamp((a - dist) / a, 0.0, 1.0);
-  return s.avoid_speed_m * u * u;
+// Level 3 is a velocity damper (Faverjon & Tournassoud 1987): a pair in the activation
+// band may approach at most this much per control step, avoid_speed_m at the band's
+// edge, falling to 0 at its minimum distance (so the damping rises as it closes in).
+// A pair the step does not bring closer faster is left alone: no row, no motion, so a
+// still hand does not drift.
+double allowedApproach(const IkSettings& s, double dist, double min_dist) {
+  const double band = s.avoid_activation_m - min_dist;
+  const double u = band > 0 ? std::clamp((dist - min_dist) / band, 0.0, 1.0) : 0.0;
+  return s.avoid_speed_m * u;
 }
 
 // ---- stage 2, one linearised solve at st.q (ikForward done): d.dq over all variables.
@@ -132,7 +137,8 @@ bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
   *pushed = false;
   // The palm-roll limit is a level-0 constraint too: beyond it the roll row joins level 0
   // (held at the limit, or brought back to it).
-  const double roll_lim_s = std::sin(s.roll_limit_rad);
+  // (a limit of 90 degrees or more is none: sin would fold back)
+  const double roll_lim_s = s.roll_limit_rad >= M_PI / 2 ? 2.0 : std::sin(s.roll_limit_rad);
   bool roll_hard = std::abs(roll_s) > roll_lim_s;
   double roll_to = std::copysign(roll_lim_s, roll_s);  // the limit it is held at
   for (int i = 0; i < nn; ++i) {
@@ -198,6 +204,7 @@ bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     // for a huge move, and the uniform bound scaling would shrink the fingertips' step.
     VecV before(nf);
     auto limitLevel = [&]() {
+      if (!s.bound_each_level) return;
       double ratio = 0;
       for (int c = 0; c < nf; ++c)
         ratio = std::max(ratio, std::abs(d.dq_free(c) - before(c)) / st.bound[static_cast<size_t>(d.free_vars[static_cast<size_t>(c)])]);
@@ -217,18 +224,31 @@ bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     // path while the tips move: once the tips are on their targets they rest, so a still
     // target gives a still hand (they have no end of their own within the nullspace).
     if (!tips_met) {
+      // The step of levels 0-2 as it will be executed (scaled into the velocity bounds).
+      double scale = 1.0;
+      for (int c = 0; c < nf; ++c) {
+        const size_t i = static_cast<size_t>(d.free_vars[static_cast<size_t>(c)]);
+        const double move = std::abs(d.dq(static_cast<Eigen::Index>(i)) + d.dq_free(c));
+        if (move * scale > st.bound[i]) scale = st.bound[i] / move;
+      }
+      std::array<bool, kMaxNear> damp{};
       int ns = 0;
-      for (int i = 0; i < nn; ++i)
-        if (!hard[static_cast<size_t>(i)] && !k.prox_pairs[static_cast<size_t>(d.near[static_cast<size_t>(i)].pair)].surface) ++ns;
+      for (int i = 0; i < nn; ++i) {
+        const NearPair& np = d.near[static_cast<size_t>(i)];
+        if (hard[static_cast<size_t>(i)] || k.prox_pairs[static_cast<size_t>(np.pair)].surface) continue;
+        const double rate = scale * (d.Anear.row(i).dot(d.dq) + d.Afree.row(i).dot(d.dq_free));
+        if (rate < -allowedApproach(s, np.dist, np.min_dist)) damp[static_cast<size_t>(i)] = true, ++ns;
+      }
       if (ns > 0) {
         MatN S(ns, nf);
         PriorityStack<kMaxNear, kVars>::VecS x(ns);
         int r = 0;
         for (int i = 0; i < nn; ++i) {
+          if (!damp[static_cast<size_t>(i)]) continue;
           const NearPair& np = d.near[static_cast<size_t>(i)];
-          if (hard[static_cast<size_t>(i)] || k.prox_pairs[static_cast<size_t>(np.pair)].surface) continue;
           S.row(r) = d.Afree.row(i);
-          x(r) = avoidRate(s, np.dist) - d.Anear.row(i).dot(d.dq);
+          // At the bound, in the unscaled step's units.
+          x(r) = -allowedApproach(s, np.dist, np.min_dist) / scale - d.Anear.row(i).dot(d.dq);
           ++r;
         }
         before = d.dq_free;

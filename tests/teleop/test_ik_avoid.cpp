@@ -19,14 +19,15 @@ namespace {
 
 using Vars = std::array<double, kVars>;
 
-// The solver as it was before issue 11: no avoidance, no posture, no roll limit, and the
-// stall fallbacks (the module README's measured comparison).
+// The solver as it was before issue 11: no avoidance, no posture, no roll limit, no
+// per-level bound, and the stall fallbacks (the module README's measured comparison).
 IkSettings preWave() {
   IkSettings s;
   s.avoidance = false;
   s.posture_gain = 0;
   s.roll_limit_rad = M_PI;
   s.stall_fallback = true;
+  s.bound_each_level = false;
   return s;
 }
 
@@ -214,8 +215,7 @@ TEST_CASE("random reachable 5-finger targets near the table: stalls a quarter of
 TEST_CASE("priority holds: with avoidance on, a reachable target is met within 1 mm of the error without it",
           "[ik][avoid]") {
   // Reachable goals (poses around the start pose with no forbidden contact and no link
-  // in the table); from the start pose, 80 steps with the avoidance and posture levels
-  // and without them.
+  // in the table); from the start pose, 80 steps with the avoidance levels and without.
   Context c = makeContext();
   IkData& d = *c.ikd;
   const int table_top = mj_name2id(c.m.get(), mjOBJ_GEOM, "table_top");

@@ -314,9 +314,9 @@ TEST_CASE("edge of reach forward: the commanded pose settles instead of chatteri
 // After the hand has been stretched forward-down to the edge of reach, bringing the
 // targets back to the start-pose tips brings every finger back, for edge distances in
 // 5 mm steps around the reach. Before issue 11 some left the thumb short for good: the
-// arm and wrist came back in another posture (no posture task), and from there every
-// thumb step touched rh_thmiddle to rh_palm and was refused. Now the posture task
-// (level 4) brings the arm back and the pair is kept apart (levels 0 and 3).
+// arm and wrist came back in another posture, and from there every thumb step touched
+// rh_thmiddle to rh_palm and was refused. Now the pair is kept apart (levels 0 and 3)
+// and the thumb closes in past it.
 TEST_CASE("edge of reach forward-down, then back: every finger recovers", "[ik][hard]") {
   SceneSpec spec;
   spec.table = false;

@@ -81,7 +81,7 @@ TEST_CASE("oscdump: every line written is sendable by oscsendfile (no spaces in 
   OscMessage m{"/tuio/2Dcur", {OscArg::str("source"), OscArg::str("my tracker@host")}};
   const TimeTag tag = TimeTag(0xeec9e367) << 32;
   const std::string line = formatOscdumpLine(tag, m);
-  CHECK(line == "eec9e367.00000000 /tuio/2Dcur ss \"source\" \"my_tracker@host\"");
+  CHECK(line == "eec9e367.00000000 /tuio/2Dcur ss \"source\" \"my\\x20tracker@host\"");
   const OscMessage empty{"/sticky/x", {}};
   CHECK(formatOscdumpLine(tag, empty) == "eec9e367.00000000 /sticky/x");  // no trailing space
 }
