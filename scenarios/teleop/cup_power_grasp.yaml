@@ -7,7 +7,7 @@
 # (targets 8 mm inside the 40 mm radius) and the device tilts up to lift the cup.
 # The cup's place is drawn from the seed.
 # Criteria: lifted = cup height gain, worst over the hold (9.0-11.8 s), >= 3 cm;
-# longest_stall_s <= 1 s; finite state.
+# longest_stall_s <= 0.5 s; finite state.
 name: teleop_cup_power_grasp
 app: teleop
 description: Four fingertips pinch a cup's rim from outside and lift it.
@@ -41,6 +41,6 @@ operator:
   - wait: 2.0
 success:
   - {name: lifted, measure: object_rise, object: cup, during: [9.0, 11.8], min: 0.03}
-  - {measure: longest_stall_s, max: 1.0}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.97, -0.33, 0.72], distance: 0.7, azimuth: 160, elevation: -25}

@@ -9,7 +9,7 @@
 # far half, in xy) >= 0.8; lifted = the highest particle at t = 3 s >= 4 cm above the
 # table (0.70 m); held = the pinch holds >= 1 particle throughout lift and carry;
 # centroid = the towel centroid moved about a quarter of the carry (+x 0.075 m):
-# |displacement - goal| / |goal| <= 0.5; longest_stall_s <= 1 s; finite state.
+# |displacement - goal| / |goal| <= 0.5; longest_stall_s <= 0.5 s; finite state.
 name: teleop_fold_towel
 app: teleop
 description: Pinch the towel's near edge, lift it with a tilt, carry it across, lower and release.
@@ -41,6 +41,6 @@ success:
   - {name: lifted, measure: max_height, at: 3.0, min: 0.70}
   - {name: held, measure: held_particles, during: [1.2, 5.0], min: 1}
   - {name: centroid, measure: centroid_error, goal: [0.075, 0], max: 0.5}
-  - {measure: longest_stall_s, max: 1.0}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.95, -0.33, 0.7], distance: 0.9, azimuth: 200, elevation: -35}

@@ -28,6 +28,6 @@ operator:
   - wait: 1.0
 success:
   - {name: at_goal, measure: object_goal_distance, object: book, goal: [$bx + 0.15, $by], max: 0.04}
-  - {measure: longest_stall_s, max: 1.0}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.85, -0.33, 0.7], distance: 1.2, azimuth: 200, elevation: -35}

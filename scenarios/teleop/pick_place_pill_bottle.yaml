@@ -7,8 +7,10 @@
 # Criteria: carried = bottle height gain, worst over the carry (3.6-6.6 s), >= 2 cm (the lift is ~6 cm; the pinch can slip ~3 cm);
 # at_goal = bottle's xy distance from the goal at the end <= 0.04 m; upright = its
 # height gain at the end within +-1 cm (set down standing, not lying or held);
-# finite state. The IK reports the pinch as stalled throughout (the bottle touches a
-# non-fingertip link of a pinching finger), but the carry proceeds, so no stall criterion.
+# longest_stall_s <= 0.5 s; finite state. The bottle is not in the IK's collision world
+# (issue 11: only the robot, table and floor are), so the pinch that squeezes it onto
+# the index's middle phalanx no longer stalls the IK: 0% stalled steps over seeds 0..19
+# (70% before), 20/20 seeds (19/20 before).
 name: teleop_pick_place_pill_bottle
 app: teleop
 description: Thumb-index pinch lifts a pill bottle, carries it ~0.3 m and sets it down.
@@ -44,5 +46,6 @@ success:
   - {name: at_goal, measure: object_goal_distance, object: pill_bottle, goal: [$bx + $gx, $by + $gy], max: 0.04}
   - {name: upright_low, measure: object_rise, object: pill_bottle, min: -0.01}
   - {name: upright_high, measure: object_rise, object: pill_bottle, max: 0.01}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.97, -0.40, 0.7], distance: 0.8, azimuth: 160, elevation: -30}

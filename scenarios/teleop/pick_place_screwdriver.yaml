@@ -20,7 +20,7 @@
 # >= 3 cm (measured >= 5.2 cm); at_goal = its xy distance from start + 0.4 m (cos a,
 # sin a) at the end <= 0.04 m; set_down = its height gain at the end within +-1 cm
 # (lying on the table, not held; turning onto the next flat raises the origin 6.5 mm);
-# longest_stall_s <= 1 s; finite state.
+# longest_stall_s <= 0.5 s; finite state.
 # Measured: 20/20 seeds 0..19 (lifted >= 4.9 cm all transport, goal error <= 1 cm, no stall).
 name: teleop_pick_place_screwdriver
 app: teleop
@@ -80,6 +80,6 @@ success:
      goal: [$bx + 0.4 * cos(deg($a)), $by + 0.4 * sin(deg($a))], max: 0.04}
   - {name: set_down_low, measure: object_rise, object: screwdriver, min: -0.01}
   - {name: set_down_high, measure: object_rise, object: screwdriver, max: 0.01}
-  - {measure: longest_stall_s, max: 1.0}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.82, -0.50, 0.68], distance: 0.9, azimuth: 200, elevation: -45}

@@ -6,7 +6,7 @@
 # seed (within 15 degrees of +x). All five are active, so no finger hangs in the rest
 # posture to strike the table or the disk.
 # Criteria: at_goal = disk centre's xy distance from start + 0.2 m (cos a, sin a)
-# <= 0.035 m; flat = object_rise within +-5 mm all run; longest_stall_s <= 1 s; finite.
+# <= 0.035 m; flat = object_rise within +-5 mm all run; longest_stall_s <= 0.5 s; finite.
 name: teleop_pin_slide_floppy_disk
 app: teleop
 description: Five fingertips pin a floppy disk to the table and slide it 0.2 m.
@@ -42,6 +42,6 @@ success:
      goal: [$bx + 0.2 * cos(deg($a)), $by + 0.2 * sin(deg($a))], max: 0.035}
   - {name: flat_low, measure: object_rise, object: floppy_disk, during: [0, 8.0], min: -0.005}
   - {name: flat_high, measure: object_rise, object: floppy_disk, during: [0, 8.0], max: 0.005}
-  - {measure: longest_stall_s, max: 1.0}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.95, -0.33, 0.68], distance: 0.8, azimuth: 200, elevation: -40}

@@ -4,7 +4,7 @@
 # direction drawn from the seed (towards the robot, within 20 degrees of -x).
 # Criteria: towel_follows = |centroid displacement - goal| / |goal| <= 0.25 (within
 # 5 cm of the 0.2 m goal); squeezed_while_dragging = the fingertips hold >= 1 particle
-# throughout the drag; longest_stall_s <= 1 s; finite state.
+# throughout the drag; longest_stall_s <= 0.5 s; finite state.
 name: teleop_slide_towel
 app: teleop
 description: Five fingertips squeeze the towel's near edge and drag it 0.2 m.
@@ -33,6 +33,6 @@ operator:
 success:
   - {name: towel_follows, measure: centroid_error, goal: [0.2 * cos(deg($a)), 0.2 * sin(deg($a))], max: 0.25}
   - {name: squeezed_while_dragging, measure: held_particles, during: [1.5, 5.2], min: 1}
-  - {measure: longest_stall_s, max: 1.0}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.82, -0.33, 0.7], distance: 1.1, azimuth: 200, elevation: -40}
