@@ -192,15 +192,20 @@ TEST_CASE("live teleop window: a TUIO touch shows on the control region and the 
   sleepS(0.5);
   const Image before = ls.capture();
   TuioSender s(ls.port);
-  for (int k = 0; k < 60; ++k, sleepS(1.0 / 60)) s.frame(k + 1, {{1, 0.5f, 0.5f}});
+  // Near the pad's far corner, off the book (the default scene's book lies under the
+  // pad's middle; the IK does not know it, so a thumb sent into it stops on it with the
+  // touch disk hidden inside the book), and ~30 cm from the thumb: after the 1 s of
+  // touch the hand is on its way, the disk not yet under the thumb.
+  const float u0 = 0.95f, v0 = 0.9f;
+  for (int k = 0; k < 60; ++k, sleepS(1.0 / 60)) s.frame(k + 1, {{1, u0, v0}});
   const Image during = ls.capture();
   s.frame(100, {});
   writePpm(before, ls.path("before.ppm"));
   writePpm(during, ls.path("during.ppm"));
   INFO("captures in " << ls.dir);
-  // The touch disk (light blue, unlike the book's darker blue) appears at the pad's
-  // middle, and the hand moves to put the thumb's tip on its target there.
-  const auto c = ls.pixel(0.5, 0.5);
+  // The touch disk (light blue, unlike the book's darker blue) appears at the touch,
+  // and the hand moves to put the thumb's tip on its target there.
+  const auto c = ls.pixel(u0, v0);
   auto count = [&](const Image& img, auto&& pred) {
     int n = 0;
     for (int y = std::max(0, c[1] - 80); y < std::min(img.height, c[1] + 80); ++y)

@@ -204,8 +204,10 @@ TEST_CASE("TeleopApp: touches drive the registered fingertips onto their targets
   CHECK(fingerOfTouch(app.registration(), 102) == kMiddle);
   for (int i = 0; i < 100; ++i) app.step(nullptr);  // 2 s
   CHECK(app.time() == Approx(101 * 0.02));
-  // IK: commanded tips on their targets (0.5 mm).
-  CHECK(app.ik().error_m < 5e-4);
+  // IK: commanded tips on their targets to 2 mm. The targets lie on the table top and a
+  // fingertip may touch a known surface but not go into it (the IK's known world): each
+  // distal capsule meets the top 0.6-0.8 mm before its site reaches the target.
+  CHECK(app.ik().error_m < 2e-3);
   CHECK_FALSE(app.ik().stalled);
   // Physics: the simulated fingertip sites within 5 mm of their targets on the table
   // top (compliant fingers pressing on the table; the site is the point that meets it).
@@ -238,7 +240,7 @@ TEST_CASE("TeleopApp: touches drive the registered fingertips onto their targets
   CHECK(j["targets"].contains("thumb"));
   CHECK(j["region"]["half"].size() == 2);
   CHECK(j["stalled"].is_boolean());
-  CHECK(j["ik_error_m"].get<double>() < 5e-4);
+  CHECK(j["ik_error_m"].get<double>() == Approx(app.ik().error_m));
 }
 
 TEST_CASE("TeleopApp runs a scripted track and writes one trace line per control step", "[app]") {
