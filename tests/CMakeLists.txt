@@ -12,10 +12,11 @@ if(STICKY_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(sticky_catch_main PRIVATE -Wno-maybe-uninitialized)
 endif()
 
-# sticky_add_test(NAME SOURCES... LIBS libs... [LABELS labels...]): one test program of Catch2
-# cases; LABELS become ctest labels of every case (e.g. "long", for ctest -L / -LE).
+# sticky_add_test(NAME SOURCES... LIBS libs... [LABELS labels...] [LOCK name]): one test
+# program of Catch2 cases; LABELS become ctest labels of every case (e.g. "long", for
+# ctest -L / -LE); LOCK a ctest RESOURCE_LOCK, so no two of its cases run at once.
 function(sticky_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "LOCK" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE sticky_catch_main ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
@@ -25,8 +26,12 @@ function(sticky_add_test name)
   if(T_LABELS)
     set(labels LABELS ${T_LABELS})
   endif()
+  set(lock "")
+  if(T_LOCK)
+    set(lock RESOURCE_LOCK ${T_LOCK})
+  endif()
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-                       PROPERTIES TIMEOUT 300 ${labels})
+                       PROPERTIES TIMEOUT 300 ${labels} ${lock})
 endfunction()
 
 add_subdirectory(touch)

@@ -103,7 +103,6 @@ void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState
 
 constexpr double kPushTol_m = 2.5e-4;
 
-// Level-3 separation rate of a near pair at distance dist (per control step).
 // Level 3 is a velocity damper (Faverjon & Tournassoud 1987): a pair in the activation
 // band may approach at most this much per control step, avoid_speed_m at the band's
 // edge, falling to 0 at its minimum distance (so the damping rises as it closes in).
@@ -118,10 +117,10 @@ double allowedApproach(const IkSettings& s, double dist, double min_dist) {
 // ---- stage 2, one linearised solve at st.q (ikForward done): d.dq over all variables.
 // Rounds: solve the levels over the free variables; a variable that would cross a limit
 // is clamped there and leaves the solve; a near pair the step would bring below its
-// minimum distance joins level 0; repeat until neither happens. Returns whether level 0
-// had rows (*pushed: a pair was below its minimum before the step, so the step must
-// push it out even at the cost of the tip error).
-bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, double roll_s, bool tips_met,
+// minimum distance joins level 0; repeat until neither happens. *pushed: a pair was
+// below its minimum before the step, so the step must push it out even at the cost of
+// the tip error.
+void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, double roll_s, bool tips_met,
                bool* pushed) {
   const Eigen::Index m = 3 * st.nact;
   buildRows(k, d, s, st, m);
@@ -133,7 +132,6 @@ bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     if (f >= 0 && !st.act[static_cast<size_t>(f)]) lock[i] = true;
   }
   std::array<bool, kMaxNear> hard{};
-  bool any_hard = false;
   *pushed = false;
   // The palm-roll limit is a level-0 constraint too: beyond it the roll row joins level 0
   // (held at the limit, or brought back to it).
@@ -143,7 +141,7 @@ bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
   double roll_to = std::copysign(roll_lim_s, roll_s);  // the limit it is held at
   for (int i = 0; i < nn; ++i) {
     const NearPair& np = d.near[static_cast<size_t>(i)];
-    if (np.dist < np.min_dist) hard[static_cast<size_t>(i)] = any_hard = true;
+    if (np.dist < np.min_dist) hard[static_cast<size_t>(i)] = true;
     // Deeper than half a millimetre inside its minimum: the step must push it out even
     // if the tips lose (shallower, it is only held, and the tips' monotone rule stays:
     // else the push and the tips alternate, a chatter at the edge of reach).
@@ -286,18 +284,18 @@ bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     }
     // Pairs the step of levels 0-3, as it will be executed (scaled into the velocity
     // bounds), would bring below their minimum distance join level 0.
+    VecV total = d.dq;  // clamped moves plus the free variables' step of levels 0-3
+    for (int c = 0; c < nf; ++c) total(d.free_vars[static_cast<size_t>(c)]) += dq_tasks(c);
     double scale = 1.0;
-    for (size_t i = 0; i < kVars && nn > 0; ++i) {
-      double move = d.dq(static_cast<Eigen::Index>(i));
-      for (int c = 0; c < nf; ++c)
-        if (d.free_vars[static_cast<size_t>(c)] == static_cast<int>(i)) move += dq_tasks(c);
-      if (std::abs(move) * scale > st.bound[i]) scale = st.bound[i] / std::abs(move);
+    for (size_t i = 0; i < kVars; ++i) {
+      const double move = std::abs(total(static_cast<Eigen::Index>(i)));
+      if (move * scale > st.bound[i]) scale = st.bound[i] / move;
     }
     for (int i = 0; i < nn; ++i) {
       if (hard[static_cast<size_t>(i)]) continue;
       const NearPair& np = d.near[static_cast<size_t>(i)];
       const double moved = d.Anear.row(i).dot(d.dq) + d.Afree.row(i).dot(dq_tasks);
-      if (np.dist + scale * moved < np.min_dist) hard[static_cast<size_t>(i)] = any_hard = again = true;
+      if (np.dist + scale * moved < np.min_dist) hard[static_cast<size_t>(i)] = again = true;
     }
     const double roll_next = roll_s + scale * (d.J2.dot(d.dq) + d.J2free.dot(dq_tasks));
     if (!roll_hard && std::abs(roll_next) > roll_lim_s) {
@@ -310,7 +308,6 @@ bool solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     }
     // A clamped variable's move stays in d.dq; the free ones are solved again.
   }
-  return any_hard;
 }
 
 // Largest uniform scale in [0, 1] that keeps every variable within its velocity bound
