@@ -3,6 +3,8 @@
 // issue item it guards; each was accepted (or crashed, or ate memory) on main ff98d13.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <string>
 
@@ -15,7 +17,8 @@ using namespace sticky::scenario;
 namespace {
 
 std::string writeTemp(const std::string& text) {
-  const std::string name = "/tmp/sticky_hostile_scenario.yaml";
+  // One file per test process (ctest runs cases as processes, two at a time).
+  const std::string name = "/tmp/sticky_hostile_scenario." + std::to_string(getpid()) + ".yaml";
   std::ofstream(name, std::ios::binary) << text;
   return name;
 }

@@ -2,6 +2,8 @@
 // file, line and field named.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,7 +16,11 @@ using namespace sticky;
 using namespace sticky::scenario;
 
 namespace {
-std::string writeTemp(const std::string& text, const std::string& name = "test_scenario_tmp.yaml") {
+// One file per test process: ctest runs each case as its own process, two at a time,
+// and a shared name let one case read the file another had just written.
+std::string tempName() { return "test_scenario_tmp." + std::to_string(getpid()) + ".yaml"; }
+
+std::string writeTemp(const std::string& text, const std::string& name = tempName()) {
   std::ofstream(name) << text;
   return name;
 }
@@ -140,7 +146,7 @@ TEST_CASE("scenario files: malformed files name file, line and field", "[scenari
       CHECK(e.field() == b.field);
     }
   }
-  std::remove("test_scenario_tmp.yaml");
+  std::remove(tempName().c_str());
 }
 
 TEST_CASE("scenario files: a pinch is a down round its point and a closing move", "[scenario]") {
