@@ -131,14 +131,14 @@ TEST_CASE("live cloth window: the mouse (xdotool) holds and drags fingers and pr
   REQUIRE(runCommand({"sh", "-c", cmd}, {x.env()}) == 0);
   sleepS(0.8);
   const Image after = ls.capture();
-  // One finger drags the middle and the cloth creases behind it: its right edge ends
-  // near pad u 0.76 rather than 0.85, so the point checked is just past the old edge.
-  const auto a = ls.pixel(0.73, 0.5), b = ls.pixel(0.32, 0.5);
+  // One finger drags the middle and the cloth creases behind it. How far the crease
+  // reaches depends on how many steps the loop took during the drag (under load it
+  // drops steps: 1 of 11 runs beside two busy processes ended short of pad u 0.73), so
+  // the move is checked by the centroid and by the left edge leaving u 0.32.
+  const auto b = ls.pixel(0.32, 0.5);
   writePpm(before, ls.path("before.ppm"));
   writePpm(after, ls.path("after.ppm"));
   INFO("captures in " << ls.dir);
-  CHECK_FALSE(isCloth(before.at(a[0], a[1])));
-  CHECK(isCloth(after.at(a[0], a[1])));
   CHECK(isCloth(before.at(b[0], b[1])));
   CHECK_FALSE(isCloth(after.at(b[0], b[1])));
   const Blob b0 = clothBlob(before), b1 = clothBlob(after);
@@ -180,7 +180,9 @@ TEST_CASE("live cloth window: the mouse (xdotool) holds and drags fingers and pr
   REQUIRE(last_frame.rgb.size() == 640u * 360u * 3u);
   // Half size: the same picture at half the pixels. The replay steps at the frames'
   // times (the live loop at its passes), so the crease may differ, not the move.
-  CHECK(isCloth(last_frame.at(a[0] / 2, a[1] / 2)));
+  const Blob br = clothBlob(last_frame, 150, 170);
+  INFO("replay: cloth centroid x (full-size pixels) " << b0.x << " -> " << 2 * br.x);
+  CHECK(2 * br.x - b0.x > 0.4 * expected);
   CHECK_FALSE(isCloth(last_frame.at(b[0] / 2, b[1] / 2)));
 }
 

@@ -195,16 +195,17 @@ inline void writePpm(const Image& img, const std::string& path) {
 // The drawn cloth (the first cloth's colour, lit): clearly red over green and blue.
 inline bool isCloth(const std::array<int, 3>& c) { return c[0] > c[1] + 50 && c[0] > c[2] + 50; }
 
-// Centroid (x, y) and count of cloth pixels, ignoring the text block at top left.
+// Centroid (x, y) and count of cloth pixels, ignoring the text block at top left
+// (skip_w x skip_h pixels; the defaults fit a 1280x720 window).
 struct Blob {
   double x = 0, y = 0;
   long n = 0;
 };
-inline Blob clothBlob(const Image& img) {
+inline Blob clothBlob(const Image& img, int skip_w = 300, int skip_h = 340) {
   Blob b;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
-      if (x < 300 && y < 340) continue;
+      if (x < skip_w && y < skip_h) continue;
       if (!isCloth(img.at(x, y))) continue;
       b.x += x, b.y += y, ++b.n;
     }
