@@ -231,14 +231,19 @@ TEST_CASE("live teleop window: a TUIO touch shows on the control region and the 
   if (onPath("xdotool")) {
     const Image no_help = ls.capture();
     REQUIRE(runCommand({"xdotool", "mousemove", "640", "600", "key", "h"}, {x.env()}) == 0);
-    sleepS(1.0);
-    const Image help = ls.capture();
+    // Under load the window presents a frame every ~0.7 s (1.3 fps measured beside a
+    // full ctest -j2), so look for up to 5 s rather than once after 1 s.
     int darker = 0;
-    for (int y = 40; y < 360; y += 2)
-      for (int xx = 320; xx < 460; xx += 2) {
-        const auto p = no_help.at(xx, y), q = help.at(xx, y);
-        darker += (q[0] + q[1] + q[2]) + 30 < (p[0] + p[1] + p[2]) || (q[0] > 200 && q[1] > 200 && q[2] > 200) ? 1 : 0;
-      }
+    for (int tries = 0; tries < 10 && darker <= 2000; ++tries) {
+      sleepS(0.5);
+      const Image help = ls.capture();
+      darker = 0;
+      for (int y = 40; y < 360; y += 2)
+        for (int xx = 320; xx < 460; xx += 2) {
+          const auto p = no_help.at(xx, y), q = help.at(xx, y);
+          darker += (q[0] + q[1] + q[2]) + 30 < (p[0] + p[1] + p[2]) || (q[0] > 200 && q[1] > 200 && q[2] > 200) ? 1 : 0;
+        }
+    }
     CHECK(darker > 2000);  // of 11200 samples
   }
   const auto st = ls.finish();
