@@ -20,7 +20,8 @@ scene:
   table: true
   objects:
     - {name: cup, pos: [$cx, $cy, 0.66]}
-  region: {center: [0.92, -0.33, 0.69], half: [0.3, 0.3]}
+  region: {center: [0.92, -0.33, 0.69], half: [0.3, 0.3],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$cx - 0.17, $cy + 0.05]}
   - down: {index: [$cx - 0.095, $cy + 0.028]}

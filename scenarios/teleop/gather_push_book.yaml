@@ -12,7 +12,8 @@ scene:
   table: true
   objects:
     - {name: book, pos: [$bx, $by, 0.66]}
-  region: {center: [0.87, -0.33, 0.675], half: [0.26, 0.195]}
+  region: {center: [0.87, -0.33, 0.675], half: [0.26, 0.195],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$bx - 0.13, $by + 0.06]}
   - down: {index: [$bx - 0.125, $by + 0.03]}

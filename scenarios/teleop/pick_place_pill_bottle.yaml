@@ -25,7 +25,8 @@ scene:
   table: true
   objects:
     - {name: pill_bottle, pos: [$bx, $by, 0.66]}
-  region: {center: [0.92, -0.33, 0.695], half: [0.3, 0.3]}
+  region: {center: [0.92, -0.33, 0.695], half: [0.3, 0.3],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$bx - 0.06, $by + 0.035]}
   - down: {index: [$bx - 0.04, $by - 0.035]}

@@ -20,7 +20,8 @@ scene:
   table: true
   objects:
     - {name: floppy_disk, pos: [$bx, $by, 0.66]}
-  region: {center: [0.92, -0.33, 0.664], half: [0.26, 0.195]}
+  region: {center: [0.92, -0.33, 0.664], half: [0.26, 0.195],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$bx - 0.02, $by + 0.035]}
   - down: {index: [$bx + 0.01, $by + 0.018]}

@@ -33,7 +33,8 @@ scene:
   table: true
   objects:
     - {name: pen, pos: [$bx, $by, 0.66], yaw_deg: 90}
-  region: {center: [0.92, -0.33, 0.666], half: [0.26, 0.195]}
+  region: {center: [0.92, -0.33, 0.666], half: [0.26, 0.195],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$bx - 0.019, $by + 0.035]}
   - down: {index: [$bx + 0.019, $by - 0.03]}

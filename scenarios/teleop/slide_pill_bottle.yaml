@@ -27,7 +27,8 @@ scene:
   table: true
   objects:
     - {name: pill_bottle, pos: [$bx, $by, 0.66]}
-  region: {center: [0.92, -0.33, 0.675], half: [0.26, 0.195]}
+  region: {center: [0.92, -0.33, 0.675], half: [0.26, 0.195],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$bx - 0.16, $by + 0.058]}
   - down: {index: [$bx - 0.073, $by + 0.022]}

@@ -36,7 +36,8 @@ scene:
   table: true
   objects:
     - {name: screwdriver, pos: [$bx, $by, 0.66], yaw_deg: 90}
-  region: {center: [0.92, -0.38, 0.666], half: [0.26, 0.24]}
+  region: {center: [0.92, -0.38, 0.666], half: [0.26, 0.24],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$bx - 0.05, $by + 0.029]}
   - down: {index: [$bx + 0.03, $by + 0.029]}

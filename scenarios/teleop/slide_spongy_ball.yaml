@@ -32,7 +32,8 @@ scene:
   table: true
   objects:
     - {name: spongy_ball, pos: [$bx, $by, 0.66]}
-  region: {center: [0.85, -0.35, 0.695], half: [0.4, 0.45]}
+  region: {center: [0.85, -0.35, 0.695], half: [0.4, 0.45],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [$bx - 0.14, $by + 0.03]}
   - down: {index: [$bx - 0.075, $by - 0.03]}

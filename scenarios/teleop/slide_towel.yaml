@@ -15,7 +15,8 @@ scene:
   robot: true
   table: true
   towel: {center: [1.0, -0.33], size: [0.3, 0.3], particles: [24, 24], mass: 0.06}
-  region: {center: [0.85, -0.33, 0.66], half: [0.26, 0.195]}
+  region: {center: [0.85, -0.33, 0.66], half: [0.26, 0.195],
+           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
 operator:
   - down: {thumb: [0.905, -0.27]}
   - down: {index: [0.91, -0.30]}

@@ -5,6 +5,7 @@ add_library(sticky_scenario STATIC
   cloth_run.cpp
   criteria_eval.cpp
   expression.cpp
+  observer.cpp
   render_scene.cpp
   results.cpp
   run.cpp
@@ -18,6 +19,7 @@ add_library(sticky_scenario STATIC
   towel.cpp
   verdict_overlay.cpp
   video_out.cpp
+  watching_operator.cpp
 )
 target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_scenario

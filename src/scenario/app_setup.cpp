@@ -77,11 +77,24 @@ teleop::TeleopSettings teleopSettings(const ScenarioDef& def) {
     s.ik.stall_fallback = true;
     s.ik.bound_each_level = false;
   }
+  // The region starts where the scene puts it; its size is the pad's (control_region.h)
+  // unless the scene widens it and says why (ScenarioDef::region_half_reason).
   if (def.scene.region) {
     s.region.center = def.scene.region->center;
-    s.region.half_x_m = def.scene.region->half_x;
-    s.region.half_y_m = def.scene.region->half_y;
-    s.region.clamp_to_pad = false;
+    if (!def.region_half_reason.empty()) {
+      s.region.half_x_m = def.scene.region->half_x;
+      s.region.half_y_m = def.scene.region->half_y;
+      s.region.clamp_to_pad = false;
+    }
+  }
+  // Hidden conditions: the task object's mass and friction, the fingertips' friction.
+  if (def.hidden_def) {
+    for (teleop::ObjectPlacement& p : s.scene.objects)
+      if (p.name == def.hidden_def->object) {
+        p.mass_scale = def.hidden.mass_scale;
+        p.friction_scale = def.hidden.friction_scale;
+      }
+    s.scene.tip_friction = def.hidden.tip_friction;
   }
   return s;
 }

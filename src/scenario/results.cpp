@@ -65,6 +65,8 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["values"] = r.values;
   j["mujoco_warnings"] = r.mujoco_warnings;
   if (r.stall_fraction) j["stall_fraction"] = *r.stall_fraction;
+  if (!r.hidden.empty()) j["hidden"] = r.hidden;
+  if (!r.operator_stats.empty()) j["operator"] = r.operator_stats;
   j["sticky_version"] = kVersion;
   j["sticky_commit"] = kGitCommit;
   if (!r.sweep_id.empty()) j["sweep_id"] = r.sweep_id;
@@ -94,6 +96,12 @@ RunResult resultsFromJson(const std::string& text, const std::string& file) {
     if (j.contains("stall_fraction") && j["stall_fraction"].is_number())
       r.stall_fraction = j["stall_fraction"].get<double>();
     r.sweep_id = j.value("sweep_id", "");
+    if (j.contains("hidden") && j["hidden"].is_object())
+      for (const auto& [k, v] : j["hidden"].items())
+        if (v.is_number()) r.hidden[k] = v.get<double>();
+    if (j.contains("operator") && j["operator"].is_object())
+      for (const auto& [k, v] : j["operator"].items())
+        if (v.is_number()) r.operator_stats[k] = v.get<double>();
     return r;
   } catch (const json::exception& e) {
     throw InputError(file, 0, "", std::string("not a results file: ") + e.what());

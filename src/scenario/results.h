@@ -31,6 +31,12 @@ struct RunResult {
   std::optional<double> stall_fraction;  // teleop: stalled control steps / all (ik.h: a
                                          // step refused by the §3.4 rule)
   std::string sweep_id;      // the sweep that ran it ("" for `sticky run`)
+  // teleop tasks with hidden conditions: what the seed drew (mass_scale, friction_scale,
+  // tip_friction, errant_touch 0/1 and its errant_t_s, ...); the start and goal are in values.
+  std::map<std::string, double> hidden;
+  // the watching operator: corrections, reregistrations, gave_up (0/1), done_s (when it
+  // finished, -1 if it did not)
+  std::map<std::string, double> operator_stats;
 };
 
 // The result of a finished run: the scenario's identity, the judged criteria

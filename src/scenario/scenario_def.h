@@ -117,6 +117,68 @@ struct Criterion {
   std::string name;                // label in results (default: measure)
 };
 
+// ---- hidden conditions (issue 12) ----
+// What a slide or pick-and-place task draws from the seed and never tells the
+// operator: where the object starts, its mass and friction, the fingertips' friction,
+// and whether an errant touch lands. The goal is drawn too, but it is shown (a person
+// sees the target marked on the table). The drawn values are in ScenarioDef::values
+// (start_x, start_y, start_yaw_deg, goal_x, goal_y) for the scene and the criteria,
+// and in ScenarioDef::hidden for the runner; results record them.
+struct HiddenDef {
+  std::string object;                         // the task's object (a scene object)
+  std::array<double, 2> start{0, 0};          // nominal start, world xy, m
+  double start_yaw_deg = 0;                   // nominal heading
+  double start_xy_m = 0.02;                   // start drawn within +-this on x and y
+  double heading_deg = 20;                    // heading drawn within +-this
+  double goal_distance_m = 0.2;               // the thesis's: 0.2 m slides, 0.4 m carries
+  std::array<double, 2> goal_heading_deg{-180, 180};  // directions drawn from, world
+  std::array<double, 2> reach_x{-100, 100}, reach_y{-100, 100};  // goals must lie inside
+  std::array<double, 2> mass_scale{0.7, 1.4};
+  std::array<double, 2> friction_scale{0.7, 1.3};   // the object's geoms' sliding friction
+  std::array<double, 2> tip_friction{0.8, 1.2};     // the fingertips' sliding friction
+  int errant_every = 5;                       // one seed in N has an errant touch (0: none)
+};
+
+struct HiddenDraw {            // one seed's draw of a HiddenDef
+  double mass_scale = 1, friction_scale = 1, tip_friction = 1.2;
+  bool errant = false;         // an errant touch: a brief extra contact on the pad
+  double errant_t_s = 0, errant_duration_s = 0, errant_u = 0, errant_v = 0;
+};
+
+// ---- the watching operator (issue 12) ----
+// A task-level operator that sees the scene only through an observation channel with
+// a person's rate and delay, places fingers relative to the object it sees, checks
+// progress and corrects (watching_operator.h).
+struct ObserveSettings {
+  double rate_hz = 10;         // how often a pose is seen
+  double delay_s = 0.15;       // how late it is seen
+};
+
+struct TaskDef {
+  std::string kind;            // slide | pick_place
+  std::string object;
+  std::array<double, 2> goal{0, 0};           // world xy: where the object should end
+  // Contact points: finger name -> offset from the object's centre, world xy, in the
+  // frame of a push along +x (slides: turned to the push direction; pick_place: as given).
+  std::map<std::string, std::array<double, 2>> fingers;
+  double approach_m = 0.03;    // slide: fingers touch down this far behind their contact points
+  double lead_m = 0.012;       // slide: fingers aim this far past the seen contact points
+  double speed_m_s = 0.06;     // finger speed over the table (push, carry)
+  double stop_m = 0.008;       // stop pushing / carrying when the seen object is this near the goal
+  double done_m = 0.025;       // after letting go: retry when the object is farther than this
+  double clear_z_m = 0.12;     // pick_place: a region this high above the table clears the object
+  double open_m = 0.015;       // pick_place: fingers open this far outside their contact points
+  double squeeze_m = 0.009;    // pick_place: fingers close this far inside them
+  double squeeze_step_m = 0.003;  // pick_place: deeper by this after each slip
+  double grasp_z_m = 0.03;     // fingertip height above the table to grasp (push) at, found by
+                               // tilt (slides: 0 unless given)
+  double lift_m = 0.05;        // pick_place: how far to lift before carrying
+  double table_z_m = 0.66;     // the table top (a person sees it)
+  int retries = 3;             // corrections per phase before giving up
+  ObserveSettings observe;
+  int line = 0;
+};
+
 struct ScenarioDef {
   std::string file;                // where it was read from
   std::string name;
@@ -136,6 +198,10 @@ struct ScenarioDef {
   // asks for the solver before issue 11 (objects in the IK's world, no avoidance, the
   // stall fallbacks), for scripts tuned on it; their headers say so.
   bool ik_pre_wave = false;
+  std::optional<HiddenDef> hidden_def;   // teleop slide / pick-and-place tasks
+  HiddenDraw hidden;                     // drawn from the seed (defaults without hidden_def)
+  std::optional<TaskDef> task;           // the watching operator, instead of steps
+  std::string region_half_reason;        // why the scene widens the pad-sized region
 };
 
 }  // namespace sticky::scenario

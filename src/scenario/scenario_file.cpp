@@ -1,5 +1,6 @@
 #include "scenario/scenario_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -398,6 +399,148 @@ void checkTrackBudget(const Ctx& c, const YAML::Node& n, const touch::TrackDef& 
   }
 }
 
+// [lo, hi] with lo <= hi, each in [min, max].
+std::array<double, 2> rangeIn(const Reader& r, const Ctx& c, const YAML::Node& n, double min, double max) {
+  const auto v = r.vecIn<2>(c, n, min, max);
+  if (v[0] > v[1]) fail(c, n, "lo is larger than hi");
+  return v;
+}
+
+// The hidden conditions' ranges (scenario_def.h HiddenDef); the defaults are issue 12's.
+HiddenDef readHidden(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  checkKeys(c, n, {"object", "start", "start_yaw_deg", "start_xy", "heading_deg", "goal_distance",
+                   "goal_heading_deg", "reach", "mass_scale", "friction_scale", "tip_friction", "errant_every"});
+  HiddenDef h;
+  h.object = objectName(c / "object", need(c, n, n["object"], "object"));
+  h.start = r.vecIn<2>(c / "start", need(c, n, n["start"], "start"), -kWorld_m, kWorld_m);
+  if (n["start_yaw_deg"]) h.start_yaw_deg = r.numIn(c / "start_yaw_deg", n["start_yaw_deg"], -360, 360);
+  if (n["start_xy"]) h.start_xy_m = r.numIn(c / "start_xy", n["start_xy"], 0, 1);
+  if (n["heading_deg"]) h.heading_deg = r.numIn(c / "heading_deg", n["heading_deg"], 0, 180);
+  h.goal_distance_m = r.numIn(c / "goal_distance", need(c, n, n["goal_distance"], "goal_distance"), 0, 10);
+  if (n["goal_heading_deg"]) h.goal_heading_deg = rangeIn(r, c / "goal_heading_deg", n["goal_heading_deg"], -360, 360);
+  if (n["reach"]) {
+    const Ctx cr = c / "reach";
+    checkKeys(cr, n["reach"], {"x", "y"});
+    h.reach_x = rangeIn(r, cr / "x", need(cr, n["reach"], n["reach"]["x"], "x"), -kWorld_m, kWorld_m);
+    h.reach_y = rangeIn(r, cr / "y", need(cr, n["reach"], n["reach"]["y"], "y"), -kWorld_m, kWorld_m);
+  }
+  if (n["mass_scale"]) h.mass_scale = rangeIn(r, c / "mass_scale", n["mass_scale"], 0.01, 100);
+  if (n["friction_scale"]) h.friction_scale = rangeIn(r, c / "friction_scale", n["friction_scale"], 0.01, 100);
+  if (n["tip_friction"]) h.tip_friction = rangeIn(r, c / "tip_friction", n["tip_friction"], 0.01, 10);
+  if (n["errant_every"]) {
+    const long k = integer(c / "errant_every", n["errant_every"]);
+    if (k < 0 || k > 1000000) fail(c / "errant_every", n["errant_every"], "must be in 0..1000000 (0: no errant touch)");
+    h.errant_every = static_cast<int>(k);
+  }
+  return h;
+}
+
+// Draws one seed's hidden conditions from their own stream (so adding them leaves the
+// file's `random:` draws as they were). The start, heading and goal go into `values`;
+// a goal direction is drawn until the goal lies in the reachable area (at most 1000
+// draws; then the reader says the area is out of reach).
+HiddenDraw drawHidden(const Ctx& c, const YAML::Node& n, const HiddenDef& h, long seed, double time_limit_s,
+                      std::map<std::string, double>& values) {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed) ^ 0x9e3779b97f4a7c15ull);
+  for (const char* name : {"start_x", "start_y", "start_yaw_deg", "goal_x", "goal_y"})
+    if (values.count(name)) fail(c, n, std::string("the hidden conditions draw '") + name + "': the random: block must not name it");
+  const double x = h.start[0] + uniform(rng, -h.start_xy_m, h.start_xy_m);
+  const double y = h.start[1] + uniform(rng, -h.start_xy_m, h.start_xy_m);
+  values["start_x"] = x;
+  values["start_y"] = y;
+  values["start_yaw_deg"] = h.start_yaw_deg + uniform(rng, -h.heading_deg, h.heading_deg);
+  bool found = false;
+  for (int k = 0; k < 1000 && !found; ++k) {
+    const double a = uniform(rng, h.goal_heading_deg[0], h.goal_heading_deg[1]) * M_PI / 180;
+    const double gx = x + h.goal_distance_m * std::cos(a), gy = y + h.goal_distance_m * std::sin(a);
+    if (gx < h.reach_x[0] || gx > h.reach_x[1] || gy < h.reach_y[0] || gy > h.reach_y[1]) continue;
+    values["goal_x"] = gx;
+    values["goal_y"] = gy;
+    found = true;
+  }
+  if (!found) fail(c / "reach", n["reach"] ? n["reach"] : n, "no goal at goal_distance in goal_heading_deg lies inside reach");
+  HiddenDraw d;
+  d.mass_scale = uniform(rng, h.mass_scale[0], h.mass_scale[1]);
+  d.friction_scale = uniform(rng, h.friction_scale[0], h.friction_scale[1]);
+  d.tip_friction = uniform(rng, h.tip_friction[0], h.tip_friction[1]);
+  const double errant_draw = uniform(rng, 0, 1);
+  d.errant = h.errant_every > 0 && errant_draw < 1.0 / h.errant_every;
+  // Drawn on every seed, so a seed's other draws do not depend on whether it lands.
+  d.errant_t_s = uniform(rng, 1.0, std::max(1.0, time_limit_s - 2.0));
+  d.errant_duration_s = uniform(rng, 0.1, 0.3);
+  d.errant_u = uniform(rng, 0.1, 0.9);
+  d.errant_v = uniform(rng, 0.1, 0.9);
+  return d;
+}
+
+// The operator is never told the hidden start: no `$start_...` in its steps or task.
+void checkNotTold(const Ctx& c, const YAML::Node& n) {
+  if (n.IsScalar()) {
+    if (n.Scalar().find("$start_") != std::string::npos)
+      fail(c, n, "the operator is not told the hidden start ('" + text::printable(n.Scalar(), 60) +
+                     "'): place fingers relative to the object it sees (on:, or task:)");
+    return;
+  }
+  if (n.IsSequence())
+    for (size_t i = 0; i < n.size(); ++i) checkNotTold(c[i], n[i]);
+  if (n.IsMap())
+    for (const auto& kv : n) checkNotTold(c / (kv.first.IsScalar() ? kv.first.Scalar() : std::string("?")), kv.second);
+}
+
+// The watching operator's task (scenario_def.h TaskDef).
+TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  checkKeys(c, n, {"kind", "object", "goal", "fingers", "approach", "lead", "speed", "stop", "done", "open",
+                   "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z", "retries", "observe"});
+  TaskDef t;
+  t.line = n.Mark().line + 1;
+  t.kind = string(c / "kind", need(c, n, n["kind"], "kind"));
+  if (t.kind != "slide" && t.kind != "pick_place") fail(c / "kind", n["kind"], "must be slide or pick_place");
+  t.object = objectName(c / "object", need(c, n, n["object"], "object"));
+  if (t.kind == "slide") t.grasp_z_m = 0;  // slides push at the table unless told
+  t.goal = r.vecIn<2>(c / "goal", need(c, n, n["goal"], "goal"), -kWorld_m, kWorld_m);
+  const YAML::Node f = need(c, n, n["fingers"], "fingers");
+  if (!f.IsMap() || f.size() == 0) fail(c / "fingers", f, "expected finger: [dx, dy] pairs");
+  const std::vector<std::string> order = {"thumb", "index", "middle", "ring", "little"};
+  for (const auto& kv : f) {
+    const std::string name = key(c / "fingers", kv.first);
+    if (std::find(order.begin(), order.end(), name) == order.end())
+      fail(c / "fingers" / name, kv.first, "a finger is thumb, index, middle, ring or little");
+    t.fingers[name] = r.vecIn<2>(c / "fingers" / name, kv.second, -1, 1);
+  }
+  // Registration gives the k-th touch the k-th finger (thumb first, §3.3.1): the task
+  // names the first N fingers, so each touch drives the finger it is named after.
+  for (size_t k = 0; k < t.fingers.size(); ++k)
+    if (!t.fingers.count(order[k]))
+      fail(c / "fingers", f, "name the first " + std::to_string(t.fingers.size()) + " of thumb, index, middle, ring, little (touches register in that order)");
+  auto len = [&](const char* k, double& v, double lo, double hi) {
+    if (n[k]) v = r.numIn(c / k, n[k], lo, hi);
+  };
+  len("approach", t.approach_m, 0, 0.5);
+  len("lead", t.lead_m, 0, 0.1);
+  len("speed", t.speed_m_s, 0.001, 1);
+  len("stop", t.stop_m, 0, 0.5);
+  len("done", t.done_m, 0, 0.5);
+  len("open", t.open_m, 0, 0.2);
+  len("squeeze", t.squeeze_m, 0, 0.1);
+  len("squeeze_step", t.squeeze_step_m, 0, 0.05);
+  len("grasp_z", t.grasp_z_m, 0, 0.5);
+  len("lift", t.lift_m, 0, 0.5);
+  len("clear_z", t.clear_z_m, 0, 0.5);
+  len("table_z", t.table_z_m, -kWorld_m, kWorld_m);
+  if (n["retries"]) {
+    const long k = integer(c / "retries", n["retries"]);
+    if (k < 0 || k > 100) fail(c / "retries", n["retries"], "must be in 0..100");
+    t.retries = static_cast<int>(k);
+  }
+  if (n["observe"]) {
+    const Ctx co = c / "observe";
+    checkKeys(co, n["observe"], {"rate_hz", "delay_s"});
+    if (n["observe"]["rate_hz"]) t.observe.rate_hz = r.numIn(co / "rate_hz", n["observe"]["rate_hz"], 0.1, 1000);
+    if (n["observe"]["delay_s"]) t.observe.delay_s = r.numIn(co / "delay_s", n["observe"]["delay_s"], 0, 10);
+  }
+  return t;
+}
+
 }  // namespace
 
 ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, const Budgets& b) {
@@ -407,7 +550,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
     throw InputError(path, std::max(1, root.Mark().line + 1), "top level",
                      "expected a mapping (name:, app:, scene:, operator:, success: ...)");
   checkKeys(c, root, {"name", "app", "description", "seed", "random", "time_limit", "scene",
-                      "operator", "track", "success", "camera", "pad_rate_hz", "ik"});
+                      "operator", "track", "success", "camera", "pad_rate_hz", "ik", "hidden", "task"});
   ScenarioDef d;
   d.file = path;
   d.name = label(c / "name", need(c, root, root["name"], "name"));
@@ -439,6 +582,12 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
     if (d.time_limit_s > b.max_time_limit_s)
       fail(c / "time_limit", root["time_limit"], "more than the budget of " + std::to_string(b.max_time_limit_s) +
                                                      " s (--max-time-limit)");
+  }
+  // Hidden conditions next: the scene and the criteria refer to their draws.
+  if (root["hidden"]) {
+    if (d.app != "teleop") fail(c / "hidden", root["hidden"], "hidden conditions are for app: teleop");
+    d.hidden_def = readHidden(r, c / "hidden", root["hidden"]);
+    d.hidden = drawHidden(c / "hidden", root["hidden"], *d.hidden_def, d.seed, d.time_limit_s, d.values);
   }
   if (root["pad_rate_hz"]) d.pad_rate_hz = r.numIn(c / "pad_rate_hz", root["pad_rate_hz"], 1, 1000);
 
@@ -519,7 +668,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
     if (s["region"]) {
       const YAML::Node g = s["region"];
       const Ctx cg = cs / "region";
-      checkKeys(cg, g, {"center", "half"});
+      checkKeys(cg, g, {"center", "half", "half_reason"});
       touch::Region reg;
       if (g["center"]) reg.center = r.vecIn<3>(cg / "center", g["center"], -kWorld_m, kWorld_m);
       if (g["half"]) {
@@ -527,6 +676,13 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
         if (!(h[0] > 0 && h[1] > 0)) fail(cg / "half", g["half"], "half sizes must be > 0");
         reg.half_x = h[0];
         reg.half_y = h[1];
+        // Teleop: the region is the pad's active area at 1:1 (control_region.h); a
+        // scene that widens it says why, and the results and header carry the reason.
+        if (d.app == "teleop") {
+          if (!g["half_reason"])
+            fail(cg / "half", g["half"], "a teleop region is the pad's size (thesis §3.3.2); give half_reason: to widen it");
+          d.region_half_reason = label(cg / "half_reason", g["half_reason"]);
+        }
       }
       d.scene.region = reg;
     }
@@ -566,6 +722,21 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
                          "no object '" + obj + "' in the scene");
     }
   if (root["track"] && root["operator"]) fail(c / "track", root["track"], "give track or operator, not both");
+  if (root["task"]) {
+    if (d.app != "teleop") fail(c / "task", root["task"], "a watching operator's task is for app: teleop");
+    if (root["operator"] || root["track"]) fail(c / "task", root["task"], "give task or operator (or track), not both");
+    d.task = readTask(r, c / "task", root["task"]);
+    bool found = false;
+    for (const auto& o : d.scene.objects) found = found || o.name == d.task->object;
+    if (!found) fail(c / "task" / "object", root["task"]["object"], "no object '" + d.task->object + "' in the scene");
+  }
+  if (d.hidden_def) {
+    bool found = false;
+    for (const auto& o : d.scene.objects) found = found || o.name == d.hidden_def->object;
+    if (!found) fail(c / "hidden" / "object", root["hidden"]["object"], "no object '" + d.hidden_def->object + "' in the scene");
+    if (root["operator"]) checkNotTold(c / "operator", root["operator"]);
+    if (root["task"]) checkNotTold(c / "task", root["task"]);
+  }
   if (root["track"]) {
     try {
       d.track = touch::trackFromYaml(c / "track", root["track"]);

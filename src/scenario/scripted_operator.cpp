@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "scenario/operator_pad.h"
 #include "touch/region.h"
 
 namespace sticky::scenario {
@@ -11,22 +12,6 @@ namespace sticky::scenario {
 namespace {
 double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 
-// The largest fraction k in [0, 1] for which a + k (b - a) stays inside the pad's
-// square [h, 1 - h]^2 on every axis b leaves it by (a point already past a line may
-// stay where it is but goes no further out).
-double fractionInside(const std::array<double, 2>& a, const std::array<double, 2>& b, double h) {
-  double k = 1;
-  for (size_t i = 0; i < 2; ++i) {
-    const double d = b[i] - a[i];
-    if (b[i] > 1 - h && d > 0) k = std::min(k, (std::max(1 - h, a[i]) - a[i]) / d);
-    if (b[i] < h && d < 0) k = std::min(k, (std::min(h, a[i]) - a[i]) / d);
-  }
-  return std::max(k, 0.0);
-}
-
-bool insideBy(const std::array<double, 2>& p, double m) {
-  return p[0] >= m && p[0] <= 1 - m && p[1] >= m && p[1] <= 1 - m;
-}
 const char* kStrokeFinger = "__stroke";
 const char* kTapFinger = "__tap";
 }  // namespace
@@ -229,23 +214,9 @@ void ScriptedOperator::apply(const Step& s, double frac, const touch::Region& re
 }
 
 touch::TouchFrame ScriptedOperator::snapshot(double t) const {
-  touch::TouchFrame f;
-  f.t_s = t;
-  for (const auto& [name, fg] : fingers_) {
-    touch::Touch touch;
-    touch.uid = fg.uid;
-    touch.id = fg.id;
-    touch.source = "script";
-    touch.u = fg.u;
-    touch.v = fg.v;
-    touch.du = fg.du;
-    touch.dv = fg.dv;
-    f.touches.push_back(touch);
-  }
-  std::sort(f.touches.begin(), f.touches.end(),
-            [](const touch::Touch& a, const touch::Touch& b) { return a.uid < b.uid; });
-  f.tilt_rad = tilt_;
-  return f;
+  std::vector<PadFinger> fingers;
+  for (const auto& [name, f] : fingers_) fingers.push_back({f.uid, f.id, f.u, f.v, f.du, f.dv});
+  return operatorFrame(t, fingers, tilt_);
 }
 
 std::vector<OperatorEvent> ScriptedOperator::advance(double t_s, const touch::Region& region) {
@@ -284,11 +255,7 @@ std::vector<OperatorEvent> ScriptedOperator::advance(double t_s, const touch::Re
       f.dv = (f.v - it->second[1]) / dt_s_;
     }
     if (tilt_raw_) tilt_ = tilt_filter_.update(*tilt_raw_);
-    touch::TouchFrame f = snapshot(t);
-    if (!last_ || !f.sameState(*last_)) {
-      last_ = f;
-      out.push_back({t, std::move(f), "", true});
-    }
+    pushIfChanged(out, last_, snapshot(t));
   }
   return out;
 }

@@ -25,6 +25,14 @@ struct OperatorEvent {
   bool on = true;
 };
 
+// Appends frame f as an event unless it holds the same state as the last one sent.
+inline void pushIfChanged(std::vector<OperatorEvent>& out, std::optional<touch::TouchFrame>& last, touch::TouchFrame f) {
+  if (last && f.sameState(*last)) return;
+  last = f;
+  const double t = f.t_s;
+  out.push_back({t, std::move(f), "", true});
+}
+
 // Drags to points beyond the pad in an application whose region scrolls when a touch
 // dwells at the pad's edge (teleop, §3.5.3). Such a drag goes straight toward its
 // target until the hold line, waits there while the region scrolls along the drag's

@@ -17,7 +17,9 @@
 #include "scenario/trace_header.h"
 #include "scenario/verdict_overlay.h"
 #include "scenario/scene_overlay.h"
+#include "scenario/observer.h"
 #include "scenario/scripted_operator.h"
+#include "scenario/watching_operator.h"
 #include "scenario/towel.h"
 #include "scenario/video_out.h"
 #include "teleop/teleop_app.h"
@@ -81,11 +83,30 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     st.yaw = yawOf(app.data(), st.body);
     start[o.name] = st;
   }
+  // What the operator sees (observer.h): object poses and fingertips at a person's
+  // rate and delay, recorded from the true state when a sample is due.
+  Observer observer(def.task ? def.task->observe : ObserveSettings{});
+  const auto recordSeen = [&](double t) {
+    if (!observer.due(t)) return;
+    Observation o;
+    o.t_s = t;
+    const mjData* d = app.data();
+    for (const auto& [name, st] : start) {
+      const double* p = d->xpos + 3 * st.body;
+      o.objects[name] = {p[0], p[1], p[2], yawOf(d, st.body)};
+    }
+    for (int f = 0; f < teleop::kFingers; ++f) {
+      const double* tp = d->site_xpos + 3 * app.ikModel().view.tip_site[static_cast<size_t>(f)];
+      o.tips[static_cast<size_t>(f)] = {tp[0], tp[1], tp[2]};
+    }
+    observer.record(std::move(o));
+  };
+  double now_s = 0;
   const ObjectLocator locate = [&](const std::string& name) -> std::optional<std::array<double, 2>> {
-    auto it = start.find(name);
-    if (it == start.end()) return std::nullopt;
-    const double* p = app.data()->xpos + 3 * it->second.body;
-    return std::array<double, 2>{p[0], p[1]};
+    const Observation& seen = observer.seen(now_s);
+    auto it = seen.objects.find(name);
+    if (it == seen.objects.end()) return std::nullopt;
+    return std::array<double, 2>{it->second.x, it->second.y};
   };
   // Drags beyond the pad wait at the edge while the control region scrolls (§3.5.3):
   // the hold line inside the app's scroll margin, the clear line just outside it.
@@ -94,6 +115,28 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   edge.hold = 0.5 * s.region.edge_margin;
   edge.clear = s.region.edge_margin + 0.005;
   ScriptedOperator op(def.steps, def.pad_rate_hz, 0.1, locate, edge);
+  std::unique_ptr<WatchingOperator> watcher;
+  if (def.task) watcher = std::make_unique<WatchingOperator>(*def.task, def.pad_rate_hz, edge);
+  double watcher_done_s = -1;
+  // The errant touch of the hidden conditions: a brief extra contact, not the operator's.
+  touch::TouchFrame from_operator;
+  bool errant_down = false;
+  const auto withErrant = [&](double t) {
+    touch::TouchFrame f = from_operator;
+    const HiddenDraw& h = def.hidden;
+    errant_down = h.errant && t >= h.errant_t_s && t < h.errant_t_s + h.errant_duration_s;
+    if (errant_down) {
+      touch::Touch e;
+      e.uid = std::int64_t{1} << 40;  // after every operator touch in arrival order
+      e.id = 1 << 20;
+      e.source = "errant";
+      e.u = h.errant_u;
+      e.v = h.errant_v;
+      f.touches.push_back(e);
+    }
+    f.t_s = t;
+    return f;
+  };
   std::unique_ptr<touch::ScriptedTrack> track;
   if (def.track) track = std::make_unique<touch::ScriptedTrack>(*def.track);
 
@@ -173,15 +216,35 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (k == n_steps) break;
     // Input: every frame up to now; the control step sees the latest.
     bool fresh = false;
+    recordSeen(t);
+    now_s = t;
+    const auto take = [&](std::vector<OperatorEvent> events) {
+      for (auto& e : events) {
+        if (e.frame) from_operator = *e.frame, fresh = true;
+        if (e.command == "hotkey:reregister") app.reRegister();
+      }
+    };
     if (track) {
       for (auto& f : track->take(t)) latest = f, fresh = true;
+    } else if (watcher) {
+      take(watcher->advance(t, app.region().region, observer.seen(t)));
+      if (watcher->done() && watcher_done_s < 0) watcher_done_s = t;
     } else {
-      for (auto& e : op.advance(t, app.region().region))
-        if (e.frame) latest = *e.frame, fresh = true;
+      take(op.advance(t, app.region().region));
+    }
+    if (!track) {
+      const bool was_down = errant_down;
+      const touch::TouchFrame f = withErrant(t);
+      if (fresh || errant_down != was_down) latest = f, fresh = true;
     }
     app.step(fresh ? &latest : nullptr);
     if (towel) towel->step(m, app.data());
-    if (trace) *trace << app.traceLine() << '\n';
+    if (trace) {
+      std::string line = app.traceLine();
+      // The watching operator's phase, after the app's fields (docs/formats.md).
+      if (watcher) line.insert(line.size() - 1, std::string(",\"operator\":\"") + watcher->phaseName() + "\"");
+      *trace << line << '\n';
+    }
     const auto& ik = app.ik();
     tracker.stall_run_s = ik.stalled ? tracker.stall_run_s + dt : 0.0;
     ++tracker.steps;
@@ -199,6 +262,20 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   RunResult r = finishRun(def, std::move(judged), static_cast<double>(n_steps) * dt, frames, wall0);
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;
   r.stall_fraction = tracker.stallFraction();
+  if (def.hidden_def) {
+    const HiddenDraw& h = def.hidden;
+    r.hidden = {{"mass_scale", h.mass_scale}, {"friction_scale", h.friction_scale}, {"tip_friction", h.tip_friction},
+                {"errant_touch", h.errant ? 1.0 : 0.0}};
+    if (h.errant) {
+      r.hidden["errant_t_s"] = h.errant_t_s;
+      r.hidden["errant_duration_s"] = h.errant_duration_s;
+      r.hidden["errant_u"] = h.errant_u;
+      r.hidden["errant_v"] = h.errant_v;
+    }
+  }
+  if (watcher)
+    r.operator_stats = {{"corrections", watcher->corrections()}, {"reregistrations", watcher->reregistrations()},
+                        {"gave_up", watcher->gaveUp() ? 1.0 : 0.0}, {"done_s", watcher_done_s}};
   return r;
 }
 

@@ -14,9 +14,11 @@ namespace sticky::teleop {
 
 struct RegionSettings {
   // Initial region: centred over the fingertips of the start pose, at table-top height.
+  // Size: the touch screen's active area at 1:1 (thesis §3.3.2: the region's
+  // dimensions "match those of the actual touch screen"): the iPad's 19.7 x 14.8 cm.
   std::array<double, 3> center{0.87, -0.33, 0.66};  // world, m
-  double half_x_m = 0.12;        // a, along world x
-  double half_y_m = 0.09;        // b, along world y (overridden when clamp_to_pad)
+  double half_x_m = 0.0985;      // a, along world x
+  double half_y_m = 0.074;       // b, along world y (overridden when clamp_to_pad)
   bool clamp_to_pad = true;      // b / a = pad height / width (DESIGN.md default)
   double pad_aspect = 4.0 / 3.0; // pad width / height (iPad landscape)
   double target_z_offset_m = 0.0;  // fingertip targets this far above the region plane

@@ -117,6 +117,41 @@ ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
   return ModelPtr(m);
 }
 
-ModelPtr loadScene(const SceneSpec& spec) { return loadModelFromString(composeSceneXml(spec)); }
+void applyPhysicalVariations(mjModel* m, const SceneSpec& spec) {
+  bool changed = false;
+  for (const ObjectPlacement& o : spec.objects) {
+    if (o.mass_scale == 1 && o.friction_scale == 1) continue;
+    const int root = mj_name2id(m, mjOBJ_BODY, o.name.c_str());
+    if (root < 0) throw std::runtime_error("object '" + o.name + "' has no body in the scene");
+    for (int b = root; b < m->nbody; ++b) {  // the object's subtree: bodies after its root
+      int p = b;
+      while (p > 0 && p != root) p = m->body_parentid[p];
+      if (p != root) continue;
+      m->body_mass[b] *= o.mass_scale;
+      for (int i = 0; i < 3; ++i) m->body_inertia[3 * b + i] *= o.mass_scale;
+      for (int g = 0; g < m->ngeom; ++g)
+        if (m->geom_bodyid[g] == b) m->geom_friction[3 * g] *= o.friction_scale;
+    }
+    changed = true;
+  }
+  if (spec.tip_friction) {
+    for (const char* name : {"rh_thdistal", "rh_ffdistal", "rh_mfdistal", "rh_rfdistal", "rh_lfdistal"}) {
+      const int g = mj_name2id(m, mjOBJ_GEOM, name);
+      if (g >= 0) m->geom_friction[3 * g] = *spec.tip_friction;
+    }
+    changed = true;
+  }
+  if (changed) {
+    mjData* d = mj_makeData(m);
+    mj_setConst(m, d);
+    mj_deleteData(d);
+  }
+}
+
+ModelPtr loadScene(const SceneSpec& spec) {
+  ModelPtr m = loadModelFromString(composeSceneXml(spec));
+  applyPhysicalVariations(m.get(), spec);
+  return m;
+}
 
 }  // namespace sticky::teleop

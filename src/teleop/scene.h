@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct ObjectPlacement {
   std::array<double, 4> quat{1, 0, 0, 0};    // world orientation (w x y z)
   bool at_home = true;                       // true: keep the file's home spot, ignore pos/quat
   bool known = false;                        // a known fixture for the IK (ik.h IkWorldSpec)
+  double mass_scale = 1;                     // its bodies' masses and inertias times this
+  double friction_scale = 1;                 // its geoms' sliding friction times this
 };
 
 struct SceneSpec {
@@ -33,7 +36,14 @@ struct SceneSpec {
   bool floor = true;
   std::vector<ObjectPlacement> objects;
   bool objects_known = false;                // every object in the IK's world (IkWorldSpec)
+  std::optional<double> tip_friction;        // the fingertip geoms' sliding friction (rh_tip
+                                             // class; the file's 1.2 when not given)
 };
+
+// Applies the spec's physical variations (mass_scale, friction_scale, tip_friction) to
+// a model compiled from composeSceneXml(spec), and recomputes MuJoCo's derived
+// constants (mj_setConst). The composed XML does not carry them.
+void applyPhysicalVariations(mjModel* m, const SceneSpec& spec);
 
 // The composed scene as one self-contained MJCF string (no includes left).
 // Throws std::runtime_error naming the file when a piece is missing or malformed.

@@ -1,0 +1,425 @@
+#include "scenario/watching_operator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenario/operator_pad.h"
+
+namespace sticky::scenario {
+
+namespace {
+
+// The operator's habits: what a person at the screen does without thinking.
+constexpr double kSettleS = 0.8;        // let fingers come down before judging them
+constexpr double kTiltRad = 18 * M_PI / 180;  // a firm tilt: past the deadzone (eq. 3.7)
+constexpr double kFeltTiltSpeed = 0.05; // m/s the region is felt to rise per second of tilt
+constexpr double kLookS = 0.5;          // after a tilt pulse: look before the next one
+constexpr double kHeightTolM = 0.006;   // grasp height close enough
+constexpr int kMaxPulses = 6;
+constexpr double kProgressWindowS = 2.0;  // a push must gain this much in that time...
+constexpr double kProgressMinM = 0.005;   // ...or the fingers are re-placed
+constexpr double kTurnLimitRad = 35 * M_PI / 180;  // push direction turned this far: re-place
+constexpr double kMisregSettleM = 0.04; // a fingertip this far from its touch's point once
+                                        // the fingers came down: re-register
+constexpr double kMisregM = 0.06;       // later (a push or a squeeze holds tips back), this far...
+constexpr double kMisregS = 0.5;        // ...for this long
+constexpr double kSteerRad = 20 * M_PI / 180;  // a push steers at most this far from where it began
+constexpr double kSlipM = 0.02;         // fingertips rose this much more than the object: slipped
+constexpr double kDropM = 0.02;         // carried object below this rise: dropped
+constexpr double kSetDownM = 0.004;     // lowered object this near its resting height: down
+constexpr double kUprightM = 0.009;     // standing: its origin within this of its resting height
+constexpr double kCloseSpeed = 0.03;    // m/s when closing and opening a pinch
+constexpr double kReleaseWaitS = 1.0;   // after lifting the fingers: look again
+constexpr double kCentredPad = 0.15;    // the object within this of the pad's middle: centred
+
+const char* kOrder[] = {"thumb", "index", "middle", "ring", "little"};
+
+int robotFinger(const std::string& name) {
+  for (int i = 0; i < 5; ++i)
+    if (name == kOrder[i]) return i;
+  return 0;
+}
+
+std::array<double, 2> unit(std::array<double, 2> v) {
+  const double n = std::hypot(v[0], v[1]);
+  return n > 1e-12 ? std::array<double, 2>{v[0] / n, v[1] / n} : std::array<double, 2>{1, 0};
+}
+
+}  // namespace
+
+WatchingOperator::WatchingOperator(const TaskDef& task, double pad_rate_hz, EdgeScrollSettings edge,
+                                   double tilt_alpha)
+    : task_(task), edge_(edge), dt_s_(1.0 / pad_rate_hz), speed_m_s_(task.speed_m_s), tilt_filter_(tilt_alpha),
+      squeeze_m_(task.squeeze_m) {}
+
+const char* WatchingOperator::phaseName() const {
+  static const char* names[] = {"wait", "center", "rise", "place", "settle", "push", "height", "close", "lift",
+                                "carry", "lower", "open", "release", "check", "done"};
+  return names[static_cast<int>(phase_)];
+}
+
+void WatchingOperator::enter(Phase p, double t) {
+  phase_ = p;
+  phase_t0_ = t;
+}
+
+bool WatchingOperator::retry(double t) {
+  ++corrections_;
+  if (++phase_retries_ > task_.retries) {
+    gave_up_ = true;
+    liftAll();
+    tilt_raw_ = 0;
+    enter(Phase::Done, t);
+    return false;
+  }
+  return true;
+}
+
+std::map<std::string, std::array<double, 2>> WatchingOperator::slidePoints(const SeenPose& o, std::array<double, 2> d,
+                                                                           double along) const {
+  std::map<std::string, std::array<double, 2>> out;
+  for (const auto& [name, f] : task_.fingers) {
+    const double x = f[0] + along, y = f[1];
+    out[name] = {o.x + d[0] * x - d[1] * y, o.y + d[1] * x + d[0] * y};
+  }
+  return out;
+}
+
+std::map<std::string, std::array<double, 2>> WatchingOperator::pinchPoints(const SeenPose& o, double out_m) const {
+  std::map<std::string, std::array<double, 2>> out;
+  for (const auto& [name, f] : task_.fingers) {
+    const auto n = unit(f);
+    out[name] = {o.x + f[0] + out_m * n[0], o.y + f[1] + out_m * n[1]};
+  }
+  return out;
+}
+
+double WatchingOperator::tipHeight(const Observation& seen) const {
+  double z = 0;
+  for (const auto& [name, f] : task_.fingers) z += seen.tips[static_cast<size_t>(robotFinger(name))][2];
+  return z / static_cast<double>(task_.fingers.size());
+}
+
+bool WatchingOperator::misregistered(const touch::Region& region, const Observation& seen, double limit_m) const {
+  for (const auto& [name, f] : fingers_) {
+    const auto w = touch::padToWorld(region, f.u, f.v);
+    const auto& tip = seen.tips[static_cast<size_t>(f.robot)];
+    if (std::sqrt((tip[0] - w[0]) * (tip[0] - w[0]) + (tip[1] - w[1]) * (tip[1] - w[1]) +
+                  (tip[2] - w[2]) * (tip[2] - w[2])) > limit_m)
+      return true;
+  }
+  return false;
+}
+
+void WatchingOperator::pressAll(const std::map<std::string, std::array<double, 2>>& world,
+                                const touch::Region& region) {
+  for (const char* name : kOrder) {  // registration order: thumb first
+    auto it = world.find(name);
+    if (it == world.end()) continue;
+    Finger& f = fingers_[name];
+    if (f.uid == 0) {
+      f.uid = next_uid_++;
+      f.id = next_id_++;
+      f.robot = robotFinger(name);
+      const auto p = touch::worldToPad(region, it->second[0], it->second[1]);
+      f.u = std::clamp(p[0], 0.0, 1.0);
+      f.v = std::clamp(p[1], 0.0, 1.0);
+    }
+    f.target = it->second;
+  }
+}
+
+// Each finger steps toward its world target at the current speed; the fingers move
+// together, by the largest common fraction that keeps every one inside the hold line.
+void WatchingOperator::moveFingers(const touch::Region& region) {
+  std::map<std::string, std::array<double, 2>> from, to;
+  double k = 1;
+  for (auto& [name, f] : fingers_) {
+    const auto w = touch::padToWorld(region, f.u, f.v);
+    const double dx = f.target[0] - w[0], dy = f.target[1] - w[1], dist = std::hypot(dx, dy);
+    const double step = dist > 0 ? std::min(1.0, speed_m_s_ * dt_s_ / dist) : 0.0;
+    from[name] = {f.u, f.v};
+    to[name] = touch::worldToPad(region, w[0] + dx * step, w[1] + dy * step);
+    if (edge_.enabled) k = std::min(k, fractionInside(from[name], to[name], edge_.hold));
+  }
+  for (auto& [name, f] : fingers_) {
+    const auto& a = from[name];
+    const auto& b = to[name];
+    const double u = std::clamp(a[0] + k * (b[0] - a[0]), 0.0, 1.0), v = std::clamp(a[1] + k * (b[1] - a[1]), 0.0, 1.0);
+    f.du = (u - f.u) / dt_s_;
+    f.dv = (v - f.v) / dt_s_;
+    f.u = u;
+    f.v = v;
+  }
+}
+
+void WatchingOperator::decide(double t, const touch::Region& region, const Observation& seen,
+                              std::vector<OperatorEvent>& out) {
+  if (seen.t_s < 0 || phase_ == Phase::Done) return;
+  const auto it = seen.objects.find(task_.object);
+  if (it == seen.objects.end()) return;
+  const SeenPose& o = it->second;
+  const bool fresh = seen.t_s != seen_t_;
+  seen_t_ = seen.t_s;
+  const std::array<double, 2> to_goal{task_.goal[0] - o.x, task_.goal[1] - o.y};
+  const double remaining = std::hypot(to_goal[0], to_goal[1]);
+  const bool slide = task_.kind == "slide";
+
+  // A finger not where its touch puts it (an errant touch took its place in the
+  // registration): press the re-register hot-key, then give the hand time.
+  const bool settled_check = phase_ == Phase::Settle && t - phase_t0_ >= kSettleS;
+  if (!fingers_.empty() && phase_ != Phase::Place && phase_ != Phase::Settle && t > reregister_wait_ && fresh) {
+    if (misregistered(region, seen, kMisregM)) {
+      if (misreg_since_ < 0) misreg_since_ = t;
+      if (t - misreg_since_ >= kMisregS) {
+        out.push_back({t, std::nullopt, "hotkey:reregister", true});
+        ++reregistrations_;
+        misreg_since_ = -1;
+        reregister_wait_ = t + 1.5;
+      }
+    } else {
+      misreg_since_ = -1;
+    }
+  }
+
+  switch (phase_) {
+    case Phase::Wait:
+      rest_z_ = o.z;
+      enter(Phase::Center, t);
+      break;
+    case Phase::Center: {
+      // Bring the object near the pad's middle first, by edge scrolling with one finger
+      // (§3.5.3), so every finger's touch-down point is on the pad. The finger moves in
+      // the region's plane: the scene's region starts above the object.
+      const auto p = touch::worldToPad(region, o.x, o.y);
+      const double du = p[0] - 0.5, dv = p[1] - 0.5;
+      const bool centred = std::abs(du) < kCentredPad && std::abs(dv) < kCentredPad;
+      if (fingers_.empty()) {
+        if (centred) {
+          enter(Phase::Place, t);
+          break;
+        }
+        if (!retry(t)) break;
+        // Down where the thumb is seen (the first touch drives the thumb, §3.3.1), so
+        // it rises straight to the region's plane instead of sweeping across the scene.
+        pressAll({{"thumb", {seen.tips[0][0], seen.tips[0][1]}}}, region);
+        center_dir_ = unit({du, dv});
+        speed_m_s_ = task_.speed_m_s;
+        break;
+      }
+      // Drag toward the edge the object lies beyond (the fingers stop at the hold line
+      // and dwell there while the region scrolls); lift once it is centred.
+      if (centred && fresh) {
+        liftAll();
+        phase_retries_ = 0;
+        enter(Phase::Place, t);
+        break;
+      }
+      Finger& f = fingers_.begin()->second;
+      const auto far = touch::padToWorld(region, 0.5 + center_dir_[0], 0.5 + center_dir_[1]);
+      f.target = {far[0], far[1]};
+      break;
+    }
+    case Phase::Place:
+      speed_m_s_ = task_.speed_m_s;
+      if (slide) {
+        push_dir_ = unit(to_goal);
+        pressAll(slidePoints(o, push_dir_, -task_.approach_m), region);
+      } else {
+        pressAll(pinchPoints(o, task_.open_m), region);
+      }
+      enter(Phase::Settle, t);
+      break;
+    case Phase::Settle:
+      if (!slide && fresh) pressAll(pinchPoints(o, task_.open_m), region);
+      if (!settled_check || !fresh) break;
+      if (misregistered(region, seen, kMisregSettleM) && t > reregister_wait_) {
+        out.push_back({t, std::nullopt, "hotkey:reregister", true});
+        ++reregistrations_;
+        reregister_wait_ = t + kSettleS;
+        phase_t0_ = t;  // settle again
+        break;
+      }
+      pulses_ = 0;
+      pulse_end_s_ = -1;
+      enter(Phase::Height, t);
+      break;
+    case Phase::Push: {
+      if (!fresh) break;
+      const auto want = unit(to_goal);
+      const double cross = push_dir_[0] * want[1] - push_dir_[1] * want[0];
+      const double turned = std::atan2(cross, push_dir_[0] * want[0] + push_dir_[1] * want[1]);
+      if (remaining <= task_.stop_m || std::abs(turned) > kTurnLimitRad) {
+        enter(Phase::Release, t);
+        break;
+      }
+      // Steer toward the goal, but keep the hand's line of fingers near where it began.
+      const double a = std::clamp(turned, -kSteerRad, kSteerRad);
+      const std::array<double, 2> d{push_dir_[0] * std::cos(a) - push_dir_[1] * std::sin(a),
+                                    push_dir_[0] * std::sin(a) + push_dir_[1] * std::cos(a)};
+      speed_m_s_ = std::min(task_.speed_m_s, std::max(0.01, 2.0 * remaining));
+      pressAll(slidePoints(o, d, std::min(task_.lead_m, remaining)), region);
+      if (t - progress_t_ > kProgressWindowS) {
+        if (progress_ref_ - remaining < kProgressMinM) {
+          enter(Phase::Release, t);
+          break;
+        }
+        progress_ref_ = remaining;
+        progress_t_ = t;
+      }
+      break;
+    }
+    case Phase::Height: {  // tilt pulses until the fingertips are at the grasp (push) height
+      if (fresh) pressAll(slide ? slidePoints(o, push_dir_, -task_.approach_m) : pinchPoints(o, task_.open_m), region);
+      if (t < pulse_end_s_) break;
+      tilt_raw_ = 0;
+      if (t < pulse_end_s_ + kLookS || !fresh) break;
+      const double dz = task_.table_z_m + task_.grasp_z_m - tipHeight(seen);
+      // Fingertips resting on the table are as low as they get (the region stops at
+      // the table top, control_region.h z_min).
+      const bool floor = dz < 0 && tipHeight(seen) < task_.table_z_m + 0.012;
+      if (std::abs(dz) <= kHeightTolM || floor || pulses_ >= kMaxPulses) {
+        if (slide) {
+          progress_ref_ = remaining;
+          progress_t_ = t + task_.approach_m / task_.speed_m_s;  // the fingers first reach the object
+          phase_retries_ = 0;
+          enter(Phase::Push, t);
+          break;
+        }
+        enter(Phase::Close, t);
+        pressAll(pinchPoints(o, -squeeze_m_), region);
+        speed_m_s_ = kCloseSpeed;
+        break;
+      }
+      tilt_raw_ = dz > 0 ? kTiltRad : -kTiltRad;
+      pulse_end_s_ = t + std::max(0.08, std::abs(dz) / kFeltTiltSpeed);
+      ++pulses_;
+      break;
+    }
+    case Phase::Close:
+      if (t - phase_t0_ < (task_.open_m + squeeze_m_) / kCloseSpeed + 0.4 || !fresh) break;
+      grip_tip_z_ = tipHeight(seen);
+      grip_obj_z_ = o.z;
+      tilt_raw_ = kTiltRad;
+      enter(Phase::Lift, t);
+      break;
+    case Phase::Lift: {
+      if (!fresh) break;
+      const double rise_o = o.z - grip_obj_z_, rise_t = tipHeight(seen) - grip_tip_z_;
+      if (rise_o >= task_.lift_m) {
+        tilt_raw_ = 0;
+        near_since_ = -1;
+        speed_m_s_ = task_.speed_m_s;
+        phase_retries_ = 0;
+        enter(Phase::Carry, t);
+      } else if (rise_t - rise_o > kSlipM || t - phase_t0_ > 5.0) {  // slipped: open, lower, grip deeper
+        tilt_raw_ = 0;
+        if (!retry(t)) break;
+        squeeze_m_ += task_.squeeze_step_m;
+        speed_m_s_ = kCloseSpeed;
+        pressAll(pinchPoints(o, task_.open_m), region);
+        pulses_ = 0;
+        pulse_end_s_ = t + 0.6;  // let the fingers open before judging the height
+        enter(Phase::Height, t);
+      }
+      break;
+    }
+    case Phase::Carry: {
+      if (!fresh) break;
+      if (o.z - rest_z_ < kDropM) {  // dropped: let go and start again where it lies
+        enter(Phase::Release, t);
+        break;
+      }
+      if (remaining <= task_.stop_m) {
+        if (near_since_ < 0) near_since_ = t;
+        if (t - near_since_ >= 0.3) {
+          tilt_raw_ = -kTiltRad;
+          lower_last_z_ = o.z;
+          enter(Phase::Lower, t);
+          break;
+        }
+      } else {
+        near_since_ = -1;
+      }
+      speed_m_s_ = std::min(task_.speed_m_s, std::max(0.01, 1.5 * remaining));
+      std::map<std::string, std::array<double, 2>> targets;
+      for (const auto& [name, f] : fingers_) {
+        const auto w = touch::padToWorld(region, f.u, f.v);
+        targets[name] = {w[0] + to_goal[0], w[1] + to_goal[1]};
+      }
+      pressAll(targets, region);
+      break;
+    }
+    case Phase::Lower: {
+      if (!fresh) break;
+      // Down when near its resting height, or when it stops sinking near it (it stands
+      // on the table, perhaps leaning on a finger).
+      const bool stopped = lower_last_z_ - o.z < 0.0005 && o.z - rest_z_ < kUprightM;
+      lower_last_z_ = o.z;
+      if (o.z - rest_z_ <= kSetDownM || stopped || t - phase_t0_ > 4.0) {
+        tilt_raw_ = 0;
+        speed_m_s_ = kCloseSpeed;
+        pressAll(pinchPoints(o, task_.open_m), region);
+        enter(Phase::Open, t);
+      }
+      break;
+    }
+    case Phase::Open:
+      if (t - phase_t0_ >= (task_.open_m + squeeze_m_) / kCloseSpeed + 0.2) enter(Phase::Release, t);
+      break;
+    case Phase::Release:
+      liftAll();
+      tilt_raw_ = 0;
+      enter(Phase::Check, t);
+      break;
+    case Phase::Check: {
+      if (t - phase_t0_ < kReleaseWaitS || !fresh) break;
+      const bool upright = slide || std::abs(o.z - rest_z_) < kUprightM;
+      if (remaining <= task_.done_m && upright) {
+        enter(Phase::Done, t);
+        break;
+      }
+      if (!retry(t)) break;
+      // Start again from above: a region near the table would bring the fingers down
+      // sideways into the object.
+      if (!slide && region.center[2] < task_.table_z_m + task_.clear_z_m) {
+        tilt_raw_ = kTiltRad;
+        enter(Phase::Rise, t);
+      } else {
+        enter(Phase::Place, t);
+      }
+      break;
+    }
+    case Phase::Rise:
+      if (region.center[2] >= task_.table_z_m + task_.clear_z_m || t - phase_t0_ > 4.0) {
+        tilt_raw_ = 0;
+        enter(Phase::Place, t + 0.3);
+      }
+      break;
+    case Phase::Done:
+      break;
+  }
+}
+
+touch::TouchFrame WatchingOperator::snapshot(double t) const {
+  std::vector<PadFinger> fingers;
+  for (const auto& [name, f] : fingers_) fingers.push_back({f.uid, f.id, f.u, f.v, f.du, f.dv});
+  return operatorFrame(t, fingers, tilt_);
+}
+
+std::vector<OperatorEvent> WatchingOperator::advance(double t_s, const touch::Region& region,
+                                                     const Observation& seen) {
+  std::vector<OperatorEvent> out;
+  for (;;) {
+    const double t = static_cast<double>(sample_) * dt_s_;
+    if (t > t_s + 1e-12) break;
+    ++sample_;
+    decide(t, region, seen, out);
+    moveFingers(region);
+    tilt_ = tilt_filter_.update(tilt_raw_);
+    pushIfChanged(out, last_, snapshot(t));
+  }
+  return out;
+}
+
+}  // namespace sticky::scenario

@@ -1,0 +1,228 @@
+// Issue 12's parts: hidden conditions drawn from the seed and applied to the model,
+// the observation channel's rate and delay, the reader's rules (the operator is not
+// told the hidden start; a teleop region is the pad's unless a reason is given), and
+// the watching operator's re-registration when a finger is not where its touch is.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "scenario/app_setup.h"
+#include "scenario/observer.h"
+#include "scenario/scenario_file.h"
+#include "scenario/watching_operator.h"
+#include "teleop/teleop_app.h"
+#include "touch/input_error.h"
+
+using namespace sticky;
+using namespace sticky::scenario;
+
+namespace {
+std::string tempName() { return "test_watching_tmp." + std::to_string(getpid()) + ".yaml"; }
+
+std::string writeTemp(const std::string& text) {
+  const std::string name = tempName();
+  std::ofstream(name) << text;
+  return name;
+}
+
+// A pick-and-place with hidden conditions; `extra` is spliced in at the top level.
+std::string hiddenTask(const std::string& extra = "", const std::string& operator_block = "") {
+  return R"(name: hidden_test
+app: teleop
+time_limit: 5
+random:
+  r: [0, 1]
+hidden:
+  object: pill_bottle
+  start: [0.93, -0.29]
+  goal_distance: 0.4
+  goal_heading_deg: [-180, 180]
+  reach: {x: [0.75, 1.10], y: [-0.75, -0.05]}
+scene:
+  robot: true
+  table: true
+  objects:
+    - {name: pill_bottle, pos: [$start_x, $start_y, 0.66], yaw_deg: $start_yaw_deg}
+  region: {center: [0.92, -0.30, 0.78]}
+)" + (operator_block.empty() ? std::string(R"(task:
+  kind: pick_place
+  object: pill_bottle
+  goal: [$goal_x, $goal_y]
+  fingers: {thumb: [0, 0.028], index: [0, -0.028]}
+)")
+                             : operator_block) +
+         R"(success:
+  - {measure: object_goal_distance, object: pill_bottle, goal: [$goal_x, $goal_y], max: 0.04}
+)" + extra;
+}
+
+std::string loadError(const std::string& text) {
+  const auto path = writeTemp(text);
+  std::string what;
+  try {
+    loadScenario(path);
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  std::remove(path.c_str());
+  return what;
+}
+}  // namespace
+
+TEST_CASE("hidden conditions: drawn from the seed within their ranges, goal at the distance and in reach", "[scenario]") {
+  const auto path = writeTemp(hiddenTask());
+  int errant = 0;
+  for (long s = 0; s < 200; ++s) {
+    const ScenarioDef d = loadScenario(path, s);
+    const auto& v = d.values;
+    CHECK(std::abs(v.at("start_x") - 0.93) <= 0.02);
+    CHECK(std::abs(v.at("start_y") + 0.29) <= 0.02);
+    CHECK(std::abs(v.at("start_yaw_deg")) <= 20);
+    CHECK(std::hypot(v.at("goal_x") - v.at("start_x"), v.at("goal_y") - v.at("start_y")) == Approx(0.4));
+    CHECK(v.at("goal_x") >= 0.75);
+    CHECK(v.at("goal_x") <= 1.10);
+    CHECK(v.at("goal_y") >= -0.75);
+    CHECK(v.at("goal_y") <= -0.05);
+    CHECK(d.hidden.mass_scale >= 0.7);
+    CHECK(d.hidden.mass_scale <= 1.4);
+    CHECK(d.hidden.friction_scale >= 0.7);
+    CHECK(d.hidden.friction_scale <= 1.3);
+    CHECK(d.hidden.tip_friction >= 0.8);
+    CHECK(d.hidden.tip_friction <= 1.2);
+    errant += d.hidden.errant ? 1 : 0;
+    // The scene and the operator's goal use the drawn values.
+    CHECK(d.scene.objects[0].pos[0] == v.at("start_x"));
+    CHECK(d.task->goal[0] == v.at("goal_x"));
+  }
+  // One seed in five on average: 40 of 200 expected (binomial sd 5.7).
+  CHECK(errant >= 20);
+  CHECK(errant <= 60);
+  // Reproducible; different seeds differ; the file's own random: draws are untouched
+  // by the hidden block (their own stream).
+  const ScenarioDef a = loadScenario(path, 3), b = loadScenario(path, 3), c = loadScenario(path, 4);
+  CHECK(a.values == b.values);
+  CHECK(a.values.at("goal_x") != c.values.at("goal_x"));
+  std::string text = hiddenTask();
+  const auto h0 = text.find("hidden:"), h1 = text.find("scene:");
+  std::string plain = text.substr(0, h0) + text.substr(h1);
+  for (const char* k : {"$start_x", "$start_y", "$start_yaw_deg"}) plain.replace(plain.find(k), std::string(k).size(), "0");
+  for (const char* k : {"$goal_x", "$goal_y", "$goal_x", "$goal_y"}) plain.replace(plain.find(k), std::string(k).size(), "0");
+  const auto plain_path = writeTemp(plain);
+  CHECK(loadScenario(plain_path, 3).values.at("r") == a.values.at("r"));
+  std::remove(plain_path.c_str());
+  std::remove(path.c_str());
+}
+
+TEST_CASE("hidden conditions: the operator is not told the start; regions are the pad's unless a reason is given",
+          "[scenario]") {
+  const std::string told = loadError(hiddenTask("", R"(operator:
+  - down: {thumb: [$start_x, $start_y]}
+  - up: [thumb]
+)"));
+  CHECK(told.find("not told the hidden start") != std::string::npos);
+  CHECK(told.find("operator[0].down.thumb") != std::string::npos);
+  std::string wide = hiddenTask();
+  wide.replace(wide.find("region: {center: [0.92, -0.30, 0.78]}"), 37, "region: {center: [0.92, -0.30, 0.78], half: [0.3, 0.3]}");
+  const std::string unclamped = loadError(wide);
+  CHECK(unclamped.find("give half_reason") != std::string::npos);
+  std::string fingers = hiddenTask();
+  fingers.replace(fingers.find("{thumb: [0, 0.028], index"), 25, "{middle: [0, 0.028], index");
+  CHECK(loadError(fingers).find("name the first 2") != std::string::npos);
+  const std::string far = loadError(hiddenTask() + "");
+  CHECK(far.empty());
+}
+
+TEST_CASE("hidden conditions: the object's mass and friction and the fingertips' friction reach the model",
+          "[scenario]") {
+  const auto path = writeTemp(hiddenTask());
+  const ScenarioDef d = loadScenario(path, 5);
+  std::remove(path.c_str());
+  teleop::TeleopSettings plain = teleopSettings(d);
+  for (auto& o : plain.scene.objects) o.mass_scale = 1, o.friction_scale = 1;
+  plain.scene.tip_friction.reset();
+  const teleop::TeleopApp varied(teleopSettings(d)), base(plain);
+  const mjModel* m = varied.model();
+  const mjModel* m0 = base.model();
+  const int body = mj_name2id(m, mjOBJ_BODY, "pill_bottle");
+  REQUIRE(body > 0);
+  CHECK(m->body_mass[body] == Approx(m0->body_mass[body] * d.hidden.mass_scale));
+  CHECK(m->body_subtreemass[body] == Approx(m0->body_subtreemass[body] * d.hidden.mass_scale));
+  const int g = mj_name2id(m, mjOBJ_GEOM, "pill_bottle");
+  CHECK(m->geom_friction[3 * g] == Approx(m0->geom_friction[3 * g] * d.hidden.friction_scale));
+  const int tip = mj_name2id(m, mjOBJ_GEOM, "rh_ffdistal");
+  CHECK(m->geom_friction[3 * tip] == Approx(d.hidden.tip_friction));
+  CHECK(m0->geom_friction[3 * tip] == Approx(1.2));  // the file's value without hidden conditions
+}
+
+TEST_CASE("observer: poses are seen at the person's rate and after the person's delay", "[scenario]") {
+  ObserveSettings s;
+  s.rate_hz = 10;
+  s.delay_s = 0.15;
+  Observer obs(s);
+  std::vector<double> seen_times;
+  for (int k = 0; k <= 100; ++k) {  // 2 s of 50 Hz control steps
+    const double t = k * 0.02;
+    if (obs.due(t)) {
+      Observation o;
+      o.t_s = t;
+      o.objects["thing"] = {t, 0, 0, 0};  // x records when it was true
+      obs.record(o);
+    }
+    const Observation& o = obs.seen(t);
+    if (o.t_s < 0) {
+      CHECK(t < 0.15 - 1e-9);
+      continue;
+    }
+    CHECK(t - o.t_s >= 0.15 - 1e-9);       // never sooner than the delay
+    CHECK(t - o.t_s < 0.15 + 0.1 + 1e-9);  // and never staler than delay + one period
+    CHECK(o.objects.at("thing").x == o.t_s);
+    if (seen_times.empty() || seen_times.back() != o.t_s) seen_times.push_back(o.t_s);
+  }
+  REQUIRE(seen_times.size() >= 10);
+  for (size_t i = 1; i < seen_times.size(); ++i) CHECK(seen_times[i] - seen_times[i - 1] == Approx(0.1).margin(0.021));
+}
+
+TEST_CASE("watching operator: a finger not where its touch puts it is re-registered, once it has come down",
+          "[scenario]") {
+  TaskDef task;
+  task.kind = "pick_place";
+  task.object = "thing";
+  task.goal = {0.3, 0};
+  task.fingers = {{"thumb", {0, 0.03}}, {"index", {0, -0.03}}};
+  EdgeScrollSettings edge;
+  edge.enabled = true;
+  edge.hold = 0.015;
+  edge.clear = 0.035;
+  touch::Region region;
+  region.center = {0, 0, 0.7};
+  region.half_x = 0.0985;
+  region.half_y = 0.074;
+  auto observe = [&](double t, bool swapped) {  // the object at the origin; tips where the touches are (or swapped)
+    Observation o;
+    o.t_s = t;
+    o.objects["thing"] = {0, 0, 0.66, 0};
+    const double open = 0.03 + task.open_m;
+    o.tips[0] = {0, swapped ? -open : open, 0.7};
+    o.tips[1] = {0, swapped ? open : -open, 0.7};
+    return o;
+  };
+  for (bool start_swapped : {false, true}) {
+    WatchingOperator op(task, 60, edge);
+    int reregister = 0;
+    bool pressed = false, swapped = start_swapped;
+    for (int k = 0; k < 150; ++k) {  // 3 s
+      const double t = k * 0.02;
+      for (const auto& e : op.advance(t, region, observe(t, swapped))) {
+        if (e.command == "hotkey:reregister") ++reregister, swapped = false;  // the app assigns afresh
+        pressed = pressed || (e.frame && e.frame->touches.size() == 2);
+      }
+    }
+    CHECK(pressed);
+    CHECK(reregister == (start_swapped ? 1 : 0));
+    CHECK(op.reregistrations() == reregister);
+  }
+}
