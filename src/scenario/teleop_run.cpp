@@ -209,11 +209,16 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const double dt = s.ik.dt_s;
   const long n_steps = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
   Progress progress(opt.progress, def.name);
-  for (long k = 0; k <= n_steps; ++k) {
+  // A watching operator's task ends a second after the operator is done (let go and
+  // checked, or out of retries): the results' sim_time_s is then the task's time.
+  constexpr double kAfterDoneS = 1.0;
+  long end_k = n_steps;
+  for (long k = 0; k <= end_k; ++k) {
     const double t = static_cast<double>(k) * dt;
+    if (watcher_done_s >= 0 && t >= watcher_done_s + kAfterDoneS) end_k = k;
     eval.sample(t, measure);
     if (video && video->due(t)) video->frame(app.data(), overlayNow());
-    if (k == n_steps) break;
+    if (k == end_k) break;
     // Input: every frame up to now; the control step sees the latest.
     bool fresh = false;
     recordSeen(t);
@@ -259,7 +264,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   if (video) video->hold(app.data(), withVerdict(overlayNow(), def.name, judged), kVerdictHoldS);
   if (trace) io::closeOutput(*trace, opt.trace_path);
   const int frames = video ? video->close() : 0;
-  RunResult r = finishRun(def, std::move(judged), static_cast<double>(n_steps) * dt, frames, wall0);
+  RunResult r = finishRun(def, std::move(judged), static_cast<double>(end_k) * dt, frames, wall0);
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;
   r.stall_fraction = tracker.stallFraction();
   if (def.hidden_def) {

@@ -18,7 +18,8 @@ constexpr double kHeightTolM = 0.006;   // grasp height close enough
 constexpr int kMaxPulses = 6;
 constexpr double kProgressWindowS = 2.0;  // a push must gain this much in that time...
 constexpr double kProgressMinM = 0.005;   // ...or the fingers are re-placed
-constexpr double kTurnLimitRad = 35 * M_PI / 180;  // push direction turned this far: re-place
+constexpr double kTurnLimitRad = 35 * M_PI / 180;  // push direction turned this far: re-place...
+constexpr double kTurnCheckM = 0.06;                // ...while the goal is farther than this
 constexpr double kMisregSettleM = 0.04; // a fingertip this far from its touch's point once
                                         // the fingers came down: re-register
 constexpr double kMisregM = 0.06;       // later (a push or a squeeze holds tips back), this far...
@@ -30,7 +31,8 @@ constexpr double kSetDownM = 0.004;     // lowered object this near its resting 
 constexpr double kUprightM = 0.009;     // standing: its origin within this of its resting height
 constexpr double kCloseSpeed = 0.03;    // m/s when closing and opening a pinch
 constexpr double kReleaseWaitS = 1.0;   // after lifting the fingers: look again
-constexpr double kCentredPad = 0.15;    // the object within this of the pad's middle: centred
+constexpr double kCenterTimeoutS = 8.0; // longest centring scroll (0.8 m at the app's 0.1 m/s)
+constexpr double kOnPadMargin = 0.05;   // touch-down points this far inside the pad's edges: on the pad
 
 const char* kOrder[] = {"thumb", "index", "middle", "ring", "little"};
 
@@ -54,7 +56,7 @@ WatchingOperator::WatchingOperator(const TaskDef& task, double pad_rate_hz, Edge
 
 const char* WatchingOperator::phaseName() const {
   static const char* names[] = {"wait", "center", "rise", "place", "settle", "push", "height", "close", "lift",
-                                "carry", "lower", "open", "release", "check", "done"};
+                                "carry", "lower", "open", "withdraw", "release", "check", "done"};
   return names[static_cast<int>(phase_)];
 }
 
@@ -188,28 +190,41 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       enter(Phase::Center, t);
       break;
     case Phase::Center: {
-      // Bring the object near the pad's middle first, by edge scrolling with one finger
-      // (§3.5.3), so every finger's touch-down point is on the pad. The finger moves in
+      // Bring the work onto the pad first, by edge scrolling with one finger (§3.5.3):
+      // scroll toward the middle of the box round the object and the fingers' touch-down
+      // points until every one of those lies well inside the pad. The finger moves in
       // the region's plane: the scene's region starts above the object.
-      const auto p = touch::worldToPad(region, o.x, o.y);
-      const double du = p[0] - 0.5, dv = p[1] - 0.5;
-      const bool centred = std::abs(du) < kCentredPad && std::abs(dv) < kCentredPad;
+      auto down = slide ? slidePoints(o, unit(to_goal), -task_.approach_m) : pinchPoints(o, task_.open_m);
+      down["__object"] = {o.x, o.y};
+      std::array<double, 2> lo{1e9, 1e9}, hi{-1e9, -1e9};
+      bool centred = true;
+      for (const auto& [name, w] : down) {
+        const auto q = touch::worldToPad(region, w[0], w[1]);
+        centred = centred && insideBy(q, kOnPadMargin);
+        for (size_t i = 0; i < 2; ++i) lo[i] = std::min(lo[i], q[i]), hi[i] = std::max(hi[i], q[i]);
+      }
+      const double du = 0.5 * (lo[0] + hi[0]) - 0.5, dv = 0.5 * (lo[1] + hi[1]) - 0.5;
       if (fingers_.empty()) {
         if (centred) {
           enter(Phase::Place, t);
           break;
         }
         if (!retry(t)) break;
-        // Down where the thumb is seen (the first touch drives the thumb, §3.3.1), so
-        // it rises straight to the region's plane instead of sweeping across the scene.
-        pressAll({{"thumb", {seen.tips[0][0], seen.tips[0][1]}}}, region);
+        // Down near where the thumb is seen (the first touch drives the thumb, §3.3.1),
+        // so it rises to the region's plane instead of sweeping across the scene; but
+        // well inside the pad, so that only the drag reaches the edge margin.
+        const auto q = touch::worldToPad(region, seen.tips[0][0], seen.tips[0][1]);
+        const auto at = touch::padToWorld(region, std::clamp(q[0], 0.25, 0.75), std::clamp(q[1], 0.25, 0.75));
+        pressAll({{"thumb", {at[0], at[1]}}}, region);
         center_dir_ = unit({du, dv});
         speed_m_s_ = task_.speed_m_s;
         break;
       }
-      // Drag toward the edge the object lies beyond (the fingers stop at the hold line
-      // and dwell there while the region scrolls); lift once it is centred.
-      if (centred && fresh) {
+      // Drag toward the edge the work lies beyond (the finger stops at the hold line and
+      // dwells there while the region scrolls); lift once it is on the pad.
+      // Also stop once the work's middle has passed the pad's (the box may not fit).
+      const bool passed = du * center_dir_[0] + dv * center_dir_[1] <= 0;
+      if (((centred || passed) && fresh) || t - phase_t0_ > kCenterTimeoutS) {
         liftAll();
         phase_retries_ = 0;
         enter(Phase::Place, t);
@@ -249,7 +264,9 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       const auto want = unit(to_goal);
       const double cross = push_dir_[0] * want[1] - push_dir_[1] * want[0];
       const double turned = std::atan2(cross, push_dir_[0] * want[0] + push_dir_[1] * want[1]);
-      if (remaining <= task_.stop_m || std::abs(turned) > kTurnLimitRad) {
+      // Near the goal a small sideways offset is a large angle: only far from it does a
+      // turned direction mean the object got away from the fingers.
+      if (remaining <= task_.stop_m || (std::abs(turned) > kTurnLimitRad && remaining > kTurnCheckM)) {
         enter(Phase::Release, t);
         break;
       }
@@ -359,13 +376,30 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       if (o.z - rest_z_ <= kSetDownM || stopped || t - phase_t0_ > 4.0) {
         tilt_raw_ = 0;
         speed_m_s_ = kCloseSpeed;
-        pressAll(pinchPoints(o, task_.open_m), region);
+        // Open each finger straight out from where it is, along its side of the pinch:
+        // the object may sit off its centre in the grip, and opening about its centre
+        // would sweep it.
+        std::map<std::string, std::array<double, 2>> targets;
+        for (const auto& [name, f] : fingers_) {
+          const auto w = touch::padToWorld(region, f.u, f.v);
+          const auto n = unit(task_.fingers.at(name));
+          const double out_m = task_.open_m + squeeze_m_;
+          targets[name] = {w[0] + out_m * n[0], w[1] + out_m * n[1]};
+        }
+        pressAll(targets, region);
         enter(Phase::Open, t);
       }
       break;
     }
-    case Phase::Open:
-      if (t - phase_t0_ >= (task_.open_m + squeeze_m_) / kCloseSpeed + 0.2) enter(Phase::Release, t);
+    case Phase::Open:  // then up and away before letting go: lifted touches curl the
+                       // fingers to their rest posture, which would sweep the object
+      if (t - phase_t0_ >= (task_.open_m + squeeze_m_) / kCloseSpeed + 0.2) {
+        tilt_raw_ = kTiltRad;
+        enter(Phase::Withdraw, t);
+      }
+      break;
+    case Phase::Withdraw:
+      if (region.center[2] >= task_.table_z_m + task_.clear_z_m || t - phase_t0_ > 4.0) enter(Phase::Release, t);
       break;
     case Phase::Release:
       liftAll();
@@ -382,7 +416,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       if (!retry(t)) break;
       // Start again from above: a region near the table would bring the fingers down
       // sideways into the object.
-      if (!slide && region.center[2] < task_.table_z_m + task_.clear_z_m) {
+      if (region.center[2] < task_.table_z_m + task_.clear_z_m) {
         tilt_raw_ = kTiltRad;
         enter(Phase::Rise, t);
       } else {

@@ -40,7 +40,7 @@ class WatchingOperator {
   int reregistrations() const { return reregistrations_; }
 
  private:
-  enum class Phase { Wait, Center, Rise, Place, Settle, Push, Height, Close, Lift, Carry, Lower, Open, Release, Check, Done };
+  enum class Phase { Wait, Center, Rise, Place, Settle, Push, Height, Close, Lift, Carry, Lower, Open, Withdraw, Release, Check, Done };
   struct Finger {
     std::int64_t uid = 0;
     std::int32_t id = 0;

@@ -16,3 +16,21 @@ foreach(f ${STICKY_SCENARIO_FILES})
   add_test(NAME "scenario: ${rel}" COMMAND sticky run ${f} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties("scenario: ${rel}" PROPERTIES TIMEOUT 600 LABELS scenario)
 endforeach()
+
+# The nightly evaluation (issue 12): every scenario with hidden conditions over seeds
+# 100..199, the seeds no one tunes on, through `sticky sweep`; it fails below 90%
+# success. Not in CI (100 runs a task): configure with -DSTICKY_NIGHTLY=ON, then
+# `ctest -L nightly`.
+option(STICKY_NIGHTLY "register the nightly evaluation sweeps (ctest -L nightly)" OFF)
+if(STICKY_NIGHTLY)
+  foreach(f ${STICKY_SCENARIO_FILES})
+    file(STRINGS ${f} hidden_lines REGEX "^hidden:")
+    if(hidden_lines)
+      file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/scenarios ${f})
+      add_test(NAME "nightly: ${rel} seeds 100..199"
+               COMMAND sticky sweep ${f} --seeds 100..199 --min-success 0.9 --results-dir nightly/${rel}
+               WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+      set_tests_properties("nightly: ${rel} seeds 100..199" PROPERTIES TIMEOUT 7200 LABELS nightly)
+    endif()
+  endforeach()
+endif()

@@ -9,8 +9,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "scenario/app_setup.h"
+#include "scenario/run.h"
 #include "scenario/observer.h"
 #include "scenario/scenario_file.h"
 #include "scenario/watching_operator.h"
@@ -225,4 +229,85 @@ TEST_CASE("watching operator: a finger not where its touch puts it is re-registe
     CHECK(reregister == (start_swapped ? 1 : 0));
     CHECK(op.reregistrations() == reregister);
   }
+}
+
+namespace {
+std::string slurpFile(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+std::vector<nlohmann::json> traceLines(const std::string& path) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+const std::string kPickPlace = std::string(STICKY_SOURCE_DIR) + "/scenarios/teleop/pick_place_pill_bottle.yaml";
+}  // namespace
+
+TEST_CASE("watching operator: the pill-bottle carry scrolls the pad-sized region 0.4 m and records its hidden draw",
+          "[scenario]") {
+  const ScenarioDef def = loadScenario(kPickPlace, 0);
+  RunOptions o;
+  o.trace_path = "test_watching_trace." + std::to_string(getpid()) + ".jsonl";
+  const RunResult r = runScenario(def, o);
+  const auto lines = traceLines(o.trace_path);
+  std::remove(o.trace_path.c_str());
+  REQUIRE(lines.size() > 100);
+  // The region is the pad's size all run long, and it travels with the carry.
+  double carried = 0;
+  std::array<double, 2> at_lift{0, 0};
+  bool lifted = false;
+  for (const auto& l : lines) {
+    CHECK(l["region"]["half"][0].get<double>() == Approx(0.0985));
+    CHECK(l["region"]["half"][1].get<double>() == Approx(0.0985 * 3 / 4));
+    const std::array<double, 2> c{l["region"]["center"][0].get<double>(), l["region"]["center"][1].get<double>()};
+    if (l["operator"] == "carry" && !lifted) lifted = true, at_lift = c;
+    if (lifted) carried = std::max(carried, std::hypot(c[0] - at_lift[0], c[1] - at_lift[1]));
+  }
+  INFO("the region moved " << carried << " m during and after the carry");
+  CHECK(carried > 0.25);  // a 0.4 m carry on a 0.197 m pad: most of it by scrolling
+  // Results: the seed's hidden draw and the operator's account; the run ends after the task.
+  CHECK(r.success);
+  CHECK(r.hidden.at("mass_scale") == def.hidden.mass_scale);
+  CHECK(r.hidden.at("tip_friction") == def.hidden.tip_friction);
+  CHECK(r.values.at("goal_x") == def.values.at("goal_x"));
+  CHECK(r.operator_stats.at("done_s") > 0);
+  CHECK(r.sim_time_s < def.time_limit_s);
+  const auto j = nlohmann::json::parse(resultsToJson(r, false));
+  CHECK(j.contains("hidden"));
+  CHECK(j["operator"]["gave_up"] == 0);
+}
+
+TEST_CASE("hidden conditions: an errant touch drives a free finger for its duration only", "[scenario]") {
+  std::string text = slurpFile(kPickPlace);
+  text.replace(text.find("  reach:"), 0, "  errant_every: 1\n");
+  const auto path = writeTemp(text);
+  const ScenarioDef def = loadScenario(path, 2);
+  std::remove(path.c_str());
+  REQUIRE(def.hidden.errant);
+  RunOptions o;
+  o.trace_path = "test_watching_errant." + std::to_string(getpid()) + ".jsonl";
+  const RunResult r = runScenario(def, o);
+  const auto lines = traceLines(o.trace_path);
+  std::remove(o.trace_path.c_str());
+  CHECK(r.hidden.at("errant_touch") == 1);
+  // During the errant touch one more finger has a target than just before it; after
+  // it, that finger is free again. (The operator holds 0, 1 or 2 touches.)
+  const double t0 = def.hidden.errant_t_s, t1 = t0 + def.hidden.errant_duration_s;
+  size_t before = 0, during = 0, after = 0;
+  for (const auto& l : lines) {
+    const double t = l["t"].get<double>();
+    const size_t n = l["targets"].size();
+    if (t < t0 && t > t0 - 0.05) before = n;
+    if (t > t0 + 0.05 && t < t1 - 0.01) during = std::max(during, n);
+    if (t > t1 + 0.05 && t < t1 + 0.1) after = n;
+  }
+  INFO("errant touch at " << t0 << " s for " << def.hidden.errant_duration_s << " s");
+  CHECK(during == before + 1);
+  CHECK(after == before);
 }
