@@ -170,6 +170,10 @@ struct IkModel {
   std::array<Eigen::Vector3d, kFingers> tip_local;  // site position in the distal frame
   int palm_node = -1;
   std::array<std::vector<int>, kFingers> tip_chain;  // joint nodes from root to tip
+  // Per set of fingers (bit f: finger f), every node on the paths from the root to the
+  // palm and to those fingers' tips, in topological order, and the other nodes (also in
+  // topological order): ikForwardChains computes the first, ikForward adds the second.
+  std::array<std::vector<int>, 1 << kFingers> chain_nodes, other_nodes;
   std::vector<int> palm_chain;                   // arm joint nodes (vars 0..6) above the palm
   std::array<int, kVars> var_finger{};           // -1 arm/wrist
   std::array<double, kVars> lo{}, hi{}, vmax{};
@@ -230,6 +234,14 @@ struct IkData {
   std::vector<Eigen::Vector3d> p;
   std::vector<Eigen::Matrix3d> R;
   std::vector<Eigen::Vector3d> axis;             // joint axis in world
+  // What the cache holds: the variables it was computed at, and how much of the tree
+  // (0 nothing, 1 the nodes of IkModel::chain_nodes[fk_fingers] and those fingers'
+  // tips, 2 every node and tip). ikForward and ikForwardChains at the same variables
+  // reuse it; computing a node is the same arithmetic either way, so a cache hit gives
+  // the same bits as a recomputation.
+  std::array<double, kVars> fk_vars{};
+  int fk_level = 0;
+  int fk_fingers = 0;
   // ---- scratch for the solve (fixed capacity, no allocation)
   MatJ J, Jfree;
   RowV J2, J2free;
@@ -255,7 +267,12 @@ struct IkData {
 IkData makeIkData(const IkModel& model);
 
 // Forward kinematics at vars: fills d.p, d.R, d.axis and d.tip. vars has kVars entries.
+// Nothing is recomputed if the cache already holds vars (IkData::fk_level).
 void ikForward(const IkModel& model, IkData& d, const double* vars);
+// Forward kinematics of the nodes on the paths to the palm and to the tips of the
+// fingers in `fingers` (bit f: finger f) only: d.p, d.R, d.axis of those nodes and
+// d.tip of those fingers; everything else in the cache is stale until ikForward.
+void ikForwardChains(const IkModel& model, IkData& d, const double* vars, int fingers);
 // Palm roll at the last ikForward: asin of the world z component of the palm's x axis.
 double ikPalmRoll(const IkModel& model, const IkData& d);
 // Full 15 x 27 fingertip Jacobian (rows: tip f, xyz at 3f) at the last ikForward.

@@ -7,25 +7,68 @@
 
 namespace sticky::teleop {
 
-void ikForward(const IkModel& k, IkData& d, const double* vars) {
-  for (int n = 0; n < k.nnode; ++n) {
-    const size_t i = static_cast<size_t>(n);
-    const int pn = k.parent[i];
-    const Eigen::Matrix3d& Rp = pn < 0 ? k.base_rot : d.R[static_cast<size_t>(pn)];
-    const Eigen::Vector3d& pp = pn < 0 ? k.base_pos : d.p[static_cast<size_t>(pn)];
-    d.p[i] = pp + Rp * k.pos_local[i];
-    const int var = k.var[i];
-    if (var >= 0) {
-      const Eigen::Matrix3d Rj = Eigen::AngleAxisd(vars[var], k.axis_local[i]).toRotationMatrix();
-      d.R[i] = Rp * k.rot_local[i] * Rj;
-      d.axis[i] = d.R[i] * k.axis_local[i];
-    } else {
-      d.R[i] = Rp * k.rot_local[i];
-    }
+namespace {
+
+// World pose of node i from its parent's (already computed) and vars.
+inline void forwardNode(const IkModel& k, IkData& d, size_t i, const double* vars) {
+  const int pn = k.parent[i];
+  const Eigen::Matrix3d& Rp = pn < 0 ? k.base_rot : d.R[static_cast<size_t>(pn)];
+  const Eigen::Vector3d& pp = pn < 0 ? k.base_pos : d.p[static_cast<size_t>(pn)];
+  d.p[i] = pp + Rp * k.pos_local[i];
+  const int var = k.var[i];
+  if (var >= 0) {
+    const Eigen::Matrix3d Rj = Eigen::AngleAxisd(vars[var], k.axis_local[i]).toRotationMatrix();
+    d.R[i] = Rp * k.rot_local[i] * Rj;
+    d.axis[i] = d.R[i] * k.axis_local[i];
+  } else {
+    d.R[i] = Rp * k.rot_local[i];
   }
-  for (size_t f = 0; f < kFingers; ++f) {
-    const size_t n = static_cast<size_t>(k.tip_node[f]);
-    d.tip[f] = d.p[n] + d.R[n] * k.tip_local[f];
+}
+
+inline void forwardTip(const IkModel& k, IkData& d, size_t f) {
+  const size_t n = static_cast<size_t>(k.tip_node[f]);
+  d.tip[f] = d.p[n] + d.R[n] * k.tip_local[f];
+}
+
+bool sameVars(const IkData& d, const double* vars) {
+  for (size_t i = 0; i < kVars; ++i)
+    if (d.fk_vars[i] != vars[i]) return false;
+  return true;
+}
+
+void holdVars(IkData& d, const double* vars) {
+  for (size_t i = 0; i < kVars; ++i) d.fk_vars[i] = vars[i];
+}
+
+}  // namespace
+
+void ikForward(const IkModel& k, IkData& d, const double* vars) {
+  const bool same = d.fk_level > 0 && sameVars(d, vars);
+  if (same && d.fk_level == 2) return;
+  if (same) {  // the chains are there: the rest of the tree
+    for (int n : k.other_nodes[static_cast<size_t>(d.fk_fingers)]) forwardNode(k, d, static_cast<size_t>(n), vars);
+    for (size_t f = 0; f < kFingers; ++f)
+      if (!(d.fk_fingers & (1 << f))) forwardTip(k, d, f);
+  } else {
+    for (int n = 0; n < k.nnode; ++n) forwardNode(k, d, static_cast<size_t>(n), vars);
+    for (size_t f = 0; f < kFingers; ++f) forwardTip(k, d, f);
+    holdVars(d, vars);
+  }
+  d.fk_level = 2;
+}
+
+void ikForwardChains(const IkModel& k, IkData& d, const double* vars, int fingers) {
+  const bool same = d.fk_level > 0 && sameVars(d, vars);
+  if (same && (d.fk_level == 2 || (d.fk_fingers & fingers) == fingers)) return;
+  for (int n : k.chain_nodes[static_cast<size_t>(fingers)]) forwardNode(k, d, static_cast<size_t>(n), vars);
+  for (size_t f = 0; f < kFingers; ++f)
+    if (fingers & (1 << f)) forwardTip(k, d, f);
+  if (same) {
+    d.fk_fingers |= fingers;
+  } else {
+    holdVars(d, vars);
+    d.fk_level = 1;
+    d.fk_fingers = fingers;
   }
 }
 

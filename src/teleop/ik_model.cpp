@@ -201,6 +201,16 @@ IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world) {
     const int var = k.var[static_cast<size_t>(n)];
     if (var >= 0 && var < kArmVars) k.palm_chain.push_back(n);
   }
+  for (size_t set = 0; set < k.chain_nodes.size(); ++set) {
+    std::vector<char> on(static_cast<size_t>(k.nnode), 0);
+    auto mark = [&](int n) {
+      for (; n >= 0; n = k.parent[static_cast<size_t>(n)]) on[static_cast<size_t>(n)] = 1;
+    };
+    mark(k.palm_node);
+    for (size_t f = 0; f < kFingers; ++f)
+      if (set & (1u << f)) mark(k.tip_node[f]);
+    for (int n = 0; n < k.nnode; ++n) (on[static_cast<size_t>(n)] ? k.chain_nodes : k.other_nodes)[set].push_back(n);
+  }
   k.body_known = knownBodies(m, v, world);
   k.check_model.reset(mj_copyModel(nullptr, m));
   setCheckClasses(k.check_model.get(), m, v, k.body_known);

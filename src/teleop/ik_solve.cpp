@@ -35,6 +35,7 @@ double tipErrorSq(const IkData& d, const Fingers& act, double* worst) {
 struct StepState {
   Fingers act{};      // fingers with a finite target, not held
   int nact = 0;
+  int act_bits = 0;   // act as bits (finger f: bit f), for ikForwardChains
   Vars q0{};          // where the step starts (non-finite entries replaced by rest)
   Vars bound{};       // vmax * dt per variable
   Vars q{};           // the step's current result
@@ -65,9 +66,12 @@ void stageUnowned(const IkModel& k, IkData& d, const Fingers& hold, StepState& s
   st.q_stage1 = st.q;
 }
 
-// Task rows at the last ikForward: fingertip errors (clipped) and Jacobian over all
-// variables, the roll row, and the near pairs' rows (n^T (J_a - J_b)).
+// Task rows at st.q: fingertip errors (clipped) and Jacobian over all variables, the
+// roll row, and the near pairs' rows (n^T (J_a - J_b)). The tips and the roll need only
+// the active chains' kinematics; the near pairs need the whole tree.
 void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState& st, Eigen::Index m) {
+  if (s.avoidance) ikForward(k, d, st.q.data());
+  else ikForwardChains(k, d, st.q.data(), st.act_bits);
   d.e.resize(m);
   d.J.setZero(m, kVars);
   Eigen::Index r = 0;
@@ -327,7 +331,9 @@ double boundScale(const IkData& d, const StepState& st) {
 // halved until it does not raise the tip error, unless it pushes a pair that is already
 // too close apart (its targets then lie in the known world, or beyond a link).
 void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st) {
-  ikForward(k, d, st.q.data());
+  // Trial points need only the active tips and the palm (the error and the roll); the
+  // rest of the tree is computed where it is read (near pairs, the §3.4 check, outputs).
+  ikForwardChains(k, d, st.q.data(), st.act_bits);
   double worst = 0;
   double E = tipErrorSq(d, st.act, &worst);
   for (int it = 0; it < s.iterations; ++it) {
@@ -347,7 +353,7 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
         qc[i] = st.q[i] + scale * d.dq(static_cast<Eigen::Index>(i));
         qc[i] = std::max(std::min(qc[i], std::max(k.hi[i], st.q[i])), std::min(k.lo[i], st.q[i]));
       }
-      ikForward(k, d, qc.data());
+      ikForwardChains(k, d, qc.data(), st.act_bits);
       Ec = tipErrorSq(d, st.act, &worst_c);
       if (Ec <= E || st.nact == 0 || pushed) {
         accepted = true;
@@ -356,7 +362,7 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
       scale *= 0.5;
     }
     if (!accepted) {
-      ikForward(k, d, st.q.data());
+      ikForwardChains(k, d, st.q.data(), st.act_bits);
       break;
     }
     st.q = qc;
@@ -446,13 +452,14 @@ void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const Fingers& h
   for (size_t f = 0; f < kFingers; ++f) {
     st.act[f] = d.active[f] && finite3(d.target[f]) && !hold[f];
     st.nact += st.act[f] ? 1 : 0;
+    st.act_bits |= st.act[f] ? 1 << f : 0;
   }
   for (size_t i = 0; i < kVars; ++i) {
     st.q0[i] = std::isfinite(d.q[i]) ? d.q[i] : k.rest[i];  // never propagate a NaN
     st.bound[i] = k.vmax[i] * s.dt_s;
   }
   stageUnowned(k, d, hold, st);
-  ikForward(k, d, st.q.data());
+  ikForwardChains(k, d, st.q.data(), st.act_bits);
   const double E_stage1 = tipErrorSq(d, st.act, nullptr);
   stageSolve(k, d, s, st);
   // ---- stage 3: the §3.4 check of the whole step.

@@ -553,6 +553,43 @@ TEST_CASE("near-pair distance rows agree with finite differences of the distance
   CHECK(checked > 100);
 }
 
+TEST_CASE("FK cache: the active chains, then the rest, give the bits of the whole tree", "[ik]") {
+  // ikForwardChains computes the nodes on the paths to the palm and the chosen tips;
+  // ikForward at the same variables adds the rest. Same arithmetic per node: the cache
+  // after both equals a fresh ikForward exactly, for every set of fingers.
+  Context c = makeContext();
+  const IkModel& k = *c.ik;
+  IkData& d = *c.ikd;
+  std::mt19937 rng(5);
+  for (int set = 0; set < (1 << kFingers); ++set) {
+    const auto q = randomVars(rng, k, 0.3, 1.0);
+    auto q_other = q;
+    q_other[0] += 0.1;
+    ikForward(k, d, q_other.data());  // something else in the cache first
+    ikForwardChains(k, d, q.data(), set);
+    for (size_t f = 0; f < kFingers; ++f)
+      if (set & (1 << f)) {
+        const Eigen::Vector3d tip = d.tip[f];
+        ikForward(k, d, q_other.data());
+        ikForward(k, d, q.data());
+        CHECK(tip == d.tip[f]);
+        ikForwardChains(k, d, q.data(), set);  // cache hit: nothing changes
+        CHECK(tip == d.tip[f]);
+      }
+    ikForwardChains(k, d, q.data(), set);
+    ikForward(k, d, q.data());  // completes the tree
+    const auto p = d.p;
+    const auto R = d.R;
+    const auto tips = d.tip;
+    ikForward(k, d, q_other.data());
+    ikForward(k, d, q.data());  // from scratch
+    INFO("fingers " << set);
+    CHECK(p == d.p);
+    CHECK(R == d.R);
+    CHECK(tips == d.tip);
+  }
+}
+
 TEST_CASE("priority stack: each level is met in the nullspace of the levels above", "[ik][priority]") {
   // Random full-rank levels over 12 variables with 3 + 4 + 2 rows (9 < 12): every level
   // is met exactly (to the damping), and adding a lower level never changes what the
