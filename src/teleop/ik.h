@@ -125,6 +125,8 @@ struct ProxGeom {
   double half_len = 0;       // segment half-length along local z, m
   Eigen::Vector3d box_half{0, 0, 0};
   double bound = 0;          // bounding-sphere radius of the whole geom (planes: unused)
+  Eigen::Vector3d pos_local{0, 0, 0};       // pose in the node's frame (node >= 0), from
+  Eigen::Matrix3d rot_local = Eigen::Matrix3d::Identity();  // the check model, once
 };
 
 // A pair of ProxGeoms (indices into IkModel::prox) the IK keeps apart. `surface`: a

@@ -13,15 +13,13 @@ namespace {
 // World poses of every IK shape at the last ikForward: shapes on IK nodes from the own
 // tree, the rest (known world, pedestal, torso) from the scratch data.
 void shapePoses(const IkModel& k, IkData& d) {
-  const mjModel* c = k.check_model.get();
   const mjData* s = d.scratch.get();
   for (size_t i = 0; i < k.prox.size(); ++i) {
     const ProxGeom& g = k.prox[i];
     if (g.node >= 0) {
       const size_t n = static_cast<size_t>(g.node);
-      const double* q = c->geom_quat + 4 * g.geom;
-      d.prox_pos[i] = d.p[n] + d.R[n] * Eigen::Vector3d(c->geom_pos + 3 * g.geom);
-      d.prox_rot[i] = d.R[n] * Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+      d.prox_pos[i] = d.p[n] + d.R[n] * g.pos_local;
+      d.prox_rot[i] = d.R[n] * g.rot_local;
     } else {
       d.prox_pos[i] = Eigen::Vector3d(s->geom_xpos + 3 * g.geom);
       d.prox_rot[i] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(s->geom_xmat + 9 * g.geom);
@@ -64,11 +62,18 @@ bool ikMayCollide(const IkModel& k, IkData& d, const double* vars, double margin
   for (int p = 0; p < k.n_forbid_pairs; ++p) {
     const ProxPair& pr = k.prox_pairs[static_cast<size_t>(p)];
     const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
+    const ProxGeom &A = k.prox[a], &B = k.prox[b];
+    // proxLowerBound's own first test, inline: most pairs are far apart.
+    if (A.kind != ProxGeom::kPlane && B.kind != ProxGeom::kPlane &&
+        (d.prox_pos[a] - d.prox_pos[b]).norm() - A.bound - B.bound >= margin_m)
+      continue;
     if (proxLowerBound(k.prox[a], d.prox_pos[a], d.prox_rot[a], k.prox[b], d.prox_pos[b], d.prox_rot[b]) < margin_m)
       return true;
   }
   return false;
 }
+
+constexpr double kCullSlack_m = 1e-9;
 
 int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
   shapePoses(k, d);
@@ -78,10 +83,17 @@ int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
     const ProxPair& pr = k.prox_pairs[p];
     const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
     const ProxGeom &A = k.prox[a], &B = k.prox[b];
-    // Bounding spheres first (planes have none).
-    if (B.kind != ProxGeom::kPlane &&
-        (d.prox_pos[a] - d.prox_pos[b]).norm() - A.bound - B.bound > s.avoid_activation_m)
-      continue;
+    // Cheap lower bounds first: the bounding spheres (planes have none), then the boxes'
+    // face normals (the closest points of a segment or box on a box take a search).
+    // proxClosest's distance is never below the true one, so a pair culled here would
+    // have been dropped below (kCullSlack_m covers the two computations' rounding).
+    if (B.kind != ProxGeom::kPlane) {
+      if ((d.prox_pos[a] - d.prox_pos[b]).norm() - A.bound - B.bound > s.avoid_activation_m) continue;
+      if ((A.kind == ProxGeom::kBox || B.kind == ProxGeom::kBox) &&
+          proxFaceBound(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]) >
+              s.avoid_activation_m + kCullSlack_m)
+        continue;
+    }
     const ProxClosest c = proxClosest(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]);
     if (c.dist >= s.avoid_activation_m) continue;
     NearPair np;

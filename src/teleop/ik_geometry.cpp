@@ -182,6 +182,30 @@ ProxClosest boxBoxClosest(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, con
   return best;
 }
 
+// Half the extent of shape G (rotation R) along the unit axis u, its radius included.
+double support(const ProxGeom& G, const Mat3& R, const Vec3& u) {
+  switch (G.kind) {
+    case ProxGeom::kBox:
+      return std::abs(u.dot(R.col(0))) * G.box_half.x() + std::abs(u.dot(R.col(1))) * G.box_half.y() +
+             std::abs(u.dot(R.col(2))) * G.box_half.z() + G.radius;
+    case ProxGeom::kSegment: return std::abs(u.dot(R.col(2))) * G.half_len + G.radius;
+    default: return G.radius;
+  }
+}
+
+// Separating-axis lower bound over the face normals of box X: the largest gap between
+// the projections of X and O on one of them (dc = centre of X minus centre of O). Any
+// axis's gap is a lower bound on the distance: the projection onto a unit axis never
+// lengthens a segment.
+double faceGap(const ProxGeom& X, const Mat3& Rx, const ProxGeom& O, const Mat3& Ro, const Vec3& dc) {
+  double gap = -1e300;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 u = Rx.col(i);
+    gap = std::max(gap, std::abs(u.dot(dc)) - X.box_half[i] - X.radius - support(O, Ro, u));
+  }
+  return gap;
+}
+
 ProxClosest swapped(ProxClosest r) {
   std::swap(r.pa, r.pb);
   r.n = -r.n;
@@ -222,7 +246,9 @@ double proxLowerBound(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, const P
   const Mat3& Rx = a_box ? Ra : Rb;
   const Vec3& po = a_box ? pb : pa;
   const Mat3& Ro = a_box ? Rb : Ra;
-  if (O.kind == ProxGeom::kBox) return pointBoxDistance(Rx.transpose() * (po - px), X.box_half) - O.bound;
+  if (O.kind == ProxGeom::kBox)  // the better of: O's bounding sphere on X; both boxes' faces
+    return std::max({pointBoxDistance(Rx.transpose() * (po - px), X.box_half) - O.bound,
+                     faceGap(X, Rx, O, Ro, px - po), faceGap(O, Ro, X, Rx, po - px)});
   const Vec3 po_box = Rx.transpose() * (po - px);
   const double sphere = pointBoxDistance(po_box, X.box_half) - O.bound;  // lower bound
   if (sphere > 0 || O.kind == ProxGeom::kPoint) return sphere;
@@ -232,6 +258,15 @@ double proxLowerBound(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, const P
   double best = 0;
   segBoxParam(a, b, X.box_half, &best);
   return best - (b - a).norm() * 1e-5 - O.radius;  // the search's tolerance, subtracted
+}
+
+double proxFaceBound(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, const ProxGeom& B, const Vec3& pb,
+                     const Mat3& Rb) {
+  const Vec3 dc = pa - pb;
+  double lb = -1e300;
+  if (A.kind == ProxGeom::kBox) lb = faceGap(A, Ra, B, Rb, dc);
+  if (B.kind == ProxGeom::kBox) lb = std::max(lb, faceGap(B, Rb, A, Ra, -dc));
+  return lb;
 }
 
 ProxClosest proxClosest(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, const ProxGeom& B, const Vec3& pb,

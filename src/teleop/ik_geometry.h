@@ -27,6 +27,13 @@ struct ProxClosest {
 double proxLowerBound(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
                       const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb);
 
+// A cheap lower bound, for culling pairs before proxClosest (whose distance is never
+// below the true one, so never below this): the largest gap along a face normal of the
+// boxes among A and B (separating axes); -inf if neither is a box. Neither is a plane.
+// A few dot products, no search.
+double proxFaceBound(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
+                     const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb);
+
 // Closest points of A and B (A is never a plane).
 ProxClosest proxClosest(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
                         const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb);

@@ -84,6 +84,8 @@ ProxGeom proxGeomOf(const mjModel* c, int g, int node) {
     default: pg.kind = ProxGeom::kPoint; pg.radius = c->geom_rbound[g]; break;  // ellipsoid, mesh...
   }
   pg.bound = pg.kind == ProxGeom::kBox ? pg.box_half.norm() : pg.radius + pg.half_len;
+  pg.pos_local = Eigen::Vector3d(c->geom_pos + 3 * g);
+  pg.rot_local = quatToMat(c->geom_quat + 4 * g);
   return pg;
 }
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "mujoco_fixture.h"
+#include "teleop/ik_geometry.h"
 
 using namespace sticky::teleop;
 using sticky::teleop::test::Context;
@@ -551,6 +552,57 @@ TEST_CASE("near-pair distance rows agree with finite differences of the distance
     }
   }
   CHECK(checked > 100);
+}
+
+TEST_CASE("near pairs: the cheap culls never drop a pair the full search finds", "[ik]") {
+  // ikNearPairs culls a pair by its bounding spheres and by the boxes' face normals
+  // before the closest-point search. Over random configurations near and into the
+  // table, every pair whose closest-point distance (proxClosest on every pair, no cull)
+  // is within the activation distance must be kept, with the same distance; and the face
+  // bound and the prefilter's lower bound never exceed that distance (nor 0 in an overlap).
+  Context c = makeContext();  // with the table
+  const IkModel& k = *c.ik;
+  IkData& d = *c.ikd;
+  IkSettings s;
+  std::mt19937 rng(11);
+  int near_total = 0, box_pairs = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    auto q = randomVars(rng, k, trial < 300 ? 0.15 : 0.6, 1.0);
+    q[1] += 0.1 * (trial % 3);  // towards and into the table
+    ikForward(k, d, q.data());
+    const int n = ikNearPairs(k, d, s);
+    // A full list holds the kMaxNear closest: a pair left out is no closer than its farthest.
+    double farthest = -1e300;
+    for (int i = 0; n == kMaxNear && i < n; ++i) farthest = std::max(farthest, d.near[static_cast<size_t>(i)].dist);
+    for (size_t p = 0; p < k.prox_pairs.size(); ++p) {
+      const ProxPair& pr = k.prox_pairs[p];
+      const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
+      const ProxGeom &A = k.prox[a], &B = k.prox[b];
+      const ProxClosest full = proxClosest(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]);
+      INFO("trial " << trial << " pair " << p << " dist " << full.dist);
+      const double gap = std::max(full.dist, 0.0);  // overlaps: the bounds need only be <= 0
+      if (B.kind != ProxGeom::kPlane && (A.kind == ProxGeom::kBox || B.kind == ProxGeom::kBox)) {
+        ++box_pairs;
+        CHECK(proxFaceBound(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]) <= gap + 1e-12);
+      }
+      if (static_cast<int>(p) < k.n_forbid_pairs)
+        CHECK(proxLowerBound(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]) <= gap + 1e-12);
+      if (full.dist >= s.avoid_activation_m) continue;
+      ++near_total;
+      bool listed = false;
+      for (int i = 0; i < n; ++i)
+        if (d.near[static_cast<size_t>(i)].pair == static_cast<int>(p)) {
+          listed = true;
+          CHECK(d.near[static_cast<size_t>(i)].dist == full.dist);
+        }
+      if (!listed) {
+        CHECK(n == kMaxNear);
+        CHECK(full.dist >= farthest);
+      }
+    }
+  }
+  CHECK(near_total > 3000);  // the sample holds many near pairs...
+  CHECK(box_pairs > 10000);  // ...and many pairs with a box
 }
 
 TEST_CASE("FK cache: the active chains, then the rest, give the bits of the whole tree", "[ik]") {
