@@ -40,6 +40,10 @@ class PriorityStack {
   void project(V& z, bool damped = false) const {
     for (int l = 0; l < levels_; ++l) {
       const Level& L = lv_[static_cast<size_t>(l)];
+      if (!damped && !L.proj_ready) {  // first use of this level's projector
+        L.llt_proj.compute(L.Ap);
+        L.proj_ready = true;
+      }
       VecS y = damped ? VecS(L.llt.solve(L.H * z)) : VecS(L.llt_proj.solve(L.H * z));
       z.noalias() -= L.H.transpose() * y;
     }
@@ -57,11 +61,15 @@ class PriorityStack {
     const Eigen::Index r = R.rows();
     if (r == 0 || levels_ >= kLevels) return 0;
     Level& L = lv_[static_cast<size_t>(levels_)];
-    L.H.resize(r, n_);
-    for (Eigen::Index i = 0; i < r; ++i) {  // Rhat = R N: N is symmetric, so row by row
-      row_ = R.row(i).transpose();
-      project(row_, damped_nullspace);
-      L.H.row(i) = row_.transpose();
+    if (levels_ == 0) {
+      L.H = R;  // N_0 = I
+    } else {
+      L.H.resize(r, n_);
+      for (Eigen::Index i = 0; i < r; ++i) {  // Rhat = R N: N is symmetric, so row by row
+        row_ = R.row(i).transpose();
+        project(row_, damped_nullspace);
+        L.H.row(i) = row_.transpose();
+      }
     }
     VecS res = x;
     res.noalias() -= R * dq;
@@ -74,9 +82,11 @@ class PriorityStack {
     // The projector takes only kProjLambda (N stays close to a true projector, so the
     // levels below do not leak into this one: a lower level's rows that N nearly kills
     // would otherwise be amplified by their own solve back into this level's space).
+    // Its factor is taken on first use (project): in a tracking step no level below
+    // asks for it.
     L.Ap = L.A;
     L.Ap.diagonal().array() += kProjLambda * kProjLambda - lmin2;
-    L.llt_proj.compute(L.Ap);
+    L.proj_ready = false;
     if (sigma0 > 0) {
       // Smallest singular value of Rhat: inverse iteration on A = Rhat Rhat^T + lmin^2 I.
       VecS v = VecS::Constant(r, 1.0 / std::sqrt(static_cast<double>(r)));
@@ -110,7 +120,8 @@ class PriorityStack {
     MatS A;                 // Rhat Rhat^T + lambda^2 I
     MatS Ap;                // Rhat Rhat^T + kProjLambda^2 I
     Eigen::LLT<MatS> llt;       // its factor (with the damping of the solve)
-    Eigen::LLT<MatS> llt_proj;  // the factor with lambda_min only, for N
+    mutable Eigen::LLT<MatS> llt_proj;  // the factor of Ap, for N (taken on first use)
+    mutable bool proj_ready = false;     // llt_proj holds the factor of Ap
   };
   std::array<Level, kLevels> lv_;
   VecQ row_;
