@@ -2,6 +2,7 @@
 // fingertip and palm-roll Jacobians, and the Jacobian row of a point on a link.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "teleop/ik.h"
 
@@ -30,10 +31,9 @@ inline void forwardTip(const IkModel& k, IkData& d, size_t f) {
   d.tip[f] = d.p[n] + d.R[n] * k.tip_local[f];
 }
 
+// Bit for bit: -0 and +0 compare equal but turn the rotations' zero entries' signs.
 bool sameVars(const IkData& d, const double* vars) {
-  for (size_t i = 0; i < kVars; ++i)
-    if (d.fk_vars[i] != vars[i]) return false;
-  return true;
+  return std::memcmp(d.fk_vars.data(), vars, sizeof(double) * kVars) == 0;
 }
 
 void holdVars(IkData& d, const double* vars) {
