@@ -83,11 +83,16 @@ int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
     const ProxPair& pr = k.prox_pairs[p];
     const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
     const ProxGeom &A = k.prox[a], &B = k.prox[b];
-    // Cheap lower bounds first: the bounding spheres (planes have none), then the boxes'
-    // face normals (the closest points of a segment or box on a box take a search).
+    // Cheap lower bounds first: a plane's height bound, or the bounding spheres and then
+    // the boxes' face normals (the closest points of a segment or box on a box take a search).
     // proxClosest's distance is never below the true one, so a pair culled here would
     // have been dropped below (kCullSlack_m covers the two computations' rounding).
-    if (B.kind != ProxGeom::kPlane) {
+    if (B.kind == ProxGeom::kPlane) {
+      // The plane's lower bound is the lowest core point's height less the radius.
+      if (proxLowerBound(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]) >
+          s.avoid_activation_m + kCullSlack_m)
+        continue;
+    } else {
       if ((d.prox_pos[a] - d.prox_pos[b]).norm() - A.bound - B.bound > s.avoid_activation_m) continue;
       if ((A.kind == ProxGeom::kBox || B.kind == ProxGeom::kBox) &&
           proxFaceBound(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]) >
