@@ -84,6 +84,8 @@ ProxGeom proxGeomOf(const mjModel* c, int g, int node) {
     default: pg.kind = ProxGeom::kPoint; pg.radius = c->geom_rbound[g]; break;  // ellipsoid, mesh...
   }
   pg.bound = pg.kind == ProxGeom::kBox ? pg.box_half.norm() : pg.radius + pg.half_len;
+  pg.pos_local = Eigen::Vector3d(c->geom_pos + 3 * g);
+  pg.rot_local = quatToMat(c->geom_quat + 4 * g);
   return pg;
 }
 
@@ -200,6 +202,16 @@ IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world) {
   for (int n = k.palm_node; n >= 0; n = k.parent[static_cast<size_t>(n)]) {
     const int var = k.var[static_cast<size_t>(n)];
     if (var >= 0 && var < kArmVars) k.palm_chain.push_back(n);
+  }
+  for (size_t set = 0; set < k.chain_nodes.size(); ++set) {
+    std::vector<char> on(static_cast<size_t>(k.nnode), 0);
+    auto mark = [&](int n) {
+      for (; n >= 0; n = k.parent[static_cast<size_t>(n)]) on[static_cast<size_t>(n)] = 1;
+    };
+    mark(k.palm_node);
+    for (size_t f = 0; f < kFingers; ++f)
+      if (set & (1u << f)) mark(k.tip_node[f]);
+    for (int n = 0; n < k.nnode; ++n) (on[static_cast<size_t>(n)] ? k.chain_nodes : k.other_nodes)[set].push_back(n);
   }
   k.body_known = knownBodies(m, v, world);
   k.check_model.reset(mj_copyModel(nullptr, m));
