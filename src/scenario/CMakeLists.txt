@@ -16,6 +16,7 @@ add_library(sticky_scenario STATIC
   text_output.cpp
   trace_header.cpp
   towel.cpp
+  towel_contact.cpp
   verdict_overlay.cpp
   video_out.cpp
 )

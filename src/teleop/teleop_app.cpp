@@ -58,8 +58,17 @@ void TeleopApp::step(const touch::TouchFrame* frame) {
   ikStep(*ik_, ik, s_.ik);
   // 5. actuators
   varsToCtrl(ik_->view, ik.q.data(), d_->ctrl);
-  // 6. physics until the next control step
-  for (int i = 0; i < substeps_; ++i) stepPhysics(m_, d_.get(), ik_->view);
+  // 6. physics until the next control step (and what is coupled to it)
+  for (int i = 0; i < substeps_; ++i) {
+    if (!hook_) {
+      stepPhysics(m_, d_.get(), ik_->view);
+      continue;
+    }
+    mj_step1(m_, d_.get());
+    compensateGravity(m_, d_.get(), ik_->view);
+    hook_->physicsStep(m_, d_.get());
+    mj_step2(m_, d_.get());
+  }
   // mj_step leaves positions (xpos, site_xpos) computed for the qpos before its last
   // integration: recompute them, so the trace's tips, the measures and the next IK
   // sync all see the state the qpos describes (DESIGN.md trace contract).

@@ -19,6 +19,16 @@
 
 namespace sticky::teleop {
 
+// Something simulated beside MuJoCo and coupled to it at the physics rate (the towel).
+// Called once per physics step, between mj_step1 and mj_step2: positions and
+// velocities are current for the step's start, gravity compensation is written;
+// forces it adds to xfrc_applied act during the step.
+class PhysicsHook {
+ public:
+  virtual ~PhysicsHook() = default;
+  virtual void physicsStep(const mjModel* m, mjData* d) = 0;
+};
+
 struct TeleopSettings {
   SceneSpec scene;           // what the scene holds (robot always; table, objects...)
   IkSettings ik;             // ik.dt_s is the control period (50 Hz)
@@ -43,6 +53,9 @@ class TeleopApp {
   // along z by dz_m, kept within [region.z_min_m, region.z_max_m].
   void reRegister() { reg_ = Registration{}; }
   void raiseRegion(double dz_m);
+  // Runs hook (not owned; must outlive the app or be unset with nullptr) in every
+  // physics step from now on.
+  void setPhysicsHook(PhysicsHook* hook) { hook_ = hook; }
 
   // The DESIGN.md teleop trace line of the current state (no newline).
   std::string traceLine() const;
@@ -75,6 +88,7 @@ class TeleopApp {
   touch::TouchFrame frame_;
   double t_s_ = 0;
   int substeps_ = 10;
+  PhysicsHook* hook_ = nullptr;
 };
 
 }  // namespace sticky::teleop

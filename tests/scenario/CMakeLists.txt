@@ -1,6 +1,10 @@
 sticky_add_test(test_scenario
   SOURCES test_scenario_files.cpp test_operator.cpp test_scenario_runs.cpp test_hostile_scenarios.cpp
   LIBS sticky_scenario sticky_touch_io nlohmann_json::nlohmann_json mujoco::mujoco)
+# The towel's two-way frictional contact with MuJoCo (issue 13), on small MJCF scenes.
+sticky_add_test(test_towel
+  SOURCES test_towel_contact.cpp
+  LIBS sticky_scenario sticky_cloth sticky_teleop mujoco::mujoco)
 # The 10-simulated-minute teleop run: its own program with the ctest label "long"
 # (`ctest -L long` runs it, `ctest -LE long` leaves it out).
 sticky_add_test(test_long_run

@@ -1,0 +1,459 @@
+#include "scenario/towel_contact.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sticky::scenario {
+
+namespace {
+
+constexpr int kMaxContacts = 6;  // per particle; more (a particle in a crevice) are ignored
+
+// Distance and outward normal in the geom's own frame for point q (geom frame).
+double localDistance(int type, const double* size, const double q[3], double n[3]) {
+  auto ball = [&](double x, double y, double z, double r) {
+    const double l = std::sqrt(x * x + y * y + z * z);
+    if (l > 1e-12) {
+      n[0] = x / l, n[1] = y / l, n[2] = z / l;
+    } else {
+      n[0] = 0, n[1] = 0, n[2] = 1;
+    }
+    return l - r;
+  };
+  switch (type) {
+    case mjGEOM_PLANE:
+      n[0] = 0, n[1] = 0, n[2] = 1;
+      return q[2];
+    case mjGEOM_SPHERE:
+      return ball(q[0], q[1], q[2], size[0]);
+    case mjGEOM_CAPSULE: {
+      const double z = std::clamp(q[2], -size[1], size[1]);
+      return ball(q[0], q[1], q[2] - z, size[0]);
+    }
+    case mjGEOM_CYLINDER: {
+      const double rho = std::hypot(q[0], q[1]);
+      const double ex = rho > 1e-12 ? q[0] / rho : 1.0, ey = rho > 1e-12 ? q[1] / rho : 0.0;
+      const double sz = q[2] >= 0 ? 1.0 : -1.0;
+      const double dr = rho - size[0], dz = std::fabs(q[2]) - size[1];
+      if (dr > 0 && dz > 0) return ball(dr * ex, dr * ey, dz * sz, 0.0);  // rim
+      if (dr >= dz) {
+        n[0] = ex, n[1] = ey, n[2] = 0;
+        return dr;
+      }
+      n[0] = 0, n[1] = 0, n[2] = sz;
+      return dz;
+    }
+    case mjGEOM_HFIELD:
+      n[0] = 0, n[1] = 0, n[2] = 1;
+      return std::numeric_limits<double>::infinity();
+    default: {  // box; ellipsoid and mesh as their box
+      double v[3], dmax = -1e300;
+      int kmax = 0;
+      bool outside = false;
+      for (int k = 0; k < 3; ++k) {
+        const double dk = std::fabs(q[k]) - size[k];
+        const double s = q[k] >= 0 ? 1.0 : -1.0;
+        v[k] = dk > 0 ? dk * s : 0.0;
+        outside = outside || dk > 0;
+        if (dk > dmax) dmax = dk, kmax = k;
+      }
+      if (outside) return ball(v[0], v[1], v[2], 0.0);
+      n[0] = n[1] = n[2] = 0;
+      n[kmax] = q[kmax] >= 0 ? 1.0 : -1.0;
+      return dmax;
+    }
+  }
+}
+
+// One contact of one particle during the solve.
+struct Contact {
+  int slot = 0;         // index into the model's geom arrays
+  double n[3];          // outward normal of the geom, world
+  double dn = 0;        // normal correction applied, m (>= 0)
+  double dq = 0;        // of it, taken back off the velocity (x_prev moved along n), m
+  double t[3]{0, 0, 0};  // accumulated tangential correction, m
+  double u[3]{0, 0, 0};  // the geom surface's velocity at the contact, world, m/s
+  double limit = 0;     // mu · dn
+  bool stick = false;
+};
+
+
+// Gauss-Seidel over a particle's contacts, accumulated corrections clamped to each
+// contact's limit. Exact for one contact; for several it converges in about
+// limit / slip passes, so it serves only contacts whose normals disagree.
+void frictionPasses(Contact* c, int nc, double p[3], const double q[3], double h_s, int passes) {
+  for (int pass = 0; pass < passes; ++pass) {
+    for (int j = 0; j < nc; ++j) {
+      Contact& k = c[j];
+      double rel[3];
+      for (int a = 0; a < 3; ++a) rel[a] = p[a] - q[a] - k.u[a] * h_s;
+      const double rn = rel[0] * k.n[0] + rel[1] * k.n[1] + rel[2] * k.n[2];
+      double want[3], w2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        want[a] = k.t[a] - (rel[a] - rn * k.n[a]);  // cancels all relative slip
+        w2 += want[a] * want[a];
+      }
+      const double w = std::sqrt(w2);
+      const double scale = w > k.limit ? k.limit / w : 1.0;
+      k.stick = w <= k.limit;
+      for (int a = 0; a < 3; ++a) {
+        const double t = want[a] * scale;
+        p[a] += t - k.t[a];
+        k.t[a] = t;
+      }
+    }
+  }
+}
+
+// Friction of one particle's contacts: tangential corrections t_k, |t_k| <= limit_k,
+// with the particle at x = p + sum t_k and each contact either sticking (no slip
+// relative to its geom, x = g_k) or sliding with t_k = -limit_k (x - g_k)/|x - g_k|.
+// That is the minimum of |x - p|^2/2 + sum limit_k |x - g_k| over x in the tangent
+// plane. When all normals are parallel (a squeeze: fingertip on a towel on the
+// table, a pinch between two tips) it is solved exactly by trying "stick at g_k" for
+// each k (the contact with the larger limit wins a squeeze at once, where passes
+// would take limit / slip of them); otherwise, or if no contact sticks, passes.
+void solveFriction(Contact* c, int nc, double p[3], const double q[3], double h_s, int passes) {
+  if (nc == 1) {  // one pass is exact
+    frictionPasses(c, nc, p, q, h_s, 1);
+    return;
+  }
+  bool parallel = true;
+  for (int j = 1; j < nc && parallel; ++j)
+    parallel = std::fabs(c[j].n[0] * c[0].n[0] + c[j].n[1] * c[0].n[1] + c[j].n[2] * c[0].n[2]) > 0.999;
+  if (!parallel) {
+    frictionPasses(c, nc, p, q, h_s, passes);
+    return;
+  }
+  const double* n = c[0].n;
+  auto tangential = [&](double v[3]) {
+    const double vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+    for (int a = 0; a < 3; ++a) v[a] -= vn * n[a];
+  };
+  double g[kMaxContacts][3];  // where the particle has no slip relative to contact k
+  for (int j = 0; j < nc; ++j) {
+    double rel[3];
+    for (int a = 0; a < 3; ++a) rel[a] = p[a] - q[a] - c[j].u[a] * h_s;
+    tangential(rel);
+    for (int a = 0; a < 3; ++a) g[j][a] = p[a] - rel[a];
+  }
+  constexpr double kSame = 1e-12;  // m: two contacts with the same target stick together
+  for (int k = 0; k < nc; ++k) {
+    // Candidate x = g_k: the others that differ slide towards it; the rest must come
+    // from the contacts sticking at g_k, within their pooled limit.
+    double need[3];  // sum of the sticking contacts' corrections
+    for (int a = 0; a < 3; ++a) need[a] = g[k][a] - p[a];
+    tangential(need);
+    double pool = 0;
+    for (int j = 0; j < nc; ++j) {
+      double dgj[3] = {g[k][0] - g[j][0], g[k][1] - g[j][1], g[k][2] - g[j][2]};
+      const double l = std::sqrt(dgj[0] * dgj[0] + dgj[1] * dgj[1] + dgj[2] * dgj[2]);
+      if (l <= kSame) {
+        pool += c[j].limit;
+        continue;
+      }
+      for (int a = 0; a < 3; ++a) need[a] += c[j].limit * dgj[a] / l;  // minus its t_j
+    }
+    const double need_len = std::sqrt(need[0] * need[0] + need[1] * need[1] + need[2] * need[2]);
+    if (need_len > pool) continue;
+    for (int j = 0; j < nc; ++j) {
+      double dgj[3] = {g[k][0] - g[j][0], g[k][1] - g[j][1], g[k][2] - g[j][2]};
+      const double l = std::sqrt(dgj[0] * dgj[0] + dgj[1] * dgj[1] + dgj[2] * dgj[2]);
+      if (l <= kSame) {  // sticking: its share of need, by limit
+        const double share = pool > 0 ? c[j].limit / pool : 0.0;
+        for (int a = 0; a < 3; ++a) c[j].t[a] = need[a] * share;
+        c[j].stick = true;
+      } else {
+        for (int a = 0; a < 3; ++a) c[j].t[a] = -c[j].limit * dgj[a] / l;
+        c[j].stick = false;
+      }
+    }
+    for (int a = 0; a < 3; ++a) p[a] = g[k][a];  // p + sum t_j (g_k - p is tangential)
+    return;
+  }
+  frictionPasses(c, nc, p, q, h_s, passes);  // every contact slides
+}
+}  // namespace
+
+double geomDistance(const mjModel* m, const mjData* d, int g, const double p[3], double n[3]) {
+  const double* x = d->geom_xpos + 3 * g;
+  const double* R = d->geom_xmat + 9 * g;  // row-major: world = R · local
+  const double r[3] = {p[0] - x[0], p[1] - x[1], p[2] - x[2]};
+  double q[3], nl[3];
+  for (int k = 0; k < 3; ++k) q[k] = R[k] * r[0] + R[3 + k] * r[1] + R[6 + k] * r[2];  // R^T r
+  const double dist = localDistance(m->geom_type[g], m->geom_size + 3 * g, q, nl);
+  for (int k = 0; k < 3; ++k) n[k] = R[3 * k] * nl[0] + R[3 * k + 1] * nl[1] + R[3 * k + 2] * nl[2];
+  return dist;
+}
+
+TowelContactModel makeTowelContactModel(const mjModel* m, const std::vector<int>& geoms,
+                                        const std::vector<int>& tips, double particle_area_m2,
+                                        const TowelContactSettings& s) {
+  TowelContactModel tm;
+  tm.nbody = m->nbody;
+  tm.radius_m = std::max(0.0f, s.particle_radius_m);
+  tm.passes = std::max(1, s.friction_passes);
+  tm.damping = std::max(0.0f, s.squeeze_damping);
+  tm.compression_k = std::max(0.0, static_cast<double>(s.compression_stiffness_n_per_m3) * particle_area_m2);
+  // Movable bodies' geoms first, static ones last (their push-out is final).
+  std::vector<int> order = geoms;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return (m->body_weldid[m->geom_bodyid[a]] == 0) < (m->body_weldid[m->geom_bodyid[b]] == 0);
+  });
+  for (int g : order) {
+    tm.geom.push_back(g);
+    tm.body.push_back(m->geom_bodyid[g]);
+    tm.mu.push_back(std::max(s.towel_friction, static_cast<float>(m->geom_friction[3 * g])));
+    tm.fixed.push_back(m->body_weldid[m->geom_bodyid[g]] == 0 ? 1 : 0);
+    tm.tip.push_back(std::find(tips.begin(), tips.end(), g) != tips.end() ? 1 : 0);
+    // The most particles the geom can press at once: its bounding disc over the towel.
+    const double footprint = M_PI * m->geom_rbound[g] * m->geom_rbound[g] / std::max(particle_area_m2, 1e-12);
+    const double invw = m->body_invweight0[2 * m->geom_bodyid[g]];
+    tm.k_cap.push_back(invw > 0 ? s.body_stiffness_ratio / (invw * std::max(1.0, footprint)) : 1e300);
+  }
+  return tm;
+}
+
+TowelContactState makeTowelContactState(const TowelContactModel& tm, int particles) {
+  TowelContactState ts;
+  ts.body_wrench.assign(6 * static_cast<size_t>(tm.nbody), 0.0);
+  ts.written.assign(6 * static_cast<size_t>(tm.nbody), 0.0);
+  ts.tip_stick.assign(static_cast<size_t>(std::max(0, particles)), 0);
+  ts.candidates.reserve(tm.geom.size());
+  ts.geom_vel.assign(tm.geom.size(), {0, 0, 0, 0, 0, 0});
+  return ts;
+}
+
+void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjModel* m, const mjData* d,
+                  const cloth::ClothModel& cm, cloth::ClothState& cs, double h_s) {
+  std::fill(ts.body_wrench.begin(), ts.body_wrench.end(), 0.0);
+  std::fill(ts.tip_stick.begin(), ts.tip_stick.end(), 0);
+  ts.particle_impulse = ts.body_impulse = {0, 0, 0};
+  ts.contacts = ts.sticking = 0;
+  ts.candidates.clear();
+  const int n = cm.particles();
+  if (n == 0 || !(h_s > 0)) return;
+  const double r = tm.radius_m;
+  float* x = cs.x.data();
+  float* xp = cs.x_prev.data();
+  // 1a. The towel's box, and the geoms whose bounding sphere reaches into it (planes
+  // always); their surface velocities, once per step.
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], static_cast<double>(x[3 * i + k]));
+      hi[k] = std::max(hi[k], static_cast<double>(x[3 * i + k]));
+    }
+  for (size_t s = 0; s < tm.geom.size(); ++s) {
+    const int g = tm.geom[s];
+    const double* c = d->geom_xpos + 3 * g;
+    const double rb = m->geom_rbound[g] + r;
+    bool near = m->geom_type[g] == mjGEOM_PLANE;
+    if (!near) {
+      double e2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double e = std::max({lo[k] - c[k], 0.0, c[k] - hi[k]});
+        e2 += e * e;
+      }
+      near = e2 < rb * rb;
+    }
+    if (!near) continue;
+    ts.candidates.push_back(static_cast<int>(s));
+    std::array<double, 6>& v = ts.geom_vel[s];
+    if (tm.fixed[s]) {
+      v = {0, 0, 0, 0, 0, 0};
+    } else {
+      mjtNum res[6];
+      mj_objectVelocity(m, d, mjOBJ_GEOM, g, res, 0);  // world frame, at geom_xpos
+      for (int k = 0; k < 6; ++k) v[static_cast<size_t>(k)] = res[k];
+    }
+  }
+  if (ts.candidates.empty()) return;
+
+  Contact c[kMaxContacts];
+  for (int i = 0; i < n; ++i) {
+    const float inv_m = cm.inv_mass[i];
+    if (!(inv_m > 0) || cs.n_stuck[i] > 0) continue;
+    const double mass = 1.0 / inv_m;
+    double p[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    double q[3] = {xp[3 * i], xp[3 * i + 1], xp[3 * i + 2]};
+    const double p0[3] = {p[0], p[1], p[2]};
+    // 1b. Detect (at the position the cloth step left).
+    int nc = 0;
+    double shift[3] = {0, 0, 0};
+    for (int s : ts.candidates) {
+      const int g = tm.geom[static_cast<size_t>(s)];
+      if (m->geom_type[g] != mjGEOM_PLANE) {
+        const double* gc = d->geom_xpos + 3 * g;
+        const double dx = p[0] - gc[0], dy = p[1] - gc[1], dz = p[2] - gc[2];
+        const double rb = m->geom_rbound[g] + r;
+        if (dx * dx + dy * dy + dz * dz >= rb * rb) continue;
+      }
+      double nn[3];
+      const double dist = geomDistance(m, d, g, p, nn);
+      if (!(dist < r) || nc == kMaxContacts) continue;
+      Contact& k = c[nc++];
+      k = Contact{};
+      k.slot = s;
+      for (int a = 0; a < 3; ++a) k.n[a] = nn[a];
+      k.dn = r - dist;
+    }
+    if (nc == 0) continue;
+    // 2a. Normal. A particle lying on a static surface (the table) is pressed by a
+    // moving geom along that surface's normal: the towel there is a flat sheet, and
+    // the geom's own normal at a particle (tilted where a round fingertip meets a
+    // particle beside it) would plough the towel ahead of a sliding fingertip, a
+    // grip of the particle spacing's bumps, not friction. The static contacts come last.
+    const int last = nc - 1;
+    if (tm.fixed[static_cast<size_t>(c[last].slot)])
+      for (int j = 0; j < last; ++j) {
+        if (tm.fixed[static_cast<size_t>(c[j].slot)]) break;
+        const double* ns = c[last].n;
+        if (c[j].n[0] * ns[0] + c[j].n[1] * ns[1] + c[j].n[2] * ns[2] < 0)
+          for (int a = 0; a < 3; ++a) c[j].n[a] = -ns[a];
+      }
+    // A particle squeezed between two movable geoms (a pinch) is pressed along the
+    // squeeze axis, n_a - n_b, for the same reason: the geoms' tilted normals would
+    // pop a sheet's particle out of the nip like a pip.
+    if (nc == 2 && !tm.fixed[static_cast<size_t>(c[last].slot)] &&
+        c[0].n[0] * c[1].n[0] + c[0].n[1] * c[1].n[1] + c[0].n[2] * c[1].n[2] < -0.5) {
+      double axis[3] = {c[0].n[0] - c[1].n[0], c[0].n[1] - c[1].n[1], c[0].n[2] - c[1].n[2]};
+      const double l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+      for (int a = 0; a < 3; ++a) c[0].n[a] = axis[a] / l, c[1].n[a] = -axis[a] / l;
+    }
+    // The surface velocity at each contact (world, m/s).
+    for (int j = 0; j < nc; ++j) {
+      Contact& k = c[j];
+      const std::array<double, 6>& v = ts.geom_vel[static_cast<size_t>(k.slot)];
+      const double* gc = d->geom_xpos + 3 * tm.geom[static_cast<size_t>(k.slot)];
+      const double arm[3] = {p0[0] - r * k.n[0] - gc[0], p0[1] - r * k.n[1] - gc[1], p0[2] - r * k.n[2] - gc[2]};
+      k.u[0] = v[3] + v[1] * arm[2] - v[2] * arm[1];
+      k.u[1] = v[4] + v[2] * arm[0] - v[0] * arm[2];
+      k.u[2] = v[5] + v[0] * arm[1] - v[1] * arm[0];
+    }
+    // A squeezed particle (between two geoms whose normals oppose) is a spring of
+    // m/h^2 between them; damping: a moving geom's normal correction grows by
+    // `damping` times its approach to the other geom over the step (shrinks while they
+    // part, never below 0). The particle's own velocity is left out: damping that
+    // would throw a light particle from one fingertip to the other.
+    if (nc > 1)
+      for (int j = 0; j < nc; ++j) {
+        Contact& k = c[j];
+        if (tm.fixed[static_cast<size_t>(k.slot)]) continue;
+        int partner = -1;
+        double most = -0.5;  // at least 120 degrees apart
+        for (int o = 0; o < nc; ++o) {
+          const double cosang = k.n[0] * c[o].n[0] + k.n[1] * c[o].n[1] + k.n[2] * c[o].n[2];
+          if (o != j && cosang < most) most = cosang, partner = o;
+        }
+        if (partner < 0) continue;
+        double w = 0;  // approach of the geom towards its partner over the step, m
+        for (int a = 0; a < 3; ++a) w += (k.u[a] - c[partner].u[a]) * h_s * k.n[a];
+        // Pressed against a static surface, the towel's own compression stiffness
+        // (k = stiffness · particle area) where it is stiffer than the m/h^2 of the
+        // projection: the correction that gives the impulse k·overlap·h.
+        // Capped per geom (k_cap, see the model) so the body's summed stiffness stays
+        // within the explicit coupling's stable range.
+        double stiffen = 1.0;
+        if (tm.fixed[static_cast<size_t>(c[partner].slot)]) {
+          const double kc = std::min(tm.compression_k, tm.k_cap[static_cast<size_t>(k.slot)] / (h_s * h_s));
+          stiffen = std::max(1.0, kc * h_s * h_s * inv_m);
+        }
+        k.dn = std::max(0.0, stiffen * (k.dn + tm.damping * w));
+      }
+    // Summed over the particle's contacts (all from the same position). Squeezed
+    // between movable geoms only (a pinch), the particle goes to the middle of the
+    // nip: each correction is averaged (Jacobi with mass splitting), where the plain
+    // sum would reflect it about the middle every step, from one tip to the other.
+    if (nc > 1 && !tm.fixed[static_cast<size_t>(c[last].slot)])
+      for (int j = 0; j < nc; ++j) c[j].dn /= nc;
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) shift[a] += c[j].dn * c[j].n[a];
+    for (int a = 0; a < 3; ++a) p[a] += shift[a];
+    // 2b. Static geoms (last in the list) push out once more, along their normal.
+    for (int j = 0; j < nc; ++j) {
+      if (!tm.fixed[static_cast<size_t>(c[j].slot)]) continue;
+      double nn[3];
+      const double dist = geomDistance(m, d, tm.geom[static_cast<size_t>(c[j].slot)], p, nn);
+      if (!(dist < r)) continue;
+      const double e = r - dist;
+      for (int a = 0; a < 3; ++a) p[a] += e * nn[a];
+      // Credited to this contact: along its normal (the same face, as a rule) to its
+      // normal correction, the rest (if the face changed) to its tangential account.
+      const double en = e * (nn[0] * c[j].n[0] + nn[1] * c[j].n[1] + nn[2] * c[j].n[2]);
+      c[j].dn += en;
+      for (int a = 0; a < 3; ++a) c[j].t[a] += e * nn[a] - en * c[j].n[a];
+    }
+    // 2c. Inelastic: the push-out leaves the particle no faster away from the geom than
+    // it was before (relative normal velocity max(v0, 0), v0 its value before step 2);
+    // the particle's velocity is x - x_prev, so x_prev moves along n. Without this a
+    // particle found inside a geom pops out at depth/h and bounces between two
+    // squeezing fingertips. The normal impulse is then m (dn - dq) / h.
+    for (int j = 0; j < nc; ++j) {
+      Contact& k = c[j];
+      double v0 = 0, v1 = 0;  // relative normal motion over the step, before and after, m
+      for (int a = 0; a < 3; ++a) {
+        v0 += (p0[a] - q[a] - k.u[a] * h_s) * k.n[a];
+        v1 += (p[a] - q[a] - k.u[a] * h_s) * k.n[a];
+      }
+      const double take = std::clamp(v1 - std::max(v0, 0.0), 0.0, k.dn);
+      for (int a = 0; a < 3; ++a) q[a] += take * k.n[a];
+      k.dq = take;
+    }
+    // 3. Friction: limits from the normal impulses, then passes with clamps.
+    for (int j = 0; j < nc; ++j) c[j].limit = tm.mu[static_cast<size_t>(c[j].slot)] * std::max(0.0, c[j].dn - c[j].dq);
+    // Tangential accounts start from what 2b put there (kept, not clamped).
+    double t0[kMaxContacts][3];
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) t0[j][a] = c[j].t[a], c[j].t[a] = 0;
+    solveFriction(c, nc, p, q, h_s, tm.passes);
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) c[j].t[a] += t0[j][a];
+    // 4. Store, and the impulses: what was stored (float) is what the particle got;
+    // the rounding goes to its last contact, so particles and bodies balance exactly.
+    double moved[3];  // the change of x - x_prev as stored, m
+    for (int a = 0; a < 3; ++a) {
+      const float before = x[3 * i + a], before_prev = xp[3 * i + a];
+      x[3 * i + a] = static_cast<float>(p[a]);
+      xp[3 * i + a] = static_cast<float>(q[a]);
+      moved[a] = (static_cast<double>(x[3 * i + a]) - before) - (static_cast<double>(xp[3 * i + a]) - before_prev);
+    }
+    double sum[3] = {0, 0, 0};
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) sum[a] += (c[j].dn - c[j].dq) * c[j].n[a] + c[j].t[a];
+    for (int j = 0; j < nc; ++j) {
+      Contact& k = c[j];
+      double J[3];  // impulse on the particle, N·s
+      for (int a = 0; a < 3; ++a) {
+        double dx = (k.dn - k.dq) * k.n[a] + k.t[a];
+        if (j == nc - 1) dx += moved[a] - sum[a];
+        J[a] = mass * dx / h_s;
+        ts.particle_impulse[static_cast<size_t>(a)] += J[a];
+        ts.body_impulse[static_cast<size_t>(a)] -= J[a];
+      }
+      const int b = tm.body[static_cast<size_t>(k.slot)];
+      const double* com = d->xipos + 3 * b;
+      const double arm[3] = {p[0] - r * k.n[0] - com[0], p[1] - r * k.n[1] - com[1], p[2] - r * k.n[2] - com[2]};
+      const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
+      double* w = ts.body_wrench.data() + 6 * b;
+      for (int a = 0; a < 3; ++a) w[a] += F[a];
+      w[3] += arm[1] * F[2] - arm[2] * F[1];
+      w[4] += arm[2] * F[0] - arm[0] * F[2];
+      w[5] += arm[0] * F[1] - arm[1] * F[0];
+      if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
+    }
+    ts.contacts += nc;
+    ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
+  }
+}
+
+void applyTowelWrenches(TowelContactState& ts, mjData* d) {
+  const size_t n = ts.body_wrench.size();
+  for (size_t k = 0; k < n; ++k) {
+    d->xfrc_applied[k] += ts.body_wrench[k] - ts.written[k];
+    ts.written[k] = ts.body_wrench[k];
+  }
+}
+
+}  // namespace sticky::scenario
