@@ -3,6 +3,8 @@
 // failure rate; then (not --quick) one run of seed 0 writing a 640x360 video without
 // shadows (impl "sticky+video"), for the real-time factor with video.
 // time_us is the median wall time of one run; error the fraction of seeds that failed.
+// Scenes with a towel add towel_share: the towel's wall time (cloth step, contacts,
+// coupling) over the control steps' (IK, physics and towel), summed over the seeds.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -30,6 +32,7 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
     double sim = 0;
     std::string name;
     size_t drawn = 0;  // values drawn from the seed: 0 means every seed gives the same run
+    double towel_s = 0, steps_s = 0;  // teleop towel scenes: towel time, control-step time
     for (int seed = 0; seed < seeds; ++seed) {
       const auto def = scenario::loadScenario(f, seed);
       drawn = def.values.size();
@@ -37,6 +40,8 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
       wall.push_back(r.wall_time_s * 1e6);
       failed += r.success ? 0 : 1;
       sim = r.sim_time_s;
+      towel_s += r.towel_wall_s;
+      steps_s += r.step_wall_s;
       name = r.scenario;
     }
     std::nth_element(wall.begin(), wall.begin() + static_cast<long>(wall.size() / 2), wall.end());
@@ -53,6 +58,10 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "rtf=%.1f seeds=0..%d random=%zu", sim / (row.time_us * 1e-6), seeds - 1, drawn);
     row.settings = buf;
+    if (towel_s > 0 && steps_s > 0) {  // the towel's share of a control step, all seeds
+      std::snprintf(buf, sizeof buf, " towel_share=%.1f%%", 100 * towel_s / steps_s);
+      row.settings += buf;
+    }
     rows.push_back(row);
     if (opt.quick) continue;
     scenario::RunOptions with_video;

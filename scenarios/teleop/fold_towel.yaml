@@ -1,15 +1,22 @@
 # Folding a towel (thesis fig. 3.13: "a pinch, move-up, translate, move-down and
 # release sequence"). Thumb and index touch down 2 cm inside the towel's near edge
-# (its low-x side, the "left" half of fold_fraction), close to a pinch (the squeeze
-# rule then holds the particles while the two fingertips stay within 8 mm of each
-# other off the table), the device tilts up 18 degrees so the region (and the pinch)
-# rises ~6 cm, the pinch carries the edge 0.225 m across, the device tilts down to
-# lower it and the fingers release. The towel's place is drawn from the seed.
+# (its low-x side, the "left" half of fold_fraction) and close to a pinch: sliding
+# towards each other they gather a ridge of the 0.1 kg towel between them, which
+# friction holds while they squeeze it (docs/scenarios.md "The towel": nothing
+# attaches it). The device tilts up 18 degrees so the region (and the pinch) rises
+# ~6 cm, the pinch carries the edge 0.195 m across (+x) and 3 cm to +y (the hanging
+# towel pulls the hand's load to -y by about as much), the device tilts down to lower
+# it and the fingers release. The towel's place is drawn from the seed.
 # Criteria: folded = fold_fraction (share of the near half's particles lying over the
 # far half, in xy) >= 0.8; lifted = the highest particle at t = 3 s >= 4 cm above the
-# table (0.70 m); held = the pinch holds >= 1 particle throughout lift and carry;
-# centroid = the towel centroid moved about a quarter of the carry (+x 0.075 m):
-# |displacement - goal| / |goal| <= 0.5; longest_stall_s <= 0.5 s; finite state.
+# table (0.70 m); held = >= 1 particle in static friction with a fingertip
+# throughout lift and carry; centroid = the towel centroid moved about a quarter of
+# the towel (+x 0.075 m): |displacement - goal| / |goal| <= 0.5; longest_stall_s
+# <= 0.5 s; finite state.
+# Seeds 0..19: 14/20 (issue 13). The failures: in four no particle is in static
+# friction with a fingertip at some sample of lift and carry (held 0: the pinch slips
+# for a moment; three of them still fold, 0.86-0.91), in two the fold falls short
+# (folded 0.69-0.75, the pinch lost part of the ridge).
 name: teleop_fold_towel
 app: teleop
 description: Pinch the towel's near edge, lift it with a tilt, carry it across, lower and release.
@@ -20,7 +27,7 @@ time_limit: 9.0
 scene:
   robot: true
   table: true
-  towel: {center: [$tx, $ty], size: [0.3, 0.3], particles: [24, 24], mass: 0.06}
+  towel: {center: [$tx, $ty], size: [0.3, 0.3], particles: [24, 24], mass: 0.1}
   region: {center: [0.92, -0.33, 0.66], half: [0.26, 0.195]}
 operator:
   - down: {thumb: [$tx - 0.135, $ty + 0.02]}
@@ -30,7 +37,7 @@ operator:
   - tilt: {pitch_deg: 18, duration: 0.2}
   - wait: 1.0
   - tilt: {pitch_deg: 0, duration: 0.2}
-  - move: {to: {thumb: [$tx + 0.09, $ty + 0.008], index: [$tx + 0.09, $ty - 0.008]}, duration: 3.0}
+  - move: {to: {thumb: [$tx + 0.06, $ty + 0.008 + 0.03], index: [$tx + 0.06, $ty - 0.008 + 0.03]}, duration: 3.0}
   - tilt: {pitch_deg: -18, duration: 0.2}
   - wait: 1.0
   - tilt: {pitch_deg: 0, duration: 0.2}

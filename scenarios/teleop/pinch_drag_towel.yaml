@@ -1,14 +1,18 @@
 # Pinch-and-drag a towel (thesis fig. 3.7): thumb and index press the towel's near
-# edge to the table and pull it towards the robot; the towel (our Verlet cloth beside MuJoCo) follows
-# the fingertips that squeeze it.
+# edge to the table and pull it towards the robot. The towel (0.1 kg, our Verlet cloth
+# in frictional contact with MuJoCo both ways, docs/scenarios.md "The towel") follows
+# only as far as the tips' friction on it beats the table's.
 # IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
-# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
-# fit that solver. With the thesis's known world and avoidance (the default) it
-# succeeds on 4/20 of seeds 0..19 (the pinch no longer holds the towel particles while dragging; 11% stalled steps)
-# Re-scripting it for the default IK is issue 12's work.
+# collision world, stall fallbacks, no avoidance): its finger poses fit that solver,
+# and with the default IK the distal capsules are held off the table top, so through
+# the 4 mm towel the fingertips barely press.
+# Criteria: towel_follows = |centroid displacement - goal| / |goal| <= 0.35;
+# squeezed_while_dragging = >= 1 particle in static friction with a fingertip
+# throughout the drag; longest_stall_s <= 1.0 s; finite state.
+# Seeds 0..19: 20/20 (issue 13, towel by contact).
 name: teleop_pinch_drag_towel
 app: teleop
-description: Thumb and index squeeze the towel's near edge against the table and pull it 0.10-0.15 m.
+description: Thumb and index press the towel's near edge to the table and pull it 0.10-0.15 m by friction.
 random:
   dx: [-0.15, -0.10]
   dy: [-0.05, 0.05]
@@ -17,7 +21,7 @@ ik: {pre_wave: true}
 scene:
   robot: true
   table: true
-  towel: {center: [0.90, -0.33], size: [0.3, 0.3], particles: [24, 24], mass: 0.06}
+  towel: {center: [0.90, -0.33], size: [0.3, 0.3], particles: [24, 24], mass: 0.1}
   region: {center: [0.87, -0.33, 0.66], half: [0.26, 0.195]}
 operator:
   - down: {thumb: [0.79, -0.30]}

@@ -24,8 +24,7 @@ std::string fmt(const char* f, double v) {
 
 TeleopScene::TeleopScene(const scenario::ScenarioDef& def) : def_(def), settings_(scenario::teleopSettings(def)) {
   owner_ = std::make_unique<teleop::TeleopApp>(settings_);
-  app_ = std::make_unique<teleop::TeleopApp>(settings_, owner_->model());
-  mj_forward(app_->model(), app_->data());
+  start();
   auto add = [&](int key, const char* label, const char* action, const char* help) {
     KeyBinding b;
     b.key = key, b.label = label, b.action = action, b.help = help;
@@ -36,6 +35,16 @@ TeleopScene::TeleopScene(const scenario::ScenarioDef& def) : def_(def), settings
   add(GLFW_KEY_PAGE_DOWN, "PageDown", "region_lower", "control region down 1 cm");
   add(GLFW_KEY_P, "p", "pause", "pause / resume");
   add(GLFW_KEY_R, "r", "reset", "reset the scene");
+}
+
+void TeleopScene::start() {
+  towel_.reset();
+  app_ = std::make_unique<teleop::TeleopApp>(settings_, owner_->model());
+  if (def_.scene.towel) {
+    towel_ = std::make_unique<scenario::Towel>(*def_.scene.towel, app_->model(), app_->ikModel().view);
+    app_->setPhysicsHook(towel_.get());
+  }
+  mj_forward(app_->model(), app_->data());
 }
 
 // The renderer raises the model's offscreen buffer size: a visual field that no
@@ -60,8 +69,7 @@ bool TeleopScene::apply(const std::string& a, bool down) {
   else if (a == "region_lower") app_->raiseRegion(-kRegionStepZ);
   else if (a == "pause") paused_ = !paused_;
   else if (a == "reset") {
-    app_ = std::make_unique<teleop::TeleopApp>(settings_, owner_->model());
-    mj_forward(app_->model(), app_->data());
+    start();
     fresh_ = true;  // the touches still down register again
   } else {
     return false;
@@ -73,6 +81,17 @@ render::Overlay TeleopScene::overlay() {
   render::Overlay ov = scenario::teleopOverlay(*app_, latest_);
   ov.text_left.clear();
   ov.text_right.clear();
+  if (towel_) {  // drawn as in `sticky run` videos
+    const cloth::ClothWorld& w = towel_->world();
+    render::MeshView mv;
+    mv.xyz = w.state.x.data();
+    mv.n_vertices = static_cast<int>(w.state.x.size() / 3);
+    mv.tri = w.model.tris.data();
+    mv.n_triangles = w.model.triangles();
+    mv.front = {0.25f, 0.55f, 0.85f, 1};
+    mv.back = {0.16f, 0.36f, 0.55f, 1};
+    ov.meshes.push_back(mv);
+  }
   return ov;
 }
 
@@ -87,6 +106,7 @@ std::vector<std::pair<std::string, std::string>> TeleopScene::status() const {
   s.emplace_back("stalled", ik.stalled ? "yes" : "no");
   s.emplace_back("region z", fmt("%.3f m", app_->region().region.center[2]));
   s.emplace_back("tilt", latest_.tilt_rad ? fmt("%.2f rad", *latest_.tilt_rad) : std::string("-"));
+  if (towel_) s.emplace_back("towel held", std::to_string(towel_->heldParticles()) + " particles (by friction)");
   return s;
 }
 

@@ -31,6 +31,10 @@ struct RunResult {
   std::optional<double> stall_fraction;  // teleop: stalled control steps / all (ik.h: a
                                          // step refused by the §3.4 rule)
   std::string sweep_id;      // the sweep that ran it ("" for `sticky run`)
+  // Teleop, not in the JSON: wall time of the control steps, and of the towel's part
+  // of them (its cloth step, contacts and coupling), s.
+  double step_wall_s = 0;
+  double towel_wall_s = 0;
 };
 
 // The result of a finished run: the scenario's identity, the judged criteria

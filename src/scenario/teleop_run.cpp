@@ -60,9 +60,13 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const teleop::TeleopSettings s = teleopSettings(def);
   TeleopApp app(s);
   const mjModel* m = app.model();
-  // The towel, if the scene has one: a Verlet cloth stepped after each control step.
+  // The towel, if the scene has one: a Verlet cloth stepped in every physics step,
+  // in frictional contact with the MuJoCo geoms both ways.
   std::unique_ptr<Towel> towel;
-  if (def.scene.towel) towel = std::make_unique<Towel>(*def.scene.towel, m, app.ikModel().view, s.ik.dt_s);
+  if (def.scene.towel) {
+    towel = std::make_unique<Towel>(*def.scene.towel, m, app.ikModel().view);
+    app.setPhysicsHook(towel.get());
+  }
   const ClothBaseline towel_base = towel ? clothBaseline(towel->world()) : ClothBaseline{};
   if (!opt.save_scene_path.empty()) {
     std::string err;
@@ -166,6 +170,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const double dt = s.ik.dt_s;
   const long n_steps = static_cast<long>(std::ceil(def.time_limit_s / dt - 1e-9));
   Progress progress(opt.progress, def.name);
+  double step_wall_s = 0;  // wall time of the control steps (towel included)
   for (long k = 0; k <= n_steps; ++k) {
     const double t = static_cast<double>(k) * dt;
     eval.sample(t, measure);
@@ -179,8 +184,9 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
       for (auto& e : op.advance(t, app.region().region))
         if (e.frame) latest = *e.frame, fresh = true;
     }
+    const auto step0 = std::chrono::steady_clock::now();
     app.step(fresh ? &latest : nullptr);
-    if (towel) towel->step(m, app.data());
+    step_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - step0).count();
     if (trace) *trace << app.traceLine() << '\n';
     const auto& ik = app.ik();
     tracker.stall_run_s = ik.stalled ? tracker.stall_run_s + dt : 0.0;
@@ -199,6 +205,8 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   RunResult r = finishRun(def, std::move(judged), static_cast<double>(n_steps) * dt, frames, wall0);
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app.data()->warning[i].number;
   r.stall_fraction = tracker.stallFraction();
+  r.step_wall_s = step_wall_s;
+  if (towel) r.towel_wall_s = towel->wallTimeS();
   return r;
 }
 

@@ -1,64 +1,66 @@
-// The towel of robot scenes: our Verlet cloth running beside MuJoCo, coupled one way.
-// MuJoCo moves the robot; the robot's collision geoms and the table are colliders for
-// the cloth, rebuilt from the MuJoCo state every control step; the cloth never
-// pushes back on MuJoCo. Particles squeezed between a fingertip and a surface (the
-// table, or cloth lying on it), or between two fingertips, stick to that fingertip
-// while the squeeze lasts (the cloth's sticky-finger anchors, held by a fingertip
-// instead of a touch). See docs/scenarios.md for what this leaves out.
+// The towel of robot scenes: our Verlet cloth stepped with MuJoCo (every physics step
+// or every other) and coupled to it both ways by frictional contact
+// (towel_contact.h). Each towel step (a TeleopApp PhysicsHook, between mj_step1 and
+// mj_step2):
+//   cloth step (integrate, constraints; h = one or two MuJoCo timesteps, one substep) ->
+//   contact with every collidable geom (robot links, table, objects, floor) ->
+//   the contact forces into xfrc_applied for the step about to run.
+// Nothing attaches a particle to a fingertip: a fingertip holds the towel only as far
+// as friction allows (a pinch squeezes it between two tips; a drag presses it to the
+// table). See docs/scenarios.md "The towel" for what this leaves out.
 #pragma once
 
-#include <array>
-#include <vector>
+#include <memory>
 
 #include <mujoco/mujoco.h>
 
 #include "cloth/cloth_world.h"
 #include "cloth/step_settings.h"
 #include "scenario/scenario_def.h"
+#include "scenario/towel_contact.h"
 #include "teleop/robot.h"
+#include "teleop/teleop_app.h"
 
 namespace sticky::scenario {
 
 struct TowelSettings {
-  cloth::StepSettings step;           // frame = one 50 Hz control period (set in the ctor)
-  int substeps = 2;                   // cloth substeps per control period
-  double squeeze_gap_m = 0.004;       // a fingertip this close to the surface (or to
-                                      // another fingertip) squeezes what lies between
-  double release_gap_m = 0.008;       // ...and lets go beyond this (hysteresis)
-  double capture_radius_m = 0.012;    // particles within this xy distance stick
+  // The towel steps once every this many MuJoCo steps (h = that many timesteps).
+  // 1, the physics rate: at 2 (250 Hz, half the cost) the coupling is stable but its
+  // compression stiffness cap (k h^2/M) is four times softer and the scripted
+  // pinch-drag no longer holds the towel.
+  int physics_steps_per_step = 1;
+  cloth::StepSettings step;  // the cloth's solver; frame = one towel step, 1 substep,
+                             // no floor and no colliders of its own (set in the ctor)
+  TowelContactSettings contact;
 };
 
-class Towel {
+class Towel : public teleop::PhysicsHook {
  public:
-  // A towel from a cloth piece lying on the table top (piece.z is ignored: it rests
-  // at table_top_z + the surface offset). `view` names the robot's geoms.
-  Towel(const ClothPiece& piece, const mjModel* m, const teleop::RobotView& view, double control_dt_s,
-        const TowelSettings& settings = {});
+  // A towel from a cloth piece lying on the table top (piece.z is ignored: particle
+  // centres rest one particle radius above the top), of piece.mass_kg. `view` names
+  // the robot's fingertips. Steps by physics_steps_per_step · m->opt.timestep.
+  Towel(const ClothPiece& piece, const mjModel* m, const teleop::RobotView& view, const TowelSettings& settings = {});
 
-  // One control period: colliders from the MuJoCo state d (positions must be current),
-  // squeezes start and end, and the cloth steps.
-  void step(const mjModel* m, const mjData* d);
+  // One physics step (see the header comment). d: positions and velocities current.
+  void physicsStep(const mjModel* m, mjData* d) override;
 
   const cloth::ClothWorld& world() const { return world_; }
-  int heldParticles() const;  // particles stuck to fingertips now
-  int squeezes() const;       // fingertips holding cloth now
+  const TowelContactModel& contactModel() const { return contact_model_; }
+  const TowelContactState& contact() const { return contact_; }
+  // Particles in static friction with a fingertip in the last physics step (held by
+  // friction, not attached).
+  int heldParticles() const { return contact_.sticking; }
+  // Wall time spent in physicsStep since construction, s (the bench's towel share).
+  double wallTimeS() const { return wall_s_; }
 
  private:
-  struct Tip {
-    int geom = -1;                  // the fingertip's collision geom (a capsule)
-    cloth::AnchorId anchor;         // valid while squeezing
-    std::array<float, 3> p{0, 0, 0};  // the tip's lowest surface point, world
-  };
-  void buildColliders(const mjModel* m, const mjData* d);
-  void updateSqueezes(const mjModel* m, const mjData* d);
-
   TowelSettings settings_;
-  double dt_s_;
-  float table_top_z_ = 0;
-  std::vector<int> robot_geoms_;    // collision geoms of the robot (colliders)
-  int n_static_colliders_ = 0;      // the table's, first in world_.colliders
-  std::vector<Tip> tips_;
+  double h_s_ = 0;       // the towel's step, s
+  long phase_ = 0;       // physics steps seen
   cloth::ClothWorld world_;
+  TowelContactModel contact_model_;
+  TowelContactState contact_;
+  double wall_s_ = 0;
 };
 
 }  // namespace sticky::scenario
