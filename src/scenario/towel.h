@@ -29,8 +29,10 @@ struct TowelSettings {
   // compression stiffness cap (k h^2/M) is four times softer and the scripted
   // pinch-drag no longer holds the towel.
   int physics_steps_per_step = 1;
-  cloth::StepSettings step;  // the cloth's solver; frame = one towel step, 1 substep,
-                             // no floor and no colliders of its own (set in the ctor)
+  // The cloth's solver; frame = one towel step, 1 substep, no floor and no colliders
+  // of its own (set in the ctor). Its 5 constraint passes a step: at 2 the towel
+  // stretches enough that a two-finger drag leaves it 40% short.
+  cloth::StepSettings step;
   TowelContactSettings contact;
 };
 

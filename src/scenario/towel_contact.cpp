@@ -9,6 +9,7 @@ namespace sticky::scenario {
 namespace {
 
 constexpr int kMaxContacts = 6;  // per particle; more (a particle in a crevice) are ignored
+constexpr int kChunk = 16;       // particles per broad-phase chunk
 
 // Distance and outward normal in the geom's own frame for point q (geom frame).
 double localDistance(int type, const double* size, const double q[3], double n[3]) {
@@ -174,6 +175,30 @@ void solveFriction(Contact* c, int nc, double p[3], const double q[3], double h_
   }
   frictionPasses(c, nc, p, q, h_s, passes);  // every contact slides
 }
+
+// Whether geom g (its bounding sphere, or for a plane its surface) comes within r of
+// the box [lo, hi] (world).
+bool geomNearBox(const mjModel* m, const mjData* d, int g, double r, const double lo[3], const double hi[3]) {
+  const double* c = d->geom_xpos + 3 * g;
+  if (m->geom_type[g] == mjGEOM_PLANE) {  // near if a corner of the box is within r
+    const double* R = d->geom_xmat + 9 * g;
+    const double nz[3] = {R[2], R[5], R[8]};  // the plane's normal, world
+    double lowest = 1e300;
+    for (int corner = 0; corner < 8; ++corner) {
+      double dist = 0;
+      for (int k = 0; k < 3; ++k) dist += ((corner >> k & 1 ? hi[k] : lo[k]) - c[k]) * nz[k];
+      lowest = std::min(lowest, dist);
+    }
+    return lowest < r;
+  }
+  const double rb = m->geom_rbound[g] + r;
+  double e2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = std::max({lo[k] - c[k], 0.0, c[k] - hi[k]});
+    e2 += e * e;
+  }
+  return e2 < rb * rb;
+}
 }  // namespace
 
 double geomDistance(const mjModel* m, const mjData* d, int g, const double p[3], double n[3]) {
@@ -221,6 +246,7 @@ TowelContactState makeTowelContactState(const TowelContactModel& tm, int particl
   ts.written.assign(6 * static_cast<size_t>(tm.nbody), 0.0);
   ts.tip_stick.assign(static_cast<size_t>(std::max(0, particles)), 0);
   ts.candidates.reserve(tm.geom.size());
+  ts.chunk_candidates.reserve(tm.geom.size());
   ts.geom_vel.assign(tm.geom.size(), {0, 0, 0, 0, 0, 0});
   return ts;
 }
@@ -247,17 +273,7 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
     }
   for (size_t s = 0; s < tm.geom.size(); ++s) {
     const int g = tm.geom[s];
-    const double* c = d->geom_xpos + 3 * g;
-    const double rb = m->geom_rbound[g] + r;
-    bool near = m->geom_type[g] == mjGEOM_PLANE;
-    if (!near) {
-      double e2 = 0;
-      for (int k = 0; k < 3; ++k) {
-        const double e = std::max({lo[k] - c[k], 0.0, c[k] - hi[k]});
-        e2 += e * e;
-      }
-      near = e2 < rb * rb;
-    }
+    const bool near = geomNearBox(m, d, g, r, lo, hi);
     if (!near) continue;
     ts.candidates.push_back(static_cast<int>(s));
     std::array<double, 6>& v = ts.geom_vel[s];
@@ -272,179 +288,196 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
   if (ts.candidates.empty()) return;
 
   Contact c[kMaxContacts];
-  for (int i = 0; i < n; ++i) {
-    const float inv_m = cm.inv_mass[i];
-    if (!(inv_m > 0) || cs.n_stuck[i] > 0) continue;
-    const double mass = 1.0 / inv_m;
-    double p[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-    double q[3] = {xp[3 * i], xp[3 * i + 1], xp[3 * i + 2]};
-    const double p0[3] = {p[0], p[1], p[2]};
-    // 1b. Detect (at the position the cloth step left).
-    int nc = 0;
-    double shift[3] = {0, 0, 0};
-    for (int s : ts.candidates) {
-      const int g = tm.geom[static_cast<size_t>(s)];
-      if (m->geom_type[g] != mjGEOM_PLANE) {
-        const double* gc = d->geom_xpos + 3 * g;
-        const double dx = p[0] - gc[0], dy = p[1] - gc[1], dz = p[2] - gc[2];
-        const double rb = m->geom_rbound[g] + r;
-        if (dx * dx + dy * dy + dz * dz >= rb * rb) continue;
+  // 1b. Particles by chunks of consecutive indices (grid rows: compact in space), each
+  // with the candidates near its own box.
+  for (int i0 = 0; i0 < n; i0 += kChunk) {
+    const int i1 = std::min(n, i0 + kChunk);
+    double clo[3] = {1e300, 1e300, 1e300}, chi[3] = {-1e300, -1e300, -1e300};
+    for (int i = i0; i < i1; ++i)
+      for (int k = 0; k < 3; ++k) {
+        clo[k] = std::min(clo[k], static_cast<double>(x[3 * i + k]));
+        chi[k] = std::max(chi[k], static_cast<double>(x[3 * i + k]));
       }
-      double nn[3];
-      const double dist = geomDistance(m, d, g, p, nn);
-      if (!(dist < r) || nc == kMaxContacts) continue;
-      Contact& k = c[nc++];
-      k = Contact{};
-      k.slot = s;
-      for (int a = 0; a < 3; ++a) k.n[a] = nn[a];
-      k.dn = r - dist;
-    }
-    if (nc == 0) continue;
-    // 2a. Normal. A particle lying on a static surface (the table) is pressed by a
-    // moving geom along that surface's normal: the towel there is a flat sheet, and
-    // the geom's own normal at a particle (tilted where a round fingertip meets a
-    // particle beside it) would plough the towel ahead of a sliding fingertip, a
-    // grip of the particle spacing's bumps, not friction. The static contacts come last.
-    const int last = nc - 1;
-    if (tm.fixed[static_cast<size_t>(c[last].slot)])
-      for (int j = 0; j < last; ++j) {
-        if (tm.fixed[static_cast<size_t>(c[j].slot)]) break;
-        const double* ns = c[last].n;
-        if (c[j].n[0] * ns[0] + c[j].n[1] * ns[1] + c[j].n[2] * ns[2] < 0)
-          for (int a = 0; a < 3; ++a) c[j].n[a] = -ns[a];
+    ts.chunk_candidates.clear();
+    for (int sl : ts.candidates)
+      if (geomNearBox(m, d, tm.geom[static_cast<size_t>(sl)], r, clo, chi)) ts.chunk_candidates.push_back(sl);
+    if (ts.chunk_candidates.empty()) continue;
+    for (int i = i0; i < i1; ++i) {
+      const float inv_m = cm.inv_mass[i];
+      if (!(inv_m > 0) || cs.n_stuck[i] > 0) continue;
+      const double mass = 1.0 / inv_m;
+      double p[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+      double q[3] = {xp[3 * i], xp[3 * i + 1], xp[3 * i + 2]};
+      const double p0[3] = {p[0], p[1], p[2]};
+      // 1c. Detect (at the position the cloth step left).
+      int nc = 0;
+      double shift[3] = {0, 0, 0};
+      for (int s : ts.chunk_candidates) {
+        const int g = tm.geom[static_cast<size_t>(s)];
+        if (m->geom_type[g] != mjGEOM_PLANE) {
+          const double* gc = d->geom_xpos + 3 * g;
+          const double dx = p[0] - gc[0], dy = p[1] - gc[1], dz = p[2] - gc[2];
+          const double rb = m->geom_rbound[g] + r;
+          if (dx * dx + dy * dy + dz * dz >= rb * rb) continue;
+        }
+        double nn[3];
+        const double dist = geomDistance(m, d, g, p, nn);
+        if (!(dist < r) || nc == kMaxContacts) continue;
+        Contact& k = c[nc++];
+        k = Contact{};
+        k.slot = s;
+        for (int a = 0; a < 3; ++a) k.n[a] = nn[a];
+        k.dn = r - dist;
       }
-    // A particle squeezed between two movable geoms (a pinch) is pressed along the
-    // squeeze axis, n_a - n_b, for the same reason: the geoms' tilted normals would
-    // pop a sheet's particle out of the nip like a pip.
-    if (nc == 2 && !tm.fixed[static_cast<size_t>(c[last].slot)] &&
-        c[0].n[0] * c[1].n[0] + c[0].n[1] * c[1].n[1] + c[0].n[2] * c[1].n[2] < -0.5) {
-      double axis[3] = {c[0].n[0] - c[1].n[0], c[0].n[1] - c[1].n[1], c[0].n[2] - c[1].n[2]};
-      const double l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-      for (int a = 0; a < 3; ++a) c[0].n[a] = axis[a] / l, c[1].n[a] = -axis[a] / l;
-    }
-    // The surface velocity at each contact (world, m/s).
-    for (int j = 0; j < nc; ++j) {
-      Contact& k = c[j];
-      const std::array<double, 6>& v = ts.geom_vel[static_cast<size_t>(k.slot)];
-      const double* gc = d->geom_xpos + 3 * tm.geom[static_cast<size_t>(k.slot)];
-      const double arm[3] = {p0[0] - r * k.n[0] - gc[0], p0[1] - r * k.n[1] - gc[1], p0[2] - r * k.n[2] - gc[2]};
-      k.u[0] = v[3] + v[1] * arm[2] - v[2] * arm[1];
-      k.u[1] = v[4] + v[2] * arm[0] - v[0] * arm[2];
-      k.u[2] = v[5] + v[0] * arm[1] - v[1] * arm[0];
-    }
-    // A squeezed particle (between two geoms whose normals oppose) is a spring of
-    // m/h^2 between them; damping: a moving geom's normal correction grows by
-    // `damping` times its approach to the other geom over the step (shrinks while they
-    // part, never below 0). The particle's own velocity is left out: damping that
-    // would throw a light particle from one fingertip to the other.
-    if (nc > 1)
+      if (nc == 0) continue;
+      // 2a. Normal. A particle lying on a static surface (the table) is pressed by a
+      // moving geom along that surface's normal: the towel there is a flat sheet, and
+      // the geom's own normal at a particle (tilted where a round fingertip meets a
+      // particle beside it) would plough the towel ahead of a sliding fingertip, a
+      // grip of the particle spacing's bumps, not friction. The static contacts come last.
+      const int last = nc - 1;
+      if (tm.fixed[static_cast<size_t>(c[last].slot)])
+        for (int j = 0; j < last; ++j) {
+          if (tm.fixed[static_cast<size_t>(c[j].slot)]) break;
+          const double* ns = c[last].n;
+          if (c[j].n[0] * ns[0] + c[j].n[1] * ns[1] + c[j].n[2] * ns[2] < 0)
+            for (int a = 0; a < 3; ++a) c[j].n[a] = -ns[a];
+        }
+      // A particle squeezed between two movable geoms (a pinch) is pressed along the
+      // squeeze axis, n_a - n_b, for the same reason: the geoms' tilted normals would
+      // pop a sheet's particle out of the nip like a pip.
+      if (nc == 2 && !tm.fixed[static_cast<size_t>(c[last].slot)] &&
+          c[0].n[0] * c[1].n[0] + c[0].n[1] * c[1].n[1] + c[0].n[2] * c[1].n[2] < -0.5) {
+        double axis[3] = {c[0].n[0] - c[1].n[0], c[0].n[1] - c[1].n[1], c[0].n[2] - c[1].n[2]};
+        const double l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+        for (int a = 0; a < 3; ++a) c[0].n[a] = axis[a] / l, c[1].n[a] = -axis[a] / l;
+      }
+      // The surface velocity at each contact (world, m/s).
       for (int j = 0; j < nc; ++j) {
         Contact& k = c[j];
-        if (tm.fixed[static_cast<size_t>(k.slot)]) continue;
-        int partner = -1;
-        double most = -0.5;  // at least 120 degrees apart
-        for (int o = 0; o < nc; ++o) {
-          const double cosang = k.n[0] * c[o].n[0] + k.n[1] * c[o].n[1] + k.n[2] * c[o].n[2];
-          if (o != j && cosang < most) most = cosang, partner = o;
+        const std::array<double, 6>& v = ts.geom_vel[static_cast<size_t>(k.slot)];
+        const double* gc = d->geom_xpos + 3 * tm.geom[static_cast<size_t>(k.slot)];
+        const double arm[3] = {p0[0] - r * k.n[0] - gc[0], p0[1] - r * k.n[1] - gc[1], p0[2] - r * k.n[2] - gc[2]};
+        k.u[0] = v[3] + v[1] * arm[2] - v[2] * arm[1];
+        k.u[1] = v[4] + v[2] * arm[0] - v[0] * arm[2];
+        k.u[2] = v[5] + v[0] * arm[1] - v[1] * arm[0];
+      }
+      // A squeezed particle (between two geoms whose normals oppose) is a spring of
+      // m/h^2 between them; damping: a moving geom's normal correction grows by
+      // `damping` times its approach to the other geom over the step (shrinks while they
+      // part, never below 0). The particle's own velocity is left out: damping that
+      // would throw a light particle from one fingertip to the other.
+      if (nc > 1)
+        for (int j = 0; j < nc; ++j) {
+          Contact& k = c[j];
+          if (tm.fixed[static_cast<size_t>(k.slot)]) continue;
+          int partner = -1;
+          double most = -0.5;  // at least 120 degrees apart
+          for (int o = 0; o < nc; ++o) {
+            const double cosang = k.n[0] * c[o].n[0] + k.n[1] * c[o].n[1] + k.n[2] * c[o].n[2];
+            if (o != j && cosang < most) most = cosang, partner = o;
+          }
+          if (partner < 0) continue;
+          double w = 0;  // approach of the geom towards its partner over the step, m
+          for (int a = 0; a < 3; ++a) w += (k.u[a] - c[partner].u[a]) * h_s * k.n[a];
+          // Pressed against a static surface, the towel's own compression stiffness
+          // (k = stiffness · particle area) where it is stiffer than the m/h^2 of the
+          // projection: the correction that gives the impulse k·overlap·h.
+          // Capped per geom (k_cap, see the model) so the body's summed stiffness stays
+          // within the explicit coupling's stable range.
+          double stiffen = 1.0;
+          if (tm.fixed[static_cast<size_t>(c[partner].slot)]) {
+            const double kc = std::min(tm.compression_k, tm.k_cap[static_cast<size_t>(k.slot)] / (h_s * h_s));
+            stiffen = std::max(1.0, kc * h_s * h_s * inv_m);
+          }
+          k.dn = std::max(0.0, stiffen * (k.dn + tm.damping * w));
         }
-        if (partner < 0) continue;
-        double w = 0;  // approach of the geom towards its partner over the step, m
-        for (int a = 0; a < 3; ++a) w += (k.u[a] - c[partner].u[a]) * h_s * k.n[a];
-        // Pressed against a static surface, the towel's own compression stiffness
-        // (k = stiffness · particle area) where it is stiffer than the m/h^2 of the
-        // projection: the correction that gives the impulse k·overlap·h.
-        // Capped per geom (k_cap, see the model) so the body's summed stiffness stays
-        // within the explicit coupling's stable range.
-        double stiffen = 1.0;
-        if (tm.fixed[static_cast<size_t>(c[partner].slot)]) {
-          const double kc = std::min(tm.compression_k, tm.k_cap[static_cast<size_t>(k.slot)] / (h_s * h_s));
-          stiffen = std::max(1.0, kc * h_s * h_s * inv_m);
+      // Summed over the particle's contacts (all from the same position). Squeezed
+      // between movable geoms only (a pinch), the particle goes to the middle of the
+      // nip: each correction is averaged (Jacobi with mass splitting), where the plain
+      // sum would reflect it about the middle every step, from one tip to the other.
+      if (nc > 1 && !tm.fixed[static_cast<size_t>(c[last].slot)])
+        for (int j = 0; j < nc; ++j) c[j].dn /= nc;
+      for (int j = 0; j < nc; ++j)
+        for (int a = 0; a < 3; ++a) shift[a] += c[j].dn * c[j].n[a];
+      for (int a = 0; a < 3; ++a) p[a] += shift[a];
+      // 2b. Static geoms (last in the list) push out once more, along their normal
+      // (a lone contact's push already reached its convex surface).
+      for (int j = 0; j < nc && nc > 1; ++j) {
+        if (!tm.fixed[static_cast<size_t>(c[j].slot)]) continue;
+        double nn[3];
+        const double dist = geomDistance(m, d, tm.geom[static_cast<size_t>(c[j].slot)], p, nn);
+        if (!(dist < r)) continue;
+        const double e = r - dist;
+        for (int a = 0; a < 3; ++a) p[a] += e * nn[a];
+        // Credited to this contact: along its normal (the same face, as a rule) to its
+        // normal correction, the rest (if the face changed) to its tangential account.
+        const double en = e * (nn[0] * c[j].n[0] + nn[1] * c[j].n[1] + nn[2] * c[j].n[2]);
+        c[j].dn += en;
+        for (int a = 0; a < 3; ++a) c[j].t[a] += e * nn[a] - en * c[j].n[a];
+      }
+      // 2c. Inelastic: the push-out leaves the particle no faster away from the geom than
+      // it was before (relative normal velocity max(v0, 0), v0 its value before step 2);
+      // the particle's velocity is x - x_prev, so x_prev moves along n. Without this a
+      // particle found inside a geom pops out at depth/h and bounces between two
+      // squeezing fingertips. The normal impulse is then m (dn - dq) / h.
+      for (int j = 0; j < nc; ++j) {
+        Contact& k = c[j];
+        double v0 = 0, v1 = 0;  // relative normal motion over the step, before and after, m
+        for (int a = 0; a < 3; ++a) {
+          v0 += (p0[a] - q[a] - k.u[a] * h_s) * k.n[a];
+          v1 += (p[a] - q[a] - k.u[a] * h_s) * k.n[a];
         }
-        k.dn = std::max(0.0, stiffen * (k.dn + tm.damping * w));
+        const double take = std::clamp(v1 - std::max(v0, 0.0), 0.0, k.dn);
+        for (int a = 0; a < 3; ++a) q[a] += take * k.n[a];
+        k.dq = take;
       }
-    // Summed over the particle's contacts (all from the same position). Squeezed
-    // between movable geoms only (a pinch), the particle goes to the middle of the
-    // nip: each correction is averaged (Jacobi with mass splitting), where the plain
-    // sum would reflect it about the middle every step, from one tip to the other.
-    if (nc > 1 && !tm.fixed[static_cast<size_t>(c[last].slot)])
-      for (int j = 0; j < nc; ++j) c[j].dn /= nc;
-    for (int j = 0; j < nc; ++j)
-      for (int a = 0; a < 3; ++a) shift[a] += c[j].dn * c[j].n[a];
-    for (int a = 0; a < 3; ++a) p[a] += shift[a];
-    // 2b. Static geoms (last in the list) push out once more, along their normal.
-    for (int j = 0; j < nc; ++j) {
-      if (!tm.fixed[static_cast<size_t>(c[j].slot)]) continue;
-      double nn[3];
-      const double dist = geomDistance(m, d, tm.geom[static_cast<size_t>(c[j].slot)], p, nn);
-      if (!(dist < r)) continue;
-      const double e = r - dist;
-      for (int a = 0; a < 3; ++a) p[a] += e * nn[a];
-      // Credited to this contact: along its normal (the same face, as a rule) to its
-      // normal correction, the rest (if the face changed) to its tangential account.
-      const double en = e * (nn[0] * c[j].n[0] + nn[1] * c[j].n[1] + nn[2] * c[j].n[2]);
-      c[j].dn += en;
-      for (int a = 0; a < 3; ++a) c[j].t[a] += e * nn[a] - en * c[j].n[a];
-    }
-    // 2c. Inelastic: the push-out leaves the particle no faster away from the geom than
-    // it was before (relative normal velocity max(v0, 0), v0 its value before step 2);
-    // the particle's velocity is x - x_prev, so x_prev moves along n. Without this a
-    // particle found inside a geom pops out at depth/h and bounces between two
-    // squeezing fingertips. The normal impulse is then m (dn - dq) / h.
-    for (int j = 0; j < nc; ++j) {
-      Contact& k = c[j];
-      double v0 = 0, v1 = 0;  // relative normal motion over the step, before and after, m
+      // 3. Friction: limits from the normal impulses, then passes with clamps.
+      for (int j = 0; j < nc; ++j)
+        c[j].limit = tm.mu[static_cast<size_t>(c[j].slot)] * std::max(0.0, c[j].dn - c[j].dq);
+      // Tangential accounts start from what 2b put there (kept, not clamped).
+      double t0[kMaxContacts][3];
+      for (int j = 0; j < nc; ++j)
+        for (int a = 0; a < 3; ++a) t0[j][a] = c[j].t[a], c[j].t[a] = 0;
+      solveFriction(c, nc, p, q, h_s, tm.passes);
+      for (int j = 0; j < nc; ++j)
+        for (int a = 0; a < 3; ++a) c[j].t[a] += t0[j][a];
+      // 4. Store, and the impulses: what was stored (float) is what the particle got;
+      // the rounding goes to its last contact, so particles and bodies balance exactly.
+      double moved[3];  // the change of x - x_prev as stored, m
       for (int a = 0; a < 3; ++a) {
-        v0 += (p0[a] - q[a] - k.u[a] * h_s) * k.n[a];
-        v1 += (p[a] - q[a] - k.u[a] * h_s) * k.n[a];
+        const float before = x[3 * i + a], before_prev = xp[3 * i + a];
+        x[3 * i + a] = static_cast<float>(p[a]);
+        xp[3 * i + a] = static_cast<float>(q[a]);
+        moved[a] = (static_cast<double>(x[3 * i + a]) - before) - (static_cast<double>(xp[3 * i + a]) - before_prev);
       }
-      const double take = std::clamp(v1 - std::max(v0, 0.0), 0.0, k.dn);
-      for (int a = 0; a < 3; ++a) q[a] += take * k.n[a];
-      k.dq = take;
-    }
-    // 3. Friction: limits from the normal impulses, then passes with clamps.
-    for (int j = 0; j < nc; ++j) c[j].limit = tm.mu[static_cast<size_t>(c[j].slot)] * std::max(0.0, c[j].dn - c[j].dq);
-    // Tangential accounts start from what 2b put there (kept, not clamped).
-    double t0[kMaxContacts][3];
-    for (int j = 0; j < nc; ++j)
-      for (int a = 0; a < 3; ++a) t0[j][a] = c[j].t[a], c[j].t[a] = 0;
-    solveFriction(c, nc, p, q, h_s, tm.passes);
-    for (int j = 0; j < nc; ++j)
-      for (int a = 0; a < 3; ++a) c[j].t[a] += t0[j][a];
-    // 4. Store, and the impulses: what was stored (float) is what the particle got;
-    // the rounding goes to its last contact, so particles and bodies balance exactly.
-    double moved[3];  // the change of x - x_prev as stored, m
-    for (int a = 0; a < 3; ++a) {
-      const float before = x[3 * i + a], before_prev = xp[3 * i + a];
-      x[3 * i + a] = static_cast<float>(p[a]);
-      xp[3 * i + a] = static_cast<float>(q[a]);
-      moved[a] = (static_cast<double>(x[3 * i + a]) - before) - (static_cast<double>(xp[3 * i + a]) - before_prev);
-    }
-    double sum[3] = {0, 0, 0};
-    for (int j = 0; j < nc; ++j)
-      for (int a = 0; a < 3; ++a) sum[a] += (c[j].dn - c[j].dq) * c[j].n[a] + c[j].t[a];
-    for (int j = 0; j < nc; ++j) {
-      Contact& k = c[j];
-      double J[3];  // impulse on the particle, N·s
-      for (int a = 0; a < 3; ++a) {
-        double dx = (k.dn - k.dq) * k.n[a] + k.t[a];
-        if (j == nc - 1) dx += moved[a] - sum[a];
-        J[a] = mass * dx / h_s;
-        ts.particle_impulse[static_cast<size_t>(a)] += J[a];
-        ts.body_impulse[static_cast<size_t>(a)] -= J[a];
+      double sum[3] = {0, 0, 0};
+      for (int j = 0; j < nc; ++j)
+        for (int a = 0; a < 3; ++a) sum[a] += (c[j].dn - c[j].dq) * c[j].n[a] + c[j].t[a];
+      for (int j = 0; j < nc; ++j) {
+        Contact& k = c[j];
+        double J[3];  // impulse on the particle, N·s
+        for (int a = 0; a < 3; ++a) {
+          double dx = (k.dn - k.dq) * k.n[a] + k.t[a];
+          if (j == nc - 1) dx += moved[a] - sum[a];
+          J[a] = mass * dx / h_s;
+          ts.particle_impulse[static_cast<size_t>(a)] += J[a];
+          ts.body_impulse[static_cast<size_t>(a)] -= J[a];
+        }
+        const int b = tm.body[static_cast<size_t>(k.slot)];
+        const double* com = d->xipos + 3 * b;
+        const double arm[3] = {p[0] - r * k.n[0] - com[0], p[1] - r * k.n[1] - com[1], p[2] - r * k.n[2] - com[2]};
+        const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
+        double* w = ts.body_wrench.data() + 6 * b;
+        for (int a = 0; a < 3; ++a) w[a] += F[a];
+        w[3] += arm[1] * F[2] - arm[2] * F[1];
+        w[4] += arm[2] * F[0] - arm[0] * F[2];
+        w[5] += arm[0] * F[1] - arm[1] * F[0];
+        if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
       }
-      const int b = tm.body[static_cast<size_t>(k.slot)];
-      const double* com = d->xipos + 3 * b;
-      const double arm[3] = {p[0] - r * k.n[0] - com[0], p[1] - r * k.n[1] - com[1], p[2] - r * k.n[2] - com[2]};
-      const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
-      double* w = ts.body_wrench.data() + 6 * b;
-      for (int a = 0; a < 3; ++a) w[a] += F[a];
-      w[3] += arm[1] * F[2] - arm[2] * F[1];
-      w[4] += arm[2] * F[0] - arm[0] * F[2];
-      w[5] += arm[0] * F[1] - arm[1] * F[0];
-      if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
+      ts.contacts += nc;
+      ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
     }
-    ts.contacts += nc;
-    ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
   }
 }
 

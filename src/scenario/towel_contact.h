@@ -94,6 +94,7 @@ struct TowelContactState {
   std::vector<double> written;
   std::vector<std::uint8_t> tip_stick;  // (n) 1: in static friction with a fingertip now
   std::vector<int> candidates;          // (<= g) geom slots near the towel this step
+  std::vector<int> chunk_candidates;    // (<= g) ...near one chunk of particles (scratch)
   std::vector<std::array<double, 6>> geom_vel;  // (g) angular, linear velocity at geom_xpos, world
   // This step's totals, world frame, N·s: the momentum the contacts gave the particles
   // (from their positions as stored, floats) and the impulse given to the bodies.
