@@ -3,6 +3,8 @@
 // headless replay of frames and keys is deterministic.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -113,6 +115,23 @@ TEST_CASE("teleop scene: pause stops time, region height keys move it within lim
   CHECK(s.app().registration().uid[0] == 1);
   s.apply("reset", true);
   CHECK(s.time() == 0.0);
+}
+
+TEST_CASE("teleop scene of a towel scenario: the towel is drawn, settles under gravity, and reset lays it afresh", "[live]") {
+  live::TeleopScene s(scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/teleop/fold_towel.yaml"));
+  REQUIRE(s.towel() != nullptr);
+  const std::vector<float> x0 = s.towel()->world().state.x;
+  CHECK(s.overlay().meshes.size() == 1);  // the towel, as in `sticky run` videos
+  for (int k = 0; k < 10; ++k) s.step();
+  // Stepped with the physics (10 MuJoCo steps a control step): it lies on the table,
+  // which carries it (the contacts' impulses), and stays where it was laid.
+  CHECK(s.towel()->contact().contacts >= s.towel()->world().model.particles());
+  double moved = 0;
+  for (size_t i = 0; i < x0.size(); ++i)
+    moved = std::max(moved, static_cast<double>(std::fabs(s.towel()->world().state.x[i] - x0[i])));
+  CHECK(moved < 1e-4);
+  s.apply("reset", true);
+  CHECK(s.towel()->world().state.x == x0);
 }
 
 TEST_CASE("key log: /sticky/key markers read back with the recording's times", "[live]") {
