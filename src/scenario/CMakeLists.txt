@@ -17,6 +17,7 @@ add_library(sticky_scenario STATIC
   text_output.cpp
   trace_header.cpp
   towel.cpp
+  towel_contact.cpp
   verdict_overlay.cpp
   video_out.cpp
   watching_operator.cpp

@@ -37,6 +37,10 @@ struct RunResult {
   // the watching operator: corrections, reregistrations, gave_up (0/1), done_s (when it
   // finished, -1 if it did not)
   std::map<std::string, double> operator_stats;
+  // Teleop, not in the JSON: wall time of the control steps, and of the towel's part
+  // of them (its cloth step, contacts and coupling), s.
+  double step_wall_s = 0;
+  double towel_wall_s = 0;
 };
 
 // The result of a finished run: the scenario's identity, the judged criteria

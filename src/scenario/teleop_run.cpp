@@ -62,9 +62,13 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   const teleop::TeleopSettings s = teleopSettings(def);
   TeleopApp app(s);
   const mjModel* m = app.model();
-  // The towel, if the scene has one: a Verlet cloth stepped after each control step.
+  // The towel, if the scene has one: a Verlet cloth stepped in every physics step,
+  // in frictional contact with the MuJoCo geoms both ways.
   std::unique_ptr<Towel> towel;
-  if (def.scene.towel) towel = std::make_unique<Towel>(*def.scene.towel, m, app.ikModel().view, s.ik.dt_s);
+  if (def.scene.towel) {
+    towel = std::make_unique<Towel>(*def.scene.towel, m, app.ikModel().view);
+    app.setPhysicsHook(towel.get());
+  }
   const ClothBaseline towel_base = towel ? clothBaseline(towel->world()) : ClothBaseline{};
   if (!opt.save_scene_path.empty()) {
     std::string err;
@@ -213,6 +217,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   // checked, or out of retries): the results' sim_time_s is then the task's time.
   constexpr double kAfterDoneS = 1.0;
   long end_k = n_steps;
+  double step_wall_s = 0;  // wall time of the control steps (towel included)
   for (long k = 0; k <= end_k; ++k) {
     const double t = static_cast<double>(k) * dt;
     if (watcher_done_s >= 0 && t >= watcher_done_s + kAfterDoneS) end_k = k;
@@ -242,8 +247,9 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
       const touch::TouchFrame f = withErrant(t);
       if (fresh || errant_down != was_down) latest = f, fresh = true;
     }
+    const auto step0 = std::chrono::steady_clock::now();
     app.step(fresh ? &latest : nullptr);
-    if (towel) towel->step(m, app.data());
+    step_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - step0).count();
     if (trace) {
       std::string line = app.traceLine();
       // The watching operator's phase, after the app's fields (docs/formats.md).
@@ -281,6 +287,8 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   if (watcher)
     r.operator_stats = {{"corrections", watcher->corrections()}, {"reregistrations", watcher->reregistrations()},
                         {"gave_up", watcher->gaveUp() ? 1.0 : 0.0}, {"done_s", watcher_done_s}};
+  r.step_wall_s = step_wall_s;
+  if (towel) r.towel_wall_s = towel->wallTimeS();
   return r;
 }
 
