@@ -156,6 +156,7 @@ struct ObserveSettings {
 
 struct TaskDef {
   std::string kind;            // slide | pick_place
+  std::string grip = "push";   // slide: push (fingers behind it) | pinch (dragged along the table)
   std::string object;
   std::array<double, 2> goal{0, 0};           // world xy: where the object should end
   // Contact points: finger name -> offset from the object's centre, world xy, in the

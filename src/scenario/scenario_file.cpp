@@ -489,7 +489,7 @@ void checkNotTold(const Ctx& c, const YAML::Node& n) {
 
 // The watching operator's task (scenario_def.h TaskDef).
 TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"kind", "object", "goal", "fingers", "approach", "lead", "speed", "stop", "done", "open",
+  checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "approach", "lead", "speed", "stop", "done", "open",
                    "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z", "retries", "observe"});
   TaskDef t;
   t.line = n.Mark().line + 1;
@@ -497,6 +497,11 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (t.kind != "slide" && t.kind != "pick_place") fail(c / "kind", n["kind"], "must be slide or pick_place");
   t.object = objectName(c / "object", need(c, n, n["object"], "object"));
   if (t.kind == "slide") t.grasp_z_m = 0;  // slides push at the table unless told
+  if (n["grip"]) {
+    t.grip = string(c / "grip", n["grip"]);
+    if (t.grip != "push" && t.grip != "pinch") fail(c / "grip", n["grip"], "must be push or pinch");
+    if (t.kind != "slide") fail(c / "grip", n["grip"], "grip is for slides (a pick_place always pinches)");
+  }
   t.goal = r.vecIn<2>(c / "goal", need(c, n, n["goal"], "goal"), -kWorld_m, kWorld_m);
   const YAML::Node f = need(c, n, n["fingers"], "fingers");
   if (!f.IsMap() || f.size() == 0) fail(c / "fingers", f, "expected finger: [dx, dy] pairs");

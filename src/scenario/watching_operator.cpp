@@ -155,6 +155,20 @@ void WatchingOperator::moveFingers(const touch::Region& region) {
   }
 }
 
+// Opens each finger straight out from where it is, along its side of the pinch: the
+// object may sit off its centre in the grip, and opening about its centre would sweep it.
+void WatchingOperator::openFromHere(const touch::Region& region) {
+  speed_m_s_ = kCloseSpeed;
+  std::map<std::string, std::array<double, 2>> targets;
+  for (const auto& [name, f] : fingers_) {
+    const auto w = touch::padToWorld(region, f.u, f.v);
+    const auto n = unit(task_.fingers.at(name));
+    const double out_m = task_.open_m + squeeze_m_;
+    targets[name] = {w[0] + out_m * n[0], w[1] + out_m * n[1]};
+  }
+  pressAll(targets, region);
+}
+
 void WatchingOperator::decide(double t, const touch::Region& region, const Observation& seen,
                               std::vector<OperatorEvent>& out) {
   if (seen.t_s < 0 || phase_ == Phase::Done) return;
@@ -165,7 +179,10 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
   seen_t_ = seen.t_s;
   const std::array<double, 2> to_goal{task_.goal[0] - o.x, task_.goal[1] - o.y};
   const double remaining = std::hypot(to_goal[0], to_goal[1]);
+  // A slide pushes (fingers behind the object) or drags in a pinch along the table
+  // (grip: pinch); a pick-and-place pinches and lifts.
   const bool slide = task_.kind == "slide";
+  const bool push = slide && task_.grip == "push";
 
   // A finger not where its touch puts it (an errant touch took its place in the
   // registration): press the re-register hot-key, then give the hand time.
@@ -194,7 +211,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       // scroll toward the middle of the box round the object and the fingers' touch-down
       // points until every one of those lies well inside the pad. The finger moves in
       // the region's plane: the scene's region starts above the object.
-      auto down = slide ? slidePoints(o, unit(to_goal), -task_.approach_m) : pinchPoints(o, task_.open_m);
+      auto down = push ? slidePoints(o, unit(to_goal), -task_.approach_m) : pinchPoints(o, task_.open_m);
       down["__object"] = {o.x, o.y};
       std::array<double, 2> lo{1e9, 1e9}, hi{-1e9, -1e9};
       bool centred = true;
@@ -237,7 +254,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
     }
     case Phase::Place:
       speed_m_s_ = task_.speed_m_s;
-      if (slide) {
+      if (push) {
         push_dir_ = unit(to_goal);
         pressAll(slidePoints(o, push_dir_, -task_.approach_m), region);
       } else {
@@ -246,7 +263,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       enter(Phase::Settle, t);
       break;
     case Phase::Settle:
-      if (!slide && fresh) pressAll(pinchPoints(o, task_.open_m), region);
+      if (!push && fresh) pressAll(pinchPoints(o, task_.open_m), region);
       if (!settled_check || !fresh) break;
       if (misregistered(region, seen, kMisregSettleM) && t > reregister_wait_) {
         out.push_back({t, std::nullopt, "hotkey:reregister", true});
@@ -287,7 +304,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       break;
     }
     case Phase::Height: {  // tilt pulses until the fingertips are at the grasp (push) height
-      if (fresh) pressAll(slide ? slidePoints(o, push_dir_, -task_.approach_m) : pinchPoints(o, task_.open_m), region);
+      if (fresh) pressAll(push ? slidePoints(o, push_dir_, -task_.approach_m) : pinchPoints(o, task_.open_m), region);
       if (t < pulse_end_s_) break;
       tilt_raw_ = 0;
       if (t < pulse_end_s_ + kLookS || !fresh) break;
@@ -296,7 +313,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       // the table top, control_region.h z_min).
       const bool floor = dz < 0 && tipHeight(seen) < task_.table_z_m + 0.012;
       if (std::abs(dz) <= kHeightTolM || floor || pulses_ >= kMaxPulses) {
-        if (slide) {
+        if (push) {
           progress_ref_ = remaining;
           progress_t_ = t + task_.approach_m / task_.speed_m_s;  // the fingers first reach the object
           phase_retries_ = 0;
@@ -317,6 +334,13 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       if (t - phase_t0_ < (task_.open_m + squeeze_m_) / kCloseSpeed + 0.4 || !fresh) break;
       grip_tip_z_ = tipHeight(seen);
       grip_obj_z_ = o.z;
+      if (slide) {  // a pinch slide drags along the table: no lift
+        near_since_ = -1;
+        speed_m_s_ = task_.speed_m_s;
+        phase_retries_ = 0;
+        enter(Phase::Carry, t);
+        break;
+      }
       tilt_raw_ = kTiltRad;
       enter(Phase::Lift, t);
       break;
@@ -343,12 +367,17 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
     }
     case Phase::Carry: {
       if (!fresh) break;
-      if (o.z - rest_z_ < kDropM) {  // dropped: let go and start again where it lies
+      if (!slide && o.z - rest_z_ < kDropM) {  // dropped: let go and start again where it lies
         enter(Phase::Release, t);
         break;
       }
       if (remaining <= task_.stop_m) {
         if (near_since_ < 0) near_since_ = t;
+        if (t - near_since_ >= 0.3 && slide) {
+          openFromHere(region);
+          enter(Phase::Open, t);
+          break;
+        }
         if (t - near_since_ >= 0.3) {
           tilt_raw_ = -kTiltRad;
           lower_last_z_ = o.z;
@@ -375,18 +404,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       lower_last_z_ = o.z;
       if (o.z - rest_z_ <= kSetDownM || stopped || t - phase_t0_ > 4.0) {
         tilt_raw_ = 0;
-        speed_m_s_ = kCloseSpeed;
-        // Open each finger straight out from where it is, along its side of the pinch:
-        // the object may sit off its centre in the grip, and opening about its centre
-        // would sweep it.
-        std::map<std::string, std::array<double, 2>> targets;
-        for (const auto& [name, f] : fingers_) {
-          const auto w = touch::padToWorld(region, f.u, f.v);
-          const auto n = unit(task_.fingers.at(name));
-          const double out_m = task_.open_m + squeeze_m_;
-          targets[name] = {w[0] + out_m * n[0], w[1] + out_m * n[1]};
-        }
-        pressAll(targets, region);
+        openFromHere(region);
         enter(Phase::Open, t);
       }
       break;
@@ -408,7 +426,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       break;
     case Phase::Check: {
       if (t - phase_t0_ < kReleaseWaitS || !fresh) break;
-      const bool upright = slide || std::abs(o.z - rest_z_) < kUprightM;
+      const bool upright = push || std::abs(o.z - rest_z_) < kUprightM;
       if (remaining <= task_.done_m && upright) {
         enter(Phase::Done, t);
         break;

@@ -53,6 +53,7 @@ class WatchingOperator {
   void moveFingers(const touch::Region& region);
   void pressAll(const std::map<std::string, std::array<double, 2>>& world, const touch::Region& region);
   void liftAll() { fingers_.clear(); }
+  void openFromHere(const touch::Region& region);
   void enter(Phase p, double t);
   bool retry(double t);  // counts a correction; false (and Done) when none is left
   // Slide: contact points turned to push along d (unit, world xy).

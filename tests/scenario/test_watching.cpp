@@ -136,8 +136,11 @@ TEST_CASE("hidden conditions: the operator is not told the start; regions are th
   std::string fingers = hiddenTask();
   fingers.replace(fingers.find("{thumb: [0, 0.028], index"), 25, "{middle: [0, 0.028], index");
   CHECK(loadError(fingers).find("name the first 2") != std::string::npos);
-  const std::string far = loadError(hiddenTask() + "");
-  CHECK(far.empty());
+  std::string grip = hiddenTask();
+  grip.replace(grip.find("  kind: pick_place\n"), 18, "  kind: pick_place\n  grip: pinch\n");
+  CHECK(loadError(grip).find("grip is for slides") != std::string::npos);
+  const std::string fine = loadError(hiddenTask());
+  CHECK(fine.empty());
 }
 
 TEST_CASE("hidden conditions: the object's mass and friction and the fingertips' friction reach the model",
