@@ -205,6 +205,12 @@ double geomDistance(const mjModel* m, const mjData* d, int g, const double p[3],
   const double* x = d->geom_xpos + 3 * g;
   const double* R = d->geom_xmat + 9 * g;  // row-major: world = R · local
   const double r[3] = {p[0] - x[0], p[1] - x[1], p[2] - x[2]};
+  // An unrotated geom (the table, as composed) skips both rotations: R = I exactly
+  // gives the same values (x·1 + 0·y + 0·z = x; at most a zero's sign differs, and no
+  // test here or downstream tells -0 from +0).
+  if (R[0] == 1 && R[4] == 1 && R[8] == 1 && R[1] == 0 && R[2] == 0 && R[3] == 0 && R[5] == 0 && R[6] == 0 &&
+      R[7] == 0)
+    return localDistance(m->geom_type[g], m->geom_size + 3 * g, r, n);
   double q[3], nl[3];
   for (int k = 0; k < 3; ++k) q[k] = R[k] * r[0] + R[3 + k] * r[1] + R[6 + k] * r[2];  // R^T r
   const double dist = localDistance(m->geom_type[g], m->geom_size + 3 * g, q, nl);
@@ -248,6 +254,7 @@ TowelContactState makeTowelContactState(const TowelContactModel& tm, int particl
   ts.candidates.reserve(tm.geom.size());
   ts.chunk_candidates.reserve(tm.geom.size());
   ts.geom_vel.assign(tm.geom.size(), {0, 0, 0, 0, 0, 0});
+  ts.chunk_box.assign(6 * static_cast<size_t>((std::max(0, particles) + kChunk - 1) / kChunk), 0.0);
   return ts;
 }
 
@@ -263,14 +270,25 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
   const double r = tm.radius_m;
   float* x = cs.x.data();
   float* xp = cs.x_prev.data();
-  // 1a. The towel's box, and the geoms whose bounding sphere reaches into it (planes
+  // 1a. The chunks' boxes (chunks of consecutive indices: grid rows, compact in
+  // space) and the towel's, their union (min and max are exact: the same box as one
+  // pass over the particles); the geoms whose bounding sphere reaches into it (planes
   // always); their surface velocities, once per step.
+  const int chunks = (n + kChunk - 1) / kChunk;
+  if (ts.chunk_box.size() < 6 * static_cast<size_t>(chunks))  // a state made for fewer particles
+    ts.chunk_box.resize(6 * static_cast<size_t>(chunks));
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], static_cast<double>(x[3 * i + k]));
-      hi[k] = std::max(hi[k], static_cast<double>(x[3 * i + k]));
-    }
+  for (int ch = 0; ch < chunks; ++ch) {
+    double* clo = ts.chunk_box.data() + 6 * ch;
+    double* chi = clo + 3;
+    for (int k = 0; k < 3; ++k) clo[k] = 1e300, chi[k] = -1e300;
+    for (int i = ch * kChunk; i < std::min(n, (ch + 1) * kChunk); ++i)
+      for (int k = 0; k < 3; ++k) {
+        clo[k] = std::min(clo[k], static_cast<double>(x[3 * i + k]));
+        chi[k] = std::max(chi[k], static_cast<double>(x[3 * i + k]));
+      }
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], clo[k]), hi[k] = std::max(hi[k], chi[k]);
+  }
   for (size_t s = 0; s < tm.geom.size(); ++s) {
     const int g = tm.geom[s];
     const bool near = geomNearBox(m, d, g, r, lo, hi);
@@ -288,16 +306,11 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
   if (ts.candidates.empty()) return;
 
   Contact c[kMaxContacts];
-  // 1b. Particles by chunks of consecutive indices (grid rows: compact in space), each
-  // with the candidates near its own box.
+  // 1b. Particles by chunks, each with the candidates near its own box.
   for (int i0 = 0; i0 < n; i0 += kChunk) {
     const int i1 = std::min(n, i0 + kChunk);
-    double clo[3] = {1e300, 1e300, 1e300}, chi[3] = {-1e300, -1e300, -1e300};
-    for (int i = i0; i < i1; ++i)
-      for (int k = 0; k < 3; ++k) {
-        clo[k] = std::min(clo[k], static_cast<double>(x[3 * i + k]));
-        chi[k] = std::max(chi[k], static_cast<double>(x[3 * i + k]));
-      }
+    const double* clo = ts.chunk_box.data() + 6 * (i0 / kChunk);
+    const double* chi = clo + 3;
     ts.chunk_candidates.clear();
     for (int sl : ts.candidates)
       if (geomNearBox(m, d, tm.geom[static_cast<size_t>(sl)], r, clo, chi)) ts.chunk_candidates.push_back(sl);

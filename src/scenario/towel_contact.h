@@ -95,6 +95,9 @@ struct TowelContactState {
   std::vector<std::uint8_t> tip_stick;  // (n) 1: in static friction with a fingertip now
   std::vector<int> candidates;          // (<= g) geom slots near the towel this step
   std::vector<int> chunk_candidates;    // (<= g) ...near one chunk of particles (scratch)
+  // (6 · chunks) each broad-phase chunk's box of particle centres this step, world, m:
+  // lo xyz then hi xyz; chunks of consecutive particle indices (towel_contact.cpp).
+  std::vector<double> chunk_box;
   std::vector<std::array<double, 6>> geom_vel;  // (g) angular, linear velocity at geom_xpos, world
   // This step's totals, world frame, N·s: the momentum the contacts gave the particles
   // (from their positions as stored, floats) and the impulse given to the bodies.
