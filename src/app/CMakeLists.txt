@@ -1,5 +1,6 @@
 # The `sticky` executable: the command line over every module.
 add_executable(sticky
+  budget_options.cpp
   cli_checks.cpp
   cmd_bench.cpp
   cmd_live.cpp

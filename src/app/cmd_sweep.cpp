@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/budget_options.h"
 #include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/sweep_files.h"
@@ -26,6 +27,7 @@ struct SweepCmd {
   std::string seeds, shard, dir = "sweep";
   double min_success = 1.0;
   bool resume = false;
+  scenario::Budgets budgets;  // --max-... overrides, applied to every file of the sweep
 };
 
 // A previous result of this run of this sweep, if --resume finds one.
@@ -58,8 +60,9 @@ int runSweep(const SweepCmd& c) {
   Shard shard;
   if (!c.shard.empty()) shard = *parseShard(c.shard);
   else if (auto s = shardFromSlurm()) shard = *s;
-  // Validate every file before running anything: a typo fails fast, with exit 2.
-  for (const auto& f : c.files) scenario::loadScenario(f);
+  // Validate every file before running anything: a typo or a file over a budget
+  // fails fast, with exit 2.
+  for (const auto& f : c.files) scenario::loadScenario(f, std::nullopt, c.budgets);
   SweepManifest manifest{sweepId(c.files, seeds), c.files, {}, seeds};
   for (const auto& f : c.files) manifest.keys.push_back(resultKey(f).string());
   fs::create_directories(c.dir);
@@ -85,7 +88,7 @@ int runSweep(const SweepCmd& c) {
     if (was_resumed) {
       ++resumed;
     } else {
-      r = scenario::runScenario(scenario::loadScenario(f, seed), {});
+      r = scenario::runScenario(scenario::loadScenario(f, seed, c.budgets), {});
       r->sweep_id = manifest.sweep_id;
       writeResult(out, *r);
     }
@@ -124,6 +127,7 @@ Runner addSweep(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_flag("--resume", o->resume, "skip runs whose results of this sweep exist");
+  addBudgetOptions(app, o->budgets);
   return [o] { return runSweep(*o); };
 }
 

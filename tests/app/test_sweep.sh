@@ -2,7 +2,8 @@
 # sweep and merge through the real binary: results named after the file path (two
 # files with one `name:` do not collide, nothing lands outside --results-dir), the
 # sweep id check, --resume, --min-success gating, Slurm array variables as the
-# shard, the CSV, and output paths checked before a run.
+# shard, the CSV, the budget flags (as `run` has them), and output paths checked
+# before a run.
 # Usage: test_sweep.sh STICKY SOURCE_DIR
 set -euo pipefail
 sticky=$1; src=$2
@@ -67,6 +68,19 @@ done
 expect_rc 0 "$sticky" merge s
 [ "$(wc -l < s/merged.csv)" = 9 ] || fail "shards did not cover the sweep"
 SLURM_ARRAY_TASK_ID=9 SLURM_ARRAY_TASK_COUNT=4 expect_rc 2 "$sticky" sweep a/t.yaml --seeds 0..7 --results-dir s
+
+# 4b. sweep takes run's budget flags: a file over a budget is refused before any run
+# (exit 2, the flag named), and the flag lets the user who means it through.
+expect_rc 2 "$sticky" sweep a/t.yaml --seeds 0..1 --results-dir bud --max-time-limit 1
+grep -q "time_limit: more than the budget of .*(--max-time-limit)" err.txt || fail "budget message: $(cat err.txt)"
+[ "$(find bud -name '*.seed*.json' 2>/dev/null | wc -l)" = 0 ] || fail "a run started before the budget refused the file"
+expect_rc 2 "$sticky" run a/t.yaml --max-time-limit 1   # the same refusal as run's
+{ cat a/t.yaml; for i in $(seq 1 14000); do printf '# padding line %04d to pass the 1024 KB file budget........................\n' "$i"; done; } > big.yaml
+[ "$(stat -c %s big.yaml)" -gt 1048576 ] || fail "big.yaml is not over the default file budget"
+expect_rc 2 "$sticky" sweep big.yaml --seeds 0..0 --results-dir big
+grep -q "(--max-file-kb)" err.txt || fail "file budget message: $(cat err.txt)"
+expect_rc 0 "$sticky" sweep big.yaml --seeds 0..0 --results-dir big --max-file-kb 2048
+[ -f big/big.seed0.json ] || fail "--max-file-kb did not let the sweep run big.yaml"
 
 # 5. Bad values and output paths fail before the run, with exit 2.
 expect_rc 2 "$sticky" run a/t.yaml --size 640x360junk
