@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/bench.h"
+#include "touch/text.h"
 #include "version/version.h"
 
 namespace sticky::bench {
@@ -115,23 +116,16 @@ void writeJsonLines(const std::string& path, const std::vector<Row>& rows) {
   for (const Row& r : rows) out.stream() << rowToJson(r) << '\n';
 }
 
-static std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 void writeCsv(const std::string& path, const std::vector<Row>& rows) {
   Output file(path);
   std::ostream& out = file.stream();
   out.precision(17);  // doubles read back exactly
   out << "suite,case,impl,size,iterations,time_us,sim_s,error,error_unit,settings,machine,sticky_version,sticky_commit\n";
   for (const Row& r : rows) {
-    out << csvField(r.suite) << ',' << csvField(r.case_name) << ',' << csvField(r.impl) << ','
+    out << text::csvField(r.suite) << ',' << text::csvField(r.case_name) << ',' << text::csvField(r.impl) << ','
         << r.size << ',' << r.iterations << ',' << r.time_us << ',' << r.sim_s << ','
-        << r.error << ',' << csvField(r.error_unit) << ',' << csvField(r.settings) << ','
-        << csvField(r.machine) << ',' << kVersion << ',' << kGitCommit << '\n';
+        << r.error << ',' << text::csvField(r.error_unit) << ',' << text::csvField(r.settings) << ','
+        << text::csvField(r.machine) << ',' << kVersion << ',' << kGitCommit << '\n';
   }
 }
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <map>
 
+#include "touch/text.h"
+
 namespace sticky::app {
 
 namespace {
@@ -14,13 +16,6 @@ std::string number(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 // Runs grouped by scenario file, in file order.
@@ -97,10 +92,10 @@ void writeRunsCsv(std::ostream& out, const std::vector<scenario::RunResult>& run
     for (const auto& c : r.criteria)
       if (std::find(names.begin(), names.end(), c.name) == names.end()) names.push_back(c.name);
   out << "file,seed,pass";
-  for (const auto& n : names) out << ',' << csvField(n);
+  for (const auto& n : names) out << ',' << text::csvField(n);
   out << '\n';
   for (const auto& r : runs) {
-    out << csvField(r.file) << ',' << r.seed << ',' << (r.success ? 1 : 0);
+    out << text::csvField(r.file) << ',' << r.seed << ',' << (r.success ? 1 : 0);
     for (const auto& n : names) {
       out << ',';
       for (const auto& c : r.criteria)

@@ -82,4 +82,11 @@ std::string printable(const std::string& s, std::size_t max_bytes) {
   return out;
 }
 
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 }  // namespace sticky::text

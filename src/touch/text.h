@@ -1,6 +1,6 @@
 // Text from outside (network source names, scenario strings, file contents echoed in
 // errors) made safe for where it goes: JSON wants valid UTF-8, a terminal wants no
-// control characters, a recording line wants no raw newline.
+// control characters, a recording line wants no raw newline, a CSV field no bare comma.
 #pragma once
 
 #include <cstddef>
@@ -17,5 +17,8 @@ std::string sanitizeUtf8(const std::string& s, std::size_t max_bytes = std::stri
 // invalid UTF-8 bytes written as \xHH, backslash as \\; at most max_bytes of input
 // are shown, then "...".
 std::string printable(const std::string& s, std::size_t max_bytes = 200);
+// `s` as one CSV field (RFC 4180): in double quotes, each inner quote doubled, when it
+// holds a comma, a quote or a line break (CR or LF); otherwise unchanged.
+std::string csvField(const std::string& s);
 
 }  // namespace sticky::text

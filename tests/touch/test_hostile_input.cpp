@@ -279,3 +279,12 @@ TEST_CASE("text: printable escapes terminal controls, sanitize repairs UTF-8", "
   CHECK(text::sanitizeUtf8("ab\xe2\x82", 100) == "ab\xEF\xBF\xBD\xEF\xBF\xBD");
   CHECK(text::sanitizeUtf8("\xc3\xa9\xc3\xa9", 3) == "\xc3\xa9");  // cut on a character boundary
 }
+
+TEST_CASE("text: csvField quotes exactly the fields CSV needs quoted (RFC 4180)", "[touch][hostile]") {
+  CHECK(text::csvField("cloth/tear.yaml") == "cloth/tear.yaml");
+  CHECK(text::csvField("") == "");
+  CHECK(text::csvField("a,b") == "\"a,b\"");
+  CHECK(text::csvField("say \"hi\"") == "\"say \"\"hi\"\"\"");
+  CHECK(text::csvField("two\nlines") == "\"two\nlines\"");
+  CHECK(text::csvField("cr\rhere") == "\"cr\rhere\"");
+}
