@@ -145,19 +145,7 @@ bool ClothScene::apply(const std::string& a, bool down) {
 
 render::Overlay ClothScene::overlay() {
   scenario::visibleTrianglesByCloth(*app_, tris_);
-  render::Overlay ov = scenario::clothOverlay(*app_, tris_);
-  // Every live touch as a small white dot on the region plane (a create stroke, a
-  // tap that caught nothing): fingers that hold cloth are the larger disks.
-  const touch::Region& r = app_->region();
-  for (const touch::Touch& t : latest_.touches) {
-    render::Overlay::Marker m;
-    const auto p = touch::padToWorld(r, t.u, t.v);
-    m.center = {p[0], p[1], p[2] + 0.004};
-    m.radius = 0.005;
-    m.rgba = {1.0f, 1.0f, 1.0f, 1.0f};
-    ov.markers.push_back(m);
-  }
-  return ov;
+  return scenario::clothOverlay(*app_, tris_, latest_);
 }
 
 std::vector<std::pair<std::string, std::string>> ClothScene::status() const {

@@ -84,15 +84,20 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   Progress progress(opt.progress, def.name);
   cloth::StrokeRect last_creation = app.lastCreation();
   std::vector<std::vector<std::int32_t>> tris;  // visible triangles per cloth
+  touch::TouchFrame latest;                     // the last frame ingested: the video's touch dots
   for (long k = 0; k <= n_frames; ++k) {
     const double t = static_cast<double>(k) * dt;
     // 1. input: the operator's events (or the raw track) up to this frame's time
     if (track) {
-      for (const auto& f : track->take(t)) app.ingest(f);
+      for (const auto& f : track->take(t)) {
+        app.ingest(f);
+        latest = f;
+      }
     } else {
       for (const OperatorEvent& e : op.advance(t, app.region())) {
         if (e.frame) {
           app.ingest(*e.frame);
+          latest = *e.frame;
         } else if (e.command.rfind("mode:", 0) == 0) {
           const std::string mode = e.command.substr(5);
           app.setMode(mode == "create" ? cloth::ClothMode::Create
@@ -129,7 +134,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     }
     if (video && video->due(t)) {
       visibleTrianglesByCloth(app, tris);
-      render::Overlay ov = clothOverlay(app, tris);
+      render::Overlay ov = clothOverlay(app, tris, latest);
       char status[96];  // as the live and replay windows show them: time and fingers
       std::snprintf(status, sizeof status, "%.2f s\n%zu", t, app.fingers().size());
       ov.text_left = "t\nfingers";
@@ -144,7 +149,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
   std::vector<CriterionResult> judged = eval.finish(measure_now);
   if (video) {
     visibleTrianglesByCloth(app, tris);
-    video->hold(render_data.get(), withVerdict(clothOverlay(app, tris), def.name, judged), kVerdictHoldS);
+    video->hold(render_data.get(), withVerdict(clothOverlay(app, tris, latest), def.name, judged), kVerdictHoldS);
   }
   if (trace) io::closeOutput(*trace, opt.trace_path);
   const int frames = video ? video->close() : 0;

@@ -19,7 +19,8 @@ void visibleTrianglesByCloth(const cloth::ClothApp& app, std::vector<std::vector
   }
 }
 
-render::Overlay clothOverlay(const cloth::ClothApp& app, const std::vector<std::vector<std::int32_t>>& tris) {
+render::Overlay clothOverlay(const cloth::ClothApp& app, const std::vector<std::vector<std::int32_t>>& tris,
+                             const touch::TouchFrame& frame) {
   render::Overlay ov;
   for (const auto& f : app.fingers()) {
     render::Overlay::Disk d;
@@ -37,6 +38,16 @@ render::Overlay clothOverlay(const cloth::ClothApp& app, const std::vector<std::
   }
   const auto& r = app.region();
   ov.regions.push_back({{r.center[0], r.center[1], r.center[2]}, r.half_x, r.half_y, {1.0f, 0.85f, 0.1f, 1.0f}});
+  // Every touch as a small white dot at its pad point on the region plane, drawn below
+  // the finger disks: it shows where a lifted finger's touch is on the pad.
+  for (const touch::Touch& t : frame.touches) {
+    render::Overlay::Marker m;
+    const auto p = touch::padToWorld(r, t.u, t.v);
+    m.center = {p[0], p[1], p[2] + 0.004};
+    m.radius = 0.005;
+    m.rgba = {1.0f, 1.0f, 1.0f, 1.0f};
+    ov.markers.push_back(m);
+  }
   // One mesh per cloth, each lifted by a millimetre per layer for display only:
   // stacked cloths share a height (there is no cloth-cloth collision) and would
   // otherwise fight in the depth buffer.

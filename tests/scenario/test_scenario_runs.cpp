@@ -8,6 +8,9 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <vector>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 #include <mujoco/mujoco.h>
@@ -27,6 +30,16 @@ std::string slurp(const std::string& p) {
   return s.str();
 }
 const std::string kDir = std::string(STICKY_SOURCE_DIR) + "/scenarios/";
+
+// Frame n of an MP4, decoded by ffmpeg to RGB bytes (top row first); empty on error.
+std::vector<unsigned char> decodeFrame(const std::string& mp4, int n, int w, int h) {
+  const std::string cmd = "ffmpeg -v error -i " + mp4 + " -vf 'select=eq(n\\," + std::to_string(n) +
+                          ")' -vframes 1 -f rawvideo -pix_fmt rgb24 -";
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  std::vector<unsigned char> rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3);
+  if (!p || std::fread(rgb.data(), 1, rgb.size(), p.get()) != rgb.size()) rgb.clear();
+  return rgb;
+}
 }  // namespace
 
 TEST_CASE("runs: the same file and seed give byte-identical results and traces", "[scenario][determinism]") {
@@ -156,4 +169,57 @@ TEST_CASE("runs: MuJoCo warnings go into the results and the verdict", "[scenari
   r.mujoco_warnings = 0;
   CHECK(verdictLine(r).find("MuJoCo") == std::string::npos);
   CHECK(nlohmann::json::parse(resultsToJson(r)).at("mujoco_warnings") == 0);
+}
+
+TEST_CASE("runs: a cloth video draws the scripted operator's touches as dots, as replay videos do", "[scenario][video][cloth]") {
+  // Two fingers pinch a small cloth and raise it 15 cm: the fingers' disks rise with
+  // the cloth while the touches slide up the pad, so the touch dots (white, on the
+  // region plane) come out from under the disks and travel +y, seen from the side.
+  const std::string yaml = "test_touch_dots." + std::to_string(getpid()) + ".yaml";
+  {
+    std::ofstream f(yaml);
+    f << "name: touch_dots\napp: cloth\ntime_limit: 1.6\n"
+         "scene:\n  cloths:\n    - {center: [0, 0], size: [0.12, 0.12], particles: [12, 12]}\n"
+         "operator:\n  - wait: 0.3\n  - down: {a: [-0.012, 0.0], b: [0.012, 0.0]}\n  - wait: 0.1\n"
+         "  - raise: {fingers: [a, b], dz: 0.15, duration: 1.0}\n  - wait: 0.2\n"
+         "success:\n  - {measure: finite, min: 1}\n"
+         "camera: {lookat: [0, 0.07, 0.04], distance: 0.6, azimuth: 0, elevation: -45}\n";
+  }
+  RunOptions o;
+  o.video_path = "test_touch_dots." + std::to_string(getpid()) + ".mp4";
+  o.width = 640;
+  o.height = 360;
+  o.fps = 10;
+  o.shadows = false;
+  runScenario(loadScenario(yaml), o);
+  // Frame k is t = k / 10 s: frame 2 before the touch-down, 8 mid-raise, 14 raised.
+  const auto before = decodeFrame(o.video_path, 2, o.width, o.height);
+  REQUIRE(!before.empty());
+  // The dots: pixels near white that were not near white before the touch-down, below
+  // the text block at the top left. Their count and mean column.
+  const auto dots = [&](int frame) {
+    const auto rgb = decodeFrame(o.video_path, frame, o.width, o.height);
+    REQUIRE(!rgb.empty());
+    const auto white = [](const std::vector<unsigned char>& im, size_t i) {
+      return im[i] > 200 && im[i + 1] > 200 && im[i + 2] > 200;
+    };
+    int n = 0;
+    double sum_x = 0;
+    for (int y = o.height / 4; y < o.height; ++y)
+      for (int x = 0; x < o.width; ++x) {
+        const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(o.width) + static_cast<size_t>(x)) * 3;
+        if (white(rgb, i) && !white(before, i)) ++n, sum_x += x;
+      }
+    return std::pair<int, double>{n, n ? sum_x / n : 0.0};
+  };
+  const auto [n8, x8] = dots(8);
+  const auto [n14, x14] = dots(14);
+  INFO("white pixels: " << n8 << " at column " << x8 << ", then " << n14 << " at column " << x14);
+  // Two 1 cm spheres 0.6 m away cover ~20 pixels at 640x360 (measured 18..21).
+  CHECK(n8 >= 8);
+  CHECK(n14 >= 8);
+  CHECK(n14 < 100);       // dots, not a changed picture
+  CHECK(x14 < x8 - 30);   // travelling +y (to the left, seen from -x) with the touches
+  std::remove(yaml.c_str());
+  std::remove(o.video_path.c_str());
 }
