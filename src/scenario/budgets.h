@@ -1,6 +1,6 @@
 // Resource budgets of a scenario run (docs/budgets.md): what one file may ask for,
-// checked while the file is read, before anything is allocated. Every limit has a
-// command-line override (`sticky run --max-particles N` ...) for the user who means it.
+// checked while the file is read, before anything is allocated. Every limit has an
+// override flag of `run` and `sweep` (--max-particles N ..., app/budget_options.h).
 #pragma once
 
 #include <cstddef>
