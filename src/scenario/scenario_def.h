@@ -177,7 +177,6 @@ struct TaskDef {
   double table_z_m = 0.66;     // the table top (a person sees it)
   int retries = 3;             // corrections per phase before giving up
   ObserveSettings observe;
-  int line = 0;
 };
 
 struct ScenarioDef {

@@ -492,7 +492,6 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
   checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "approach", "lead", "speed", "stop", "done", "open",
                    "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z", "retries", "observe"});
   TaskDef t;
-  t.line = n.Mark().line + 1;
   t.kind = string(c / "kind", need(c, n, n["kind"], "kind"));
   if (t.kind != "slide" && t.kind != "pick_place") fail(c / "kind", n["kind"], "must be slide or pick_place");
   t.object = objectName(c / "object", need(c, n, n["object"], "object"));

@@ -155,6 +155,13 @@ void WatchingOperator::moveFingers(const touch::Region& region) {
   }
 }
 
+// Presses the re-register hot-key and looks again only after wait_s.
+void WatchingOperator::reregister(double t, double wait_s, std::vector<OperatorEvent>& out) {
+  out.push_back({t, std::nullopt, "hotkey:reregister", true});
+  ++reregistrations_;
+  reregister_wait_ = t + wait_s;
+}
+
 // Opens each finger straight out from where it is, along its side of the pinch: the
 // object may sit off its centre in the grip, and opening about its centre would sweep it.
 void WatchingOperator::openFromHere(const touch::Region& region) {
@@ -186,15 +193,12 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
 
   // A finger not where its touch puts it (an errant touch took its place in the
   // registration): press the re-register hot-key, then give the hand time.
-  const bool settled_check = phase_ == Phase::Settle && t - phase_t0_ >= kSettleS;
   if (!fingers_.empty() && phase_ != Phase::Place && phase_ != Phase::Settle && t > reregister_wait_ && fresh) {
     if (misregistered(region, seen, kMisregM)) {
       if (misreg_since_ < 0) misreg_since_ = t;
       if (t - misreg_since_ >= kMisregS) {
-        out.push_back({t, std::nullopt, "hotkey:reregister", true});
-        ++reregistrations_;
+        reregister(t, 1.5, out);
         misreg_since_ = -1;
-        reregister_wait_ = t + 1.5;
       }
     } else {
       misreg_since_ = -1;
@@ -264,11 +268,9 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       break;
     case Phase::Settle:
       if (!push && fresh) pressAll(pinchPoints(o, task_.open_m), region);
-      if (!settled_check || !fresh) break;
+      if (t - phase_t0_ < kSettleS || !fresh) break;
       if (misregistered(region, seen, kMisregSettleM) && t > reregister_wait_) {
-        out.push_back({t, std::nullopt, "hotkey:reregister", true});
-        ++reregistrations_;
-        reregister_wait_ = t + kSettleS;
+        reregister(t, kSettleS, out);
         phase_t0_ = t;  // settle again
         break;
       }

@@ -54,6 +54,7 @@ class WatchingOperator {
   void pressAll(const std::map<std::string, std::array<double, 2>>& world, const touch::Region& region);
   void liftAll() { fingers_.clear(); }
   void openFromHere(const touch::Region& region);
+  void reregister(double t, double wait_s, std::vector<OperatorEvent>& out);
   void enter(Phase p, double t);
   bool retry(double t);  // counts a correction; false (and Done) when none is left
   // Slide: contact points turned to push along d (unit, world xy).

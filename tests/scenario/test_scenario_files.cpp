@@ -2,23 +2,20 @@
 // file, line and field named.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "scenario/expression.h"
 #include "scenario/scenario_file.h"
+#include "test_files.h"
 #include "touch/input_error.h"
 
 using namespace sticky;
 using namespace sticky::scenario;
 
 namespace {
-// One file per test process: ctest runs each case as its own process, two at a time,
-// and a shared name let one case read the file another had just written.
-std::string tempName() { return "test_scenario_tmp." + std::to_string(getpid()) + ".yaml"; }
+std::string tempName() { return tempPath("test_scenario_tmp"); }
 
 std::string writeTemp(const std::string& text, const std::string& name = tempName()) {
   std::ofstream(name) << text;

@@ -19,16 +19,11 @@
 #include "scenario/trace_header.h"
 #include "scenario/verdict_overlay.h"
 #include "scenario/scenario_file.h"
+#include "test_files.h"
 
 using namespace sticky::scenario;
 
 namespace {
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 const std::string kDir = std::string(STICKY_SOURCE_DIR) + "/scenarios/";
 
 // Frame n of an MP4, decoded by ffmpeg to RGB bytes (top row first); empty on error.

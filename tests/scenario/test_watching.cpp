@@ -4,8 +4,6 @@
 // the watching operator's re-registration when a finger is not where its touch is.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -19,18 +17,18 @@
 #include "scenario/scenario_file.h"
 #include "scenario/watching_operator.h"
 #include "teleop/teleop_app.h"
+#include "test_files.h"
 #include "touch/input_error.h"
 
 using namespace sticky;
 using namespace sticky::scenario;
 
 namespace {
-std::string tempName() { return "test_watching_tmp." + std::to_string(getpid()) + ".yaml"; }
-
-std::string writeTemp(const std::string& text) {
-  const std::string name = tempName();
-  std::ofstream(name) << text;
-  return name;
+// Writes text to this process's file `stem` and returns its path.
+std::string writeTemp(const std::string& text, const std::string& stem = "test_watching_tmp") {
+  const std::string path = tempPath(stem);
+  std::ofstream(path) << text;
+  return path;
 }
 
 // A pick-and-place with hidden conditions; `extra` is spliced in at the top level.
@@ -115,7 +113,7 @@ TEST_CASE("hidden conditions: drawn from the seed within their ranges, goal at t
   std::string plain = text.substr(0, h0) + text.substr(h1);
   for (const char* k : {"$start_x", "$start_y", "$start_yaw_deg"}) plain.replace(plain.find(k), std::string(k).size(), "0");
   for (const char* k : {"$goal_x", "$goal_y", "$goal_x", "$goal_y"}) plain.replace(plain.find(k), std::string(k).size(), "0");
-  const auto plain_path = writeTemp(plain);
+  const auto plain_path = writeTemp(plain, "test_watching_plain");
   CHECK(loadScenario(plain_path, 3).values.at("r") == a.values.at("r"));
   std::remove(plain_path.c_str());
   std::remove(path.c_str());
@@ -235,12 +233,6 @@ TEST_CASE("watching operator: a finger not where its touch puts it is re-registe
 }
 
 namespace {
-std::string slurpFile(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 std::vector<nlohmann::json> traceLines(const std::string& path) {
   std::vector<nlohmann::json> out;
   std::ifstream in(path);
@@ -256,7 +248,7 @@ TEST_CASE("watching operator: the pill-bottle carry scrolls the pad-sized region
           "[scenario]") {
   const ScenarioDef def = loadScenario(kPickPlace, 0);
   RunOptions o;
-  o.trace_path = "test_watching_trace." + std::to_string(getpid()) + ".jsonl";
+  o.trace_path = tempPath("test_watching_trace", ".jsonl");
   const RunResult r = runScenario(def, o);
   const auto lines = traceLines(o.trace_path);
   std::remove(o.trace_path.c_str());
@@ -287,14 +279,14 @@ TEST_CASE("watching operator: the pill-bottle carry scrolls the pad-sized region
 }
 
 TEST_CASE("hidden conditions: an errant touch drives a free finger for its duration only", "[scenario]") {
-  std::string text = slurpFile(kPickPlace);
+  std::string text = slurp(kPickPlace);
   text.replace(text.find("  reach:"), 0, "  errant_every: 1\n");
   const auto path = writeTemp(text);
   const ScenarioDef def = loadScenario(path, 2);
   std::remove(path.c_str());
   REQUIRE(def.hidden.errant);
   RunOptions o;
-  o.trace_path = "test_watching_errant." + std::to_string(getpid()) + ".jsonl";
+  o.trace_path = tempPath("test_watching_errant", ".jsonl");
   const RunResult r = runScenario(def, o);
   const auto lines = traceLines(o.trace_path);
   std::remove(o.trace_path.c_str());
