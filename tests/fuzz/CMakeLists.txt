@@ -20,8 +20,7 @@ set(scn ${PROJECT_SOURCE_DIR}/src/scenario)
 sticky_fuzz_target(fuzz_expression SOURCES ${scn}/expression.cpp)
 sticky_fuzz_target(fuzz_scenario_file
   SOURCES ${scn}/scenario_file.cpp ${scn}/expression.cpp ${PROJECT_SOURCE_DIR}/src/teleop/scene.cpp
-  LIBS sticky_touch_io mujoco::mujoco)
-target_compile_definitions(fuzz_scenario_file PRIVATE STICKY_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  LIBS sticky_touch_io sticky_data mujoco::mujoco)
 # The libraries under test are instrumented too, so coverage reaches into them.
 foreach(lib sticky_touch sticky_touch_io sticky_touch_tuio)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)

@@ -11,6 +11,7 @@
 #include "touch/input_error.h"
 #include "touch/io/frames_jsonl.h"
 #include "touch/text.h"
+#include "touch/tuio/osc.h"
 #include "touch/tuio/oscdump_format.h"
 #include "touch/tuio/recorder.h"
 #include "touch/tuio/replay.h"
@@ -144,6 +145,41 @@ TEST_CASE("hostile 6: a newline inside an OSC string stays on its line and reads
   const auto back = parseOscdumpLine(line, error);
   REQUIRE(back);
   CHECK(back->message == m);
+}
+
+TEST_CASE("hostile 6: an address with a space or control byte is malformed; a char of any byte reads back",
+          "[touch][hostile]") {
+  // Found by fuzz_oscdump_line (this wave): an address holding CRs was accepted, written
+  // raw, and read back shorter; a char ' ' or '\n' split its line.
+  for (const std::string& path : {std::string("/tuio/2Dcur\n"), std::string("/a b"), std::string("/\xe8\r\r"),
+                                 std::string("/x\x7f")}) {
+    CAPTURE(path);
+    CHECK_FALSE(isOscAddress(path));
+    const auto packet = encodeMessage(msg(path, {OscArg::i32(1)}));
+    std::vector<OscMessage> out;
+    CHECK(decodePacket(packet.data(), packet.size(), out) == DecodeStatus::malformed);
+    CHECK(out.empty());
+    std::string error;
+    CHECK_FALSE(parseOscdumpLine("00000001.00000000 " + path + " i 1", error));
+  }
+  CHECK(isOscAddress("/tuio/2Dcur"));
+  for (int c : {0x20, 0x0a, 0x0d, 0x00, 0x27, 0x5c, 0x7f, 0xff, 0x41}) {
+    CAPTURE(c);
+    OscArg a;
+    a.type = 'c';
+    a.i = c;
+    const OscMessage m = msg("/tuio/2Dcur", {a});
+    std::vector<OscMessage> decoded;
+    const auto bytes = encodeMessage(m);
+    REQUIRE(decodePacket(bytes.data(), bytes.size(), decoded) == DecodeStatus::ok);
+    const std::string line = formatOscdumpLine(0x0000000100000000ull, decoded.at(0));
+    CHECK(line.find_first_of("\n\r") == std::string::npos);
+    CHECK(line.find(' ', line.find(" c ") + 3) == std::string::npos);  // oscsendfile splits at spaces
+    std::string error;
+    const auto back = parseOscdumpLine(line, error);
+    REQUIRE(back);
+    CHECK(back->message == decoded.at(0));
+  }
 }
 
 TEST_CASE("hostile 6: a recording cut mid-line by SIGKILL replays its complete lines, with a warning",

@@ -30,6 +30,17 @@ std::uint32_t readBE32(const std::uint8_t* p) {
          std::uint32_t(p[3]);
 }
 
+}  // namespace
+
+bool isOscAddress(const std::string& path) {
+  if (path.empty() || path[0] != '/') return false;
+  for (char c : path)
+    if (static_cast<unsigned char>(c) < 0x21 || static_cast<unsigned char>(c) > 0x7e) return false;
+  return true;
+}
+
+namespace {
+
 // One message: path via lo_get_path, arguments via lo_message_deserialise, which
 // validates the whole message (it needs a mutable buffer, so the bytes are copied).
 DecodeStatus decodeMessage(const std::uint8_t* data, std::size_t size, std::vector<OscMessage>& out) {
@@ -46,6 +57,7 @@ DecodeStatus decodeMessage(const std::uint8_t* data, std::size_t size, std::vect
   const char* path = reinterpret_cast<const char*>(buf.data());
   OscMessage msg;
   msg.path.assign(path, strnlen(path, buf.size()));
+  if (!isOscAddress(msg.path)) return DecodeStatus::malformed;
   const char* types = lo_message_get_types(m.get());
   const int argc = lo_message_get_argc(m.get());
   lo_arg** argv = lo_message_get_argv(m.get());

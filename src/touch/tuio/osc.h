@@ -37,9 +37,15 @@ struct OscMessage {
 
 enum class DecodeStatus {
   ok,
-  malformed,   // not valid OSC: truncated, bad alignment, bad type tags, bad bundle sizes
+  malformed,   // not valid OSC: truncated, bad alignment, bad type tags, bad bundle sizes,
+               // an address that is not '/' and printable ASCII (isOscAddress)
   unsupported, // valid OSC, but an argument type TUIO never sends (blob, midi, timetag...)
 };
+
+// True when `path` is an OSC address as OSC 1.0 defines it: '/' first, then only
+// printable ASCII without space (0x21..0x7e). Nothing else can be written to, or
+// read back from, a recording line (a space or control byte would split it).
+bool isOscAddress(const std::string& path);
 
 // Decodes one packet of `size` bytes. Appends its messages to `out` in order (only
 // when the status is ok: a bad packet adds nothing). Never reads outside the buffer.

@@ -50,7 +50,14 @@ std::string formatOscdumpLine(TimeTag tag, const OscMessage& m) {
       case 'h': s += std::to_string(a.i); break;
       case 'f': std::snprintf(buf, sizeof buf, "%.9g", a.d); s += buf; break;
       case 'd': std::snprintf(buf, sizeof buf, "%.17g", a.d); s += buf; break;
-      case 'c': s += '\''; s += static_cast<char>(a.i); s += '\''; break;
+      case 'c':  // printable as itself; space, control and high bytes as '\xHH'
+        if (a.i >= 0x21 && a.i <= 0x7e) {
+          s += '\''; s += static_cast<char>(a.i); s += '\'';
+        } else {
+          std::snprintf(buf, sizeof buf, "'\\x%02X'", static_cast<unsigned>(a.i & 0xff));
+          s += buf;
+        }
+        break;
       case 's':
       case 'S':
         s += '"';
@@ -154,6 +161,10 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
     error = "path: must start with '/'";
     return std::nullopt;
   }
+  if (!isOscAddress(tok)) {
+    error = "path: only printable ASCII without spaces: " + text::printable(tok, 40);
+    return std::nullopt;
+  }
   out.message.path = tok;
   std::string types;
   const size_t before_types = pos;
@@ -209,11 +220,16 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
         a.s = tok;
         break;
       case 'c':
-        if (tok.size() != 3 || tok[0] != '\'' || tok[2] != '\'') {
-          error = field + ": char must look like 'c'";
+        if (!quoted && tok.size() == 3 && tok[0] == '\'' && tok[2] == '\'') {
+          a.i = static_cast<unsigned char>(tok[1]);
+        } else if (!quoted && tok.size() == 6 && tok.compare(0, 3, "'\\x") == 0 && tok[5] == '\'' &&
+                   std::isxdigit(static_cast<unsigned char>(tok[3])) &&
+                   std::isxdigit(static_cast<unsigned char>(tok[4]))) {
+          a.i = static_cast<std::int64_t>(std::strtoul(tok.substr(3, 2).c_str(), nullptr, 16));
+        } else {
+          error = field + ": char must look like 'c' or '\\xHH'";
           return std::nullopt;
         }
-        a.i = static_cast<unsigned char>(tok[1]);
         break;
       case 'T':
       case 'F':
