@@ -1,5 +1,6 @@
 #include "app/live_options.h"
 
+#include "app/budget_options.h"
 #include "app/cli_checks.h"
 #include "data/data_dir.h"
 #include "scenario/scenario_file.h"
@@ -15,6 +16,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
   app.add_option("--size", o.size, "window and video size WxH")->check(frameSizeCheck())->capture_default_str();
   app.add_option("--fps", o.fps, "video frames per second")->check(CLI::Range(1, 240))->capture_default_str();
   app.add_flag("--no-shadows", o.no_shadows, "draw without shadows (faster on a software renderer)");
+  addBudgetOptions(app, o.budgets);
 }
 
 scenario::ScenarioDef loadLiveScene(SceneOptions& o, const std::string& app_name) {
@@ -24,7 +26,7 @@ scenario::ScenarioDef loadLiveScene(SceneOptions& o, const std::string& app_name
   std::string path = o.scene_path;
   if (path.empty())
     path = dataPath(app_name == "cloth" ? "scenarios/cloth/translate.yaml" : "scenarios/teleop/gather_push_book.yaml");
-  scenario::ScenarioDef def = scenario::loadScenario(path);
+  scenario::ScenarioDef def = scenario::loadScenario(path, std::nullopt, o.budgets);
   if (def.app != app_name)
     throw InputError(path, 0, "app", "the scene is a " + def.app + " scenario, not " + app_name);
   return def;

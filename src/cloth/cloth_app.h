@@ -109,6 +109,9 @@ class ClothApp {
   ClothMode mode() const { return mode_; }
   void setLiftHotkey(bool on) { lift_hotkey_ = on; }
   void setStickToTopOnly(bool on) { top_only_ = on; }
+  bool liftHotkey() const { return lift_hotkey_; }
+  bool stickToTopOnly() const { return top_only_; }
+  float fingerRadius() const { return finger_radius_m_; }
   void setTearMode(TearMode m) { tear_mode_ = m; }
   void setContactEllipse(bool on) { ellipse_ = on; }
   void setCreateOutline(bool on) { outline_ = on; }

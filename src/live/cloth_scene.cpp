@@ -18,25 +18,6 @@ constexpr double kRegionScale = 1.1;    // ] and [ scale it by this
 constexpr float kFingerScale = 1.2f;    // = and - scale the finger radius by this
 constexpr double kTearScale = 1.25;     // . and , scale the tear threshold by this
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-const char* modeName(cloth::ClothMode m) {
-  switch (m) {
-    case cloth::ClothMode::Create: return "create";
-    case cloth::ClothMode::Manipulate: return "manipulate";
-    case cloth::ClothMode::Pin: return "pin";
-    case cloth::ClothMode::DeletePin: return "delete pin";
-    case cloth::ClothMode::Cut: return "cut";
-    case cloth::ClothMode::Stitch: return "stitch";
-    case cloth::ClothMode::Smooth: return "smooth";
-  }
-  return "?";
-}
-
 }  // namespace
 
 ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scenario::makeClothApp(def)) {
@@ -149,19 +130,7 @@ render::Overlay ClothScene::overlay() {
 }
 
 std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
-  std::vector<std::pair<std::string, std::string>> s;
-  s.emplace_back("t", fmt("%.2f s", app_->time()));
-  s.emplace_back("mode", modeName(app_->mode()));
-  s.emplace_back("lift / top only", std::string(lift_ ? "on" : "off") + " / " + (top_only_ ? "on" : "off"));
-  s.emplace_back("finger radius", fmt("%.1f cm", finger_radius_ * 100.0));
-  s.emplace_back("tear threshold", fmt("x%.2f", tear_scale_));
-  s.emplace_back("create", app_->createOutline() ? "any outline" : "rectangle");
-  s.emplace_back("contact", app_->contactEllipse() ? "2Dblb ellipse" : "disc");
-  s.emplace_back("tearing", app_->tearMode() == cloth::TearMode::SplitParticles ? "split (area kept)" : "remove");
-  if (!app_->lastEdit().reason.empty()) s.emplace_back("last swipe", app_->lastEdit().reason);
-  s.emplace_back("touches / fingers", std::to_string(latest_.touches.size()) + " / " + std::to_string(app_->fingers().size()));
-  s.emplace_back("cloths / pins", std::to_string(app_->world().cloths.size()) + " / " + std::to_string(app_->pins().size()));
-  return s;
+  return scenario::clothStatus(*app_, latest_, tear_scale_);
 }
 
 }  // namespace sticky::live

@@ -19,6 +19,8 @@
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "scenario/scene_overlay.h"
+#include "touch/text.h"
 
 namespace sticky::live {
 
@@ -31,12 +33,6 @@ constexpr double kKeepaliveS = 0.25;     // re-send held mouse touches this ofte
 
 double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 void writeInfo(const std::string& path, const LoopSettings& s, const PadView& pad) {
@@ -75,16 +71,6 @@ std::string LoopStats::summary() const {
                 static_cast<unsigned long long>(video_frames), latencyQuantile(0.5), latencyQuantile(0.95),
                 latency_ms.size());
   return buf;
-}
-
-void setOverlayText(render::Overlay& ov, const std::vector<std::pair<std::string, std::string>>& lines) {
-  ov.text_left.clear();
-  ov.text_right.clear();
-  for (size_t i = 0; i < lines.size(); ++i) {
-    if (i) ov.text_left += '\n', ov.text_right += '\n';
-    ov.text_left += lines[i].first;
-    ov.text_right += lines[i].second.empty() ? std::string(" ") : lines[i].second;
-  }
 }
 
 std::vector<std::pair<std::string, std::string>> helpLines(const LiveScene& scene) {
@@ -253,11 +239,11 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
         lines = helpLines(scene);
       } else {
         lines = scene.status();
-        lines.emplace_back("display", fmt("%.1f fps", st.wall_s > 0 ? st.presentFps() : 0.0));
-        lines.emplace_back("latency", st.latency_ms.empty() ? std::string("-") : fmt("%.1f ms", st.latency_ms.back()));
+        lines.emplace_back("display", text::number("%.1f fps", st.wall_s > 0 ? st.presentFps() : 0.0));
+        lines.emplace_back("latency", st.latency_ms.empty() ? std::string("-") : text::number("%.1f ms", st.latency_ms.back()));
         lines.emplace_back("h", "help");
       }
-      setOverlayText(ov, lines);
+      scenario::setOverlayText(ov, lines);
       renderer->render(scene.data(), ov);
       renderer->readRgb(rgb);
       render_ms += msSince(r0);

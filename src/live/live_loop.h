@@ -61,8 +61,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
                       const std::function<void(const touch::TouchFrame&)>& on_frame,
                       const std::atomic<bool>& stop);
 
-// The overlay's text blocks: status lines, then `extra`, then (if help) every key.
-void setOverlayText(render::Overlay& ov, const std::vector<std::pair<std::string, std::string>>& lines);
+// The window's help block: every key of the scene and what it does.
 std::vector<std::pair<std::string, std::string>> helpLines(const LiveScene& scene);
 
 }  // namespace sticky::live

@@ -7,6 +7,7 @@
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "scenario/scene_overlay.h"
 
 namespace sticky::live {
 
@@ -55,7 +56,7 @@ ReplayVideoResult replayScene(LiveScene& scene, const touch::tuio::ReplayResult&
         renderer->setCamera(scene.camera());
       }
       render::Overlay ov = scene.overlay();
-      setOverlayText(ov, scene.status());
+      scenario::setOverlayText(ov, scene.status());
       renderer->render(scene.data(), ov);
       renderer->readRgb(rgb);
       video->write(rgb.data());

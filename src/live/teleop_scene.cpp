@@ -14,12 +14,6 @@ namespace {
 
 constexpr double kRegionStepZ = 0.01;  // PageUp / PageDown move the control region this far, m
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 }  // namespace
 
 TeleopScene::TeleopScene(const scenario::ScenarioDef& def) : def_(def), settings_(scenario::teleopSettings(def)) {
@@ -96,17 +90,8 @@ render::Overlay TeleopScene::overlay() {
 }
 
 std::vector<std::pair<std::string, std::string>> TeleopScene::status() const {
-  const auto& ik = app_->ik();
-  int active = 0;
-  for (bool a : ik.active) active += a ? 1 : 0;
-  std::vector<std::pair<std::string, std::string>> s;
-  s.emplace_back("t", fmt("%.2f s", app_->time()) + (paused_ ? " (paused)" : ""));
-  s.emplace_back("IK error", fmt("%.2f mm", ik.error_m * 1000));
-  s.emplace_back("touches / fingers", std::to_string(latest_.touches.size()) + " / " + std::to_string(active));
-  s.emplace_back("stalled", ik.stalled ? "yes" : "no");
-  s.emplace_back("region z", fmt("%.3f m", app_->region().region.center[2]));
-  s.emplace_back("tilt", latest_.tilt_rad ? fmt("%.2f rad", *latest_.tilt_rad) : std::string("-"));
-  if (towel_) s.emplace_back("towel held", std::to_string(towel_->heldParticles()) + " particles (by friction)");
+  scenario::StatusLines s = scenario::teleopStatus(*app_, latest_, towel_.get());
+  if (paused_) s.front().second += " (paused)";
   return s;
 }
 

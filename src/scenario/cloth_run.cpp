@@ -135,10 +135,7 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     if (video && video->due(t)) {
       visibleTrianglesByCloth(app, tris);
       render::Overlay ov = clothOverlay(app, tris, latest);
-      char status[96];  // as the live and replay windows show them: time and fingers
-      std::snprintf(status, sizeof status, "%.2f s\n%zu", t, app.fingers().size());
-      ov.text_left = "t\nfingers";
-      ov.text_right = status;
+      setOverlayText(ov, clothStatus(app, latest));  // the live window's and replay's block
       video->frame(render_data.get(), withName(ov, def.name));
     }
     if (k == n_frames) break;

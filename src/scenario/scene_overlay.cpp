@@ -4,10 +4,75 @@
 #include <cstdio>
 
 #include "cloth/cloth_app.h"
+#include "scenario/towel.h"
 #include "teleop/teleop_app.h"
 #include "touch/region.h"
+#include "touch/text.h"
 
 namespace sticky::scenario {
+
+namespace {
+
+const char* modeName(cloth::ClothMode m) {
+  switch (m) {
+    case cloth::ClothMode::Create: return "create";
+    case cloth::ClothMode::Manipulate: return "manipulate";
+    case cloth::ClothMode::Pin: return "pin";
+    case cloth::ClothMode::DeletePin: return "delete pin";
+    case cloth::ClothMode::Cut: return "cut";
+    case cloth::ClothMode::Stitch: return "stitch";
+    case cloth::ClothMode::Smooth: return "smooth";
+  }
+  return "?";
+}
+
+}  // namespace
+
+void setOverlayText(render::Overlay& ov, const StatusLines& lines) {
+  ov.text_left.clear();
+  ov.text_right.clear();
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (i) ov.text_left += '\n', ov.text_right += '\n';
+    ov.text_left += lines[i].first;
+    ov.text_right += lines[i].second.empty() ? std::string(" ") : lines[i].second;
+  }
+}
+
+StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& latest, double tear_scale) {
+  using text::number;
+  StatusLines s;
+  s.emplace_back("t", number("%.2f s", app.time()));
+  s.emplace_back("mode", modeName(app.mode()));
+  s.emplace_back("lift / top only",
+                 std::string(app.liftHotkey() ? "on" : "off") + " / " + (app.stickToTopOnly() ? "on" : "off"));
+  s.emplace_back("finger radius", number("%.1f cm", app.fingerRadius() * 100.0));
+  s.emplace_back("tear threshold", number("x%.2f", tear_scale));
+  s.emplace_back("create", app.createOutline() ? "any outline" : "rectangle");
+  s.emplace_back("contact", app.contactEllipse() ? "2Dblb ellipse" : "disc");
+  s.emplace_back("tearing", app.tearMode() == cloth::TearMode::SplitParticles ? "split (area kept)" : "remove");
+  if (!app.lastEdit().reason.empty()) s.emplace_back("last swipe", app.lastEdit().reason);
+  s.emplace_back("touches / fingers",
+                 std::to_string(latest.touches.size()) + " / " + std::to_string(app.fingers().size()));
+  s.emplace_back("cloths / pins",
+                 std::to_string(app.world().cloths.size()) + " / " + std::to_string(app.pins().size()));
+  return s;
+}
+
+StatusLines teleopStatus(const teleop::TeleopApp& app, const touch::TouchFrame& latest, const Towel* towel) {
+  using text::number;
+  const auto& ik = app.ik();
+  int active = 0;
+  for (bool a : ik.active) active += a ? 1 : 0;
+  StatusLines s;
+  s.emplace_back("t", number("%.2f s", app.time()));
+  s.emplace_back("IK error", number("%.2f mm", ik.error_m * 1000));
+  s.emplace_back("touches / fingers", std::to_string(latest.touches.size()) + " / " + std::to_string(active));
+  s.emplace_back("stalled", ik.stalled ? "yes" : "no");
+  s.emplace_back("region z", number("%.3f m", app.region().region.center[2]));
+  s.emplace_back("tilt", latest.tilt_rad ? number("%.2f rad", *latest.tilt_rad) : std::string("-"));
+  if (towel) s.emplace_back("towel held", std::to_string(towel->heldParticles()) + " particles (by friction)");
+  return s;
+}
 
 void visibleTrianglesByCloth(const cloth::ClothApp& app, std::vector<std::vector<std::int32_t>>& tris) {
   const std::vector<std::int32_t> all = app.visibleTriangles();
@@ -88,14 +153,7 @@ render::Overlay teleopOverlay(const teleop::TeleopApp& app, const touch::TouchFr
     mk.radius = 0.005;
     ov.markers.push_back(mk);
   }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "t\nIK error\nfingers\nstalled");
-  ov.text_left = buf;
-  int active = 0;
-  for (bool a : ik.active) active += a ? 1 : 0;
-  std::snprintf(buf, sizeof buf, "%.2f s\n%.2f mm\n%d\n%s", app.time(), ik.error_m * 1000, active,
-                ik.stalled ? "yes" : "no");
-  ov.text_right = buf;
+  setOverlayText(ov, teleopStatus(app, frame, nullptr));
   return ov;
 }
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "render/overlay.h"
@@ -16,6 +18,25 @@ class TeleopApp;
 }
 
 namespace sticky::scenario {
+
+class Towel;
+
+// A status block: (name, value) lines, drawn as two columns at the frame's top left.
+using StatusLines = std::vector<std::pair<std::string, std::string>>;
+
+// Sets ov's text columns to `lines` (names left, values right), replacing its text.
+void setOverlayText(render::Overlay& ov, const StatusLines& lines);
+
+// The cloth app's status as the live window, replay videos and `run` videos show it:
+// time, mode, lift / top-only, finger radius, the tear threshold (tear_scale times
+// the scene's: the live window's hot-keys change it; 1 elsewhere), create outline,
+// contact shape, tearing, the last swipe's refusal, touches of `latest` / fingers,
+// cloths / pins.
+StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& latest, double tear_scale = 1.0);
+
+// The teleop app's status, shown the same three ways: time, IK error, touches of
+// `latest` / active fingers, stalled, region z, tilt and, with a towel, what it holds.
+StatusLines teleopStatus(const teleop::TeleopApp& app, const touch::TouchFrame& latest, const Towel* towel);
 
 // The app's visible triangles split by cloth: tris[c] holds cloth c's (3t_c) vertex
 // indices. Reuses tris' storage.
@@ -31,7 +52,7 @@ render::Overlay clothOverlay(const cloth::ClothApp& app, const std::vector<std::
                              const touch::TouchFrame& frame);
 
 // The control region, the touches of `frame` on it, the active fingertip targets and
-// a text block with time, IK error, active fingers and stall state.
+// teleopStatus's text block (without a towel's line: add it with setOverlayText).
 render::Overlay teleopOverlay(const teleop::TeleopApp& app, const touch::TouchFrame& frame);
 
 }  // namespace sticky::scenario

@@ -190,7 +190,9 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   touch::TouchFrame latest;
   // What the video shows now: the app's overlay, the scenario's name, the goals, the towel.
   auto overlayNow = [&] {
-    render::Overlay ov = withName(teleopOverlay(app, latest), def.name);
+    render::Overlay ov = teleopOverlay(app, latest);
+    setOverlayText(ov, teleopStatus(app, latest, towel.get()));  // the replay's block, towel included
+    ov = withName(ov, def.name);
     ov.regions.insert(ov.regions.end(), goals.begin(), goals.end());
     if (towel) {
       render::MeshView mv;

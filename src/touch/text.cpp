@@ -89,4 +89,10 @@ std::string csvField(const std::string& s) {
   return q + "\"";
 }
 
+std::string number(const char* printf_format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, printf_format, v);
+  return buf;
+}
+
 }  // namespace sticky::text

@@ -20,5 +20,8 @@ std::string printable(const std::string& s, std::size_t max_bytes = 200);
 // `s` as one CSV field (RFC 4180): in double quotes, each inner quote doubled, when it
 // holds a comma, a quote or a line break (CR or LF); otherwise unchanged.
 std::string csvField(const std::string& s);
+// One number formatted by a printf format holding one double conversion ("%.2f s"),
+// for status lines; at most 63 bytes.
+std::string number(const char* printf_format, double v);
 
 }  // namespace sticky::text

@@ -2,8 +2,8 @@
 # sweep and merge through the real binary: results named after the file path (two
 # files with one `name:` do not collide, nothing lands outside --results-dir), the
 # sweep id check, --resume, --min-success gating, Slurm array variables as the
-# shard, the CSV, the budget flags (as `run` has them), and output paths checked
-# before a run.
+# shard, the CSV, the budget flags (as `run` has them; `live` and `replay` --scene
+# too), and output paths checked before a run.
 # Usage: test_sweep.sh STICKY SOURCE_DIR
 set -euo pipefail
 sticky=$1; src=$2
@@ -102,4 +102,11 @@ expect_rc 0 "$sticky" run a/t.yaml
 grep -q '100%' err.txt || fail "run progress never reached 100%"
 expect_rc 0 "$sticky" sweep a/t.yaml --seeds 0..9 --results-dir p
 [ "$(grep -c 'runs done (.* passed, 0 resumed), .* elapsed, ETA' err.txt)" = 10 ] || fail "sweep progress: $(cat err.txt)"
+# 8. live and replay --scene check the scene file against the same budgets, with the same flags.
+rec=$src/scenarios/recordings/demo_pinch.osc
+expect_rc 2 "$sticky" replay "$rec" --app cloth --scene big.yaml -q
+grep -q "(--max-file-kb)" err.txt || fail "replay --scene: file budget message: $(cat err.txt)"
+expect_rc 2 "$sticky" live --app cloth --scene big.yaml --duration 0.1
+grep -q "(--max-file-kb)" err.txt || fail "live --scene: file budget message: $(cat err.txt)"
+expect_rc 0 "$sticky" replay "$rec" --app cloth --scene big.yaml -q --max-file-kb 2048
 echo "test_sweep: all checks passed"
