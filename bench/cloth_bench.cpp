@@ -34,6 +34,7 @@ struct StickySetting {
   float relaxation;
   bool tethers = false;
   int simd_width = 0;  // StepSettings::simd_width: 0 = the default width
+  float repulsion_m = 0;  // StepSettings::repulsion_m: 0 = off
 };
 
 std::string fmt(const char* f, double v) {
@@ -60,6 +61,7 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   st.relaxation = s.relaxation;
   st.tethers = s.tethers;
   st.simd_width = s.simd_width;
+  st.repulsion_m = s.repulsion_m;
   st.max_substep_dt_s = kFrameS;  // no spike splitting: substeps as set
   st.floor = false;
   st.tearing = false;
@@ -81,6 +83,7 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   r.error_unit = "fraction";
   r.settings = "substeps=" + std::to_string(s.substeps) + " relax=" + fmt("%.2f", s.relaxation) +
                " stiffness=1/1/1" + (s.tethers ? " tethers=on" : "") +
+               (s.repulsion_m > 0 ? " repulsion=" + fmt("%.1f", s.repulsion_m * 1000) + "mm" : std::string()) +
                " constraints=" + std::to_string(world.model.constraints()) +
                " mean_stretch=" + fmt("%.5f", err.mean) +
                " Mproj_per_s=" + fmt("%.1f", us > 0 ? projections / us : 0.0) +
@@ -186,6 +189,10 @@ std::vector<Row> runClothBench(const SuiteOptions& opt) {
       {1, 1, 1.0f},  {2, 1, 1.0f},  {5, 1, 1.0f},  {10, 1, 1.0f}, {20, 1, 1.0f},
       {5, 2, 1.0f},  {2, 4, 1.0f},  {1, 8, 1.0f},  {1, 12, 1.0f}, {1, 16, 1.0f},
       {5, 1, 1.5f},  {2, 1, 1.0f, true}, {5, 1, 1.0f, true}, {1, 4, 1.0f, true},
+      // Particle-particle repulsion at the scenarios' 8 mm (drape_rope, fold_layers):
+      // its cost over the same solver is the hash grid's, once a substep, plus a pass
+      // after each constraint pass.
+      {5, 1, 1.0f, false, 0, 0.008f}, {1, 8, 1.0f, false, 0, 0.008f},
   };
   // The projection kernel at every width this CPU runs (same results, bit for bit):
   // 1 = one at a time, 4 = SSE2 (the kernel before), 8 = AVX2, 16 = AVX-512F.

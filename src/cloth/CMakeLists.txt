@@ -15,6 +15,7 @@ add_library(sticky_cloth STATIC
   measures.cpp
   projection_kernels.cpp
   projection_plan.cpp
+  repulsion.cpp
   mesh_cloth.cpp
   outline.cpp
   outline_mesh.cpp

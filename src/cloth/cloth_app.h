@@ -109,6 +109,9 @@ class ClothApp {
   ClothMode mode() const { return mode_; }
   void setLiftHotkey(bool on) { lift_hotkey_ = on; }
   void setStickToTopOnly(bool on) { top_only_ = on; }
+  // Particle-particle repulsion at this thickness, m (StepSettings::repulsion_m); 0 = off.
+  void setRepulsion(float thickness_m) { settings_.step.repulsion_m = thickness_m > 0 ? thickness_m : 0.0f; }
+  float repulsion() const { return settings_.step.repulsion_m; }
   bool liftHotkey() const { return lift_hotkey_; }
   bool stickToTopOnly() const { return top_only_; }
   float fingerRadius() const { return finger_radius_m_; }

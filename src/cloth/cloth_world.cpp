@@ -38,7 +38,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
     for (int c = 0; c < def.cols; ++c) {
       const float fu = static_cast<float>(c) / static_cast<float>(def.cols - 1);
       const float fv = static_cast<float>(r) / static_cast<float>(def.rows - 1);
-      const bool fixed = def.fix_first_row && r == 0;
+      const bool fixed = def.fix_all || (def.fix_first_row && r == 0);
       m.inv_mass.push_back(fixed ? 0.0f : inv_mass);
       m.movable.push_back(fixed ? 0.0f : 1.0f);
       m.cloth_of.push_back(cloth_index);

@@ -13,6 +13,7 @@
 #include "cloth/cloth_state.h"
 #include "cloth/colliders.h"
 #include "cloth/projection_plan.h"
+#include "cloth/repulsion.h"
 
 namespace sticky::cloth {
 
@@ -34,6 +35,7 @@ struct GridDef {
   bool shear = true;                           // add shear constraints
   bool bend = true;                            // add bend constraints
   bool fix_first_row = false;                  // row r = 0 fixed in space (a curtain rod)
+  bool fix_all = false;                        // every particle fixed (a taut line, a rigid sheet)
   std::array<float, 3> velocity{0, 0, 0};      // initial velocity, m/s
   // Wrinkles (a test bed for smoothing): particle (r, c) is raised by
   // wrinkle_amplitude_m · (1 - cos(2π · wrinkle_waves · c/(cols-1))) / 2 along world +z,
@@ -68,6 +70,7 @@ struct ClothWorld {
   std::vector<std::int32_t> tear_scratch;  // (m) reserved for the tear stage
   AnchorTethers anchor_tethers;            // long-range attachments to held particles (if enabled)
   ProjectionPlan projection;               // wide-kernel plan of the batches, planes scratch
+  RepulsionGrid repulsion;                 // hash grid of the particle-particle repulsion (if enabled)
   int next_layer = 0;
 };
 

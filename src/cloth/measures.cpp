@@ -196,4 +196,57 @@ double kineticEnergy(const ClothModel& model, const ClothState& state) {
   return e;
 }
 
+double layerGap(const ClothModel& model, const ClothState& state, double radius_xy_m, Selection sel) {
+  const int n = model.particles();
+  if (!(radius_xy_m > 0) || n == 0) return std::nan("");
+  // Bin every particle in xy cells of radius_xy_m; sort by cell.
+  struct Entry {
+    std::int64_t cx, cy;
+    int i;
+  };
+  std::vector<Entry> bins(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    bins[static_cast<size_t>(i)] = {static_cast<std::int64_t>(std::floor(state.x[3 * size_t(i)] / radius_xy_m)),
+                                    static_cast<std::int64_t>(std::floor(state.x[3 * size_t(i) + 1] / radius_xy_m)), i};
+  const auto before = [](const Entry& a, const Entry& b) {
+    return a.cx != b.cx ? a.cx < b.cx : (a.cy != b.cy ? a.cy < b.cy : a.i < b.i);
+  };
+  std::sort(bins.begin(), bins.end(), before);
+  const bool have_rest = model.rest_x.size() == 3 * static_cast<size_t>(n);
+  const double r2 = radius_xy_m * radius_xy_m, far2 = 9 * r2;
+  std::vector<double> gaps;
+  for (int i = 0; i < n; ++i) {
+    if (sel.cloth >= 0 && model.cloth_of[static_cast<size_t>(i)] != sel.cloth) continue;
+    const double xi = state.x[3 * size_t(i)], yi = state.x[3 * size_t(i) + 1], zi = state.x[3 * size_t(i) + 2];
+    const std::int64_t cx = static_cast<std::int64_t>(std::floor(xi / radius_xy_m));
+    const std::int64_t cy = static_cast<std::int64_t>(std::floor(yi / radius_xy_m));
+    double below = -INFINITY;
+    for (std::int64_t ax = cx - 1; ax <= cx + 1; ++ax)
+      for (std::int64_t ay = cy - 1; ay <= cy + 1; ++ay) {
+        auto it = std::lower_bound(bins.begin(), bins.end(), Entry{ax, ay, -1}, before);
+        for (; it != bins.end() && it->cx == ax && it->cy == ay; ++it) {
+          const int j = it->i;
+          const double dx = state.x[3 * size_t(j)] - xi, dy = state.x[3 * size_t(j) + 1] - yi;
+          const double zj = state.x[3 * size_t(j) + 2];
+          if (j == i || dx * dx + dy * dy >= r2 || zj > zi) continue;
+          if (model.cloth_of[size_t(i)] == model.cloth_of[size_t(j)]) {
+            if (!have_rest || !std::isfinite(model.rest_x[3 * size_t(i)]) || !std::isfinite(model.rest_x[3 * size_t(j)]))
+              continue;
+            double e2 = 0;
+            for (int k = 0; k < 3; ++k) {
+              const double e = model.rest_x[3 * size_t(j) + size_t(k)] - model.rest_x[3 * size_t(i) + size_t(k)];
+              e2 += e * e;
+            }
+            if (e2 <= far2) continue;  // a neighbour in the cloth, not a layer below
+          }
+          below = std::max(below, zj);
+        }
+      }
+    if (below > -INFINITY) gaps.push_back(zi - below);
+  }
+  if (gaps.empty()) return std::nan("");
+  std::nth_element(gaps.begin(), gaps.begin() + long(gaps.size() / 2), gaps.end());
+  return gaps[gaps.size() / 2];
+}
+
 }  // namespace sticky::cloth

@@ -35,6 +35,14 @@ double triangleArea(const ClothModel& model, const ClothState& state, Selection 
 // Variance of the selected particles' heights (z, world frame), m^2.
 double heightVariance(const ClothModel& model, const ClothState& state, Selection sel = {});
 
+// How far apart stacked layers lie: for each selected particle with another particle
+// below it (xy distance under radius_xy_m, z no higher) that is not its neighbour in the
+// cloth (another cloth, or more than 3 radius_xy_m apart at rest: model.rest_x), the
+// height over the highest such particle; the median of those heights, m. NaN when no
+// particle lies over another. Without repulsion a fold or a stack lies at one height
+// (about 0); with it, about the thickness. O(n log n).
+double layerGap(const ClothModel& model, const ClothState& state, double radius_xy_m, Selection sel = {});
+
 struct StretchStats {
   double max = 0;   // max over alive constraints of (|d| - r)/r
   double mean = 0;  // mean over alive constraints of |(|d| - r)/r|

@@ -8,6 +8,7 @@
 #include "cloth/colliders.h"
 #include "cloth/constraints.h"
 #include "cloth/integrate.h"
+#include "cloth/repulsion.h"
 #include "cloth/stretch_limit.h"
 #include "cloth/tear.h"
 
@@ -42,14 +43,28 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
     // 2. sticky fingers and pins
     applyAnchors(model, state, world.anchors, static_cast<float>(sub) / static_cast<float>(n),
                  static_cast<float>(sub + 1) / static_cast<float>(n));
-    // 3. constraints
-    solveConstraints(model, state, iterations, relaxation, settings.simd_width, &world.projection);
+    // 3. constraints; with repulsion, each pass is followed by one of repulsion and
+    //    one of the shapes (stage 4), so that neither the constraints nor the floor
+    //    can carry a particle through another between two checks
+    const bool repel = settings.repulsion_m > 0;
+    if (!repel) {
+      solveConstraints(model, state, iterations, relaxation, settings.simd_width, &world.projection);
+    } else {
+      findRepulsionPairs(model, state, settings.repulsion_m, world.repulsion);
+      for (int it = 0; it < std::max(1, iterations); ++it) {
+        if (it < iterations) solveConstraints(model, state, 1, relaxation, settings.simd_width, &world.projection);
+        report.repelled += projectRepulsionPairs(state, settings.repulsion_friction, world.repulsion);
+        collideParticles(model, state, world.colliders, settings);
+      }
+    }
     if (settings.tethers) applyTethers(model, state);
     if (settings.anchor_tethers) applyAnchorTethers(model, state, world.anchor_tethers);
     if (settings.stretch_limit > 0)
       limitStretch(model, state, world.projection, settings.stretch_limit,
                    std::clamp(settings.stretch_limit_passes, 0, 1000), settings.simd_width);
-    // 4. collide
+    // 4. collide: with repulsion, particle pairs, then the scene's shapes, once more
+    //    after the tethers and limits
+    if (repel) report.repelled += projectRepulsionPairs(state, settings.repulsion_friction, world.repulsion);
     collideParticles(model, state, world.colliders, settings);
   }
   report.substeps = n;

@@ -10,17 +10,20 @@ struct StepReport {
   int substeps = 0;         // substeps taken
   double dt_used_s = 0;     // simulated time (frame time minus any dropped spike)
   int torn = 0;             // constraints removed by tearing this frame
+  int repelled = 0;         // particle pairs pushed apart by repulsion, summed over substeps
 };
 
 // Steps the world by dt_s (normally settings.frame_dt_s). Per substep h:
 //   1. integrate  (eq. 2.1-2.2, gravity, air drag)
 //   2. sticky/pins (stuck particles follow their anchors, interpolated over the frame)
-//   3. constraints (settings.iterations passes of eq. 2.3-2.6; then tethers if enabled)
-//   4. collide     (floor and colliders, surface offset, friction)
+//   3. constraints (settings.iterations passes of eq. 2.3-2.6; then tethers if enabled;
+//                   with repulsion, each pass followed by a repulsion pass and stage 4)
+//   4. collide     (particle pairs if settings.repulsion_m > 0; then floor and
+//                   colliders, surface offset, friction)
 // and once per frame, after the last substep:
 //   5. tear        (§2.3.5, capped, only while fingers move if so set)
 // dt_s <= 0 or non-finite steps nothing (anchors keep their pending motion).
-// Allocates nothing.
+// Allocates nothing (with repulsion on: only in a frame after the particle count changed).
 StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_s);
 
 // Number of substeps and their length for a frame of dt_s (the spike rule).

@@ -41,6 +41,17 @@ struct StepSettings {
   // in up to stretch_limit_passes passes. 0 = off (the thesis's solver).
   float stretch_limit = 0.0f;
   int stretch_limit_passes = 8;
+  // Particle-particle repulsion (repulsion.h, thesis ch. 4): pairs closer than this
+  // (m, the cloth's thickness) are pushed apart to it, within a cloth and between
+  // cloths, so layers rest one on another and a cloth can hang on a line of
+  // particles. 0 = off (the thesis's solver, in which cloths pass through each
+  // other). Pairs are found once a substep; each constraint pass is followed by a
+  // repulsion pass and a collision pass. One pass after all of them was not enough:
+  // a layer lying on the floor takes half of each push and the floor undoes it, so
+  // an 8 mm stack rested 2.55 mm apart (about g·h² short), and a cloth falling onto
+  // a line was pulled through it by its sides within one substep's passes.
+  float repulsion_m = 0.0f;
+  float repulsion_friction = 0.3f;      // fraction of a pair's sliding removed, [0, 1]
   bool floor = true;                    // collide with the floor plane z = floor_z_m
   float floor_z_m = 0.0f;
   float surface_offset_m = 0.002f;      // §2.4.3: particles are kept this far off surfaces

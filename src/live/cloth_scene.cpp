@@ -17,6 +17,7 @@ constexpr double kRegionStepM = 0.02;   // arrow keys move the capture region th
 constexpr double kRegionScale = 1.1;    // ] and [ scale it by this
 constexpr float kFingerScale = 1.2f;    // = and - scale the finger radius by this
 constexpr double kTearScale = 1.25;     // . and , scale the tear threshold by this
+constexpr float kRepulsionM = 0.008f;   // y turns repulsion on at this thickness (unless the scene names one)
 
 }  // namespace
 
@@ -42,6 +43,7 @@ ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scena
   add(GLFW_KEY_N, "n", "mode_smooth", "mode: smooth (non-sticky fingers)");
   add(GLFW_KEY_O, "o", "create_outline", "toggle creation: rectangle / any closed outline (CGAL mesh)");
   add(GLFW_KEY_E, "e", "contact_ellipse", "toggle sticking by the touch's contact ellipse (2Dblb)");
+  add(GLFW_KEY_Y, "y", "repulsion", "toggle particle-particle repulsion (cloths rest on each other, ch. 4)");
   add(GLFW_KEY_A, "a", "tear_split", "toggle tearing: remove constraints / split particles (keeps area)");
   add(GLFW_KEY_EQUAL, "=", "finger_up", "finger size up");
   add(GLFW_KEY_MINUS, "-", "finger_down", "finger size down");
@@ -91,6 +93,9 @@ bool ClothScene::apply(const std::string& a, bool down) {
   else if (a == "tear_split")
     app_->setTearMode(app_->tearMode() == cloth::TearMode::SplitParticles ? cloth::TearMode::RemoveConstraints
                                                                           : cloth::TearMode::SplitParticles);
+  else if (a == "repulsion")
+    app_->setRepulsion(app_->repulsion() > 0 ? 0.0f
+                                             : (def_.scene.repulsion_m ? static_cast<float>(*def_.scene.repulsion_m) : kRepulsionM));
   else if (a == "finger_up") app_->setFingerRadius(finger_radius_ *= kFingerScale);
   else if (a == "finger_down") app_->setFingerRadius(finger_radius_ /= kFingerScale);
   else if (a == "region_left") app_->moveRegion(-kRegionStepM, 0);
@@ -108,7 +113,9 @@ bool ClothScene::apply(const std::string& a, bool down) {
     const cloth::TearMode tear_mode = app_->tearMode();
     const bool ellipse = app_->contactEllipse();
     const bool outline = app_->createOutline();
+    const float repulsion = app_->repulsion();
     app_ = scenario::makeClothApp(def_);
+    app_->setRepulsion(repulsion);
     app_->setMode(mode);
     app_->setFingerRadius(finger_radius_);
     app_->setLiftHotkey(lift_);

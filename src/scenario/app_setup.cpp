@@ -17,6 +17,7 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
   settings.create_outline = def.scene.create == "outline";
   if (def.scene.iterations) settings.step.iterations = *def.scene.iterations;
   if (def.scene.substeps) settings.step.substeps = *def.scene.substeps;
+  if (def.scene.repulsion_m) settings.step.repulsion_m = static_cast<float>(*def.scene.repulsion_m);
   if (def.scene.finger_radius_m) settings.finger_radius_m = static_cast<float>(*def.scene.finger_radius_m);
   auto app_ptr = std::make_unique<cloth::ClothApp>(settings);
   cloth::ClothApp& app = *app_ptr;
@@ -33,6 +34,7 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
     g.mass_kg = static_cast<float>(p.mass_kg);
     g.wrinkle_amplitude_m = static_cast<float>(p.wrinkles[0]);
     g.wrinkle_waves = static_cast<int>(p.wrinkles[1]);
+    g.fix_all = p.fixed;
     if (p.tear_ratio)
       for (int i = 0; i < 3; ++i) g.material.tear_ratio[static_cast<size_t>(i)] = static_cast<float>((*p.tear_ratio)[static_cast<size_t>(i)]);
     if (p.stiffness)

@@ -94,6 +94,13 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
       }
     return n ? static_cast<double>(over) / n : 0.0;
   }
+  if (m == "layer_gap") {
+    // Median height of cloth cc's particles over what lies beneath them (layerGap),
+    // pairs found within half its grid spacing in xy.
+    const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(cc)];
+    const double spacing = std::min(ci.spacing_u_m, ci.spacing_v_m);
+    return cloth::layerGap(w.model, w.state, spacing > 0 ? spacing / 2 : 0.005, sel);
+  }
   if (m == "layer_rank") {
     // 0 = bottom: how many cloths lie under cloth cc in the layer order.
     int below = 0;

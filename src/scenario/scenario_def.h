@@ -34,6 +34,7 @@ struct ClothPiece {            // a rectangular cloth lying on the floor (or ove
   std::optional<std::array<double, 3>> tear_ratio;  // stretch, shear, bend; default material
   std::optional<std::array<double, 3>> stiffness;
   std::array<double, 2> wrinkles{0, 0};  // [amplitude m, waves across x]: a rippled rest shape
+  bool fixed = false;                    // every particle fixed in space (a laundry line of particles)
 };
 
 struct ShapePiece {            // a scene shape the cloth collides with
@@ -63,6 +64,7 @@ struct SceneDef {
   std::optional<touch::Region> region; // capture / control region (default: the app's)
   std::string tear = "remove";         // cloth: remove (§2.3.5) | split (area kept, ch. 4)
   std::optional<int> iterations, substeps;  // cloth solver (default: the thesis's 5 x 1)
+  std::optional<double> repulsion_m;        // cloth: particle-particle repulsion thickness (ch. 4); none = off
   std::optional<double> finger_radius_m;    // cloth: sticky / smoothing finger radius
   std::string create = "rectangle";    // cloth: rectangle (§2.2.1) | outline (any closed shape, ch. 4)
   std::string contact = "disc";        // cloth: disc (§2.4.1) | ellipse (a touch's 2Dblb ellipse, ch. 4)

@@ -110,7 +110,7 @@ const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node&
 }
 
 ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles"});
+  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles", "fixed"});
   ClothPiece p;
   if (n["center"]) p.center = r.vecIn<2>(c / "center", n["center"], -kWorld_m, kWorld_m);
   if (n["size"]) {
@@ -129,6 +129,7 @@ ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
   }
   if (n["z"]) p.z = r.numIn(c / "z", n["z"], 0, 10);
   if (n["mass"]) p.mass_kg = r.numIn(c / "mass", n["mass"], 1e-6, 1e3);
+  if (n["fixed"]) p.fixed = boolean(c / "fixed", n["fixed"]);
   if (n["tear_ratio"]) p.tear_ratio = r.vecIn<3>(c / "tear_ratio", n["tear_ratio"], 1e-3, 1e6);
   if (n["wrinkles"]) {
     p.wrinkles = r.vec<2>(c / "wrinkles", n["wrinkles"]);
@@ -329,7 +330,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, cons
       "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
       "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
       "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
-      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area", "height_variance_ratio",
+      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area", "height_variance_ratio", "layer_gap",
       // teleop
       "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
       "longest_stall_s", "stall_fraction", "ik_error", "tip_object_distance", "held_particles"};
@@ -601,7 +602,9 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
     checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create", "solver", "finger_radius"});
     if (s["solver"]) {
       const YAML::Node g = s["solver"];
-      checkKeys(cs / "solver", g, {"iterations", "substeps"});
+      checkKeys(cs / "solver", g, {"iterations", "substeps", "repulsion"});
+      // The thickness, m: at least 0.5 mm (finer than any cloth here), at most 5 cm.
+      if (g["repulsion"]) d.scene.repulsion_m = r.numIn(cs / "solver" / "repulsion", g["repulsion"], 5e-4, 0.05);
       if (g["iterations"]) {
         const long k = integer(cs / "solver" / "iterations", g["iterations"]);
         if (k < 1 || k > 1000) fail(cs / "solver" / "iterations", g["iterations"], "must be in 1..1000");

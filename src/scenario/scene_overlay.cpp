@@ -50,6 +50,7 @@ StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& lat
   s.emplace_back("create", app.createOutline() ? "any outline" : "rectangle");
   s.emplace_back("contact", app.contactEllipse() ? "2Dblb ellipse" : "disc");
   s.emplace_back("tearing", app.tearMode() == cloth::TearMode::SplitParticles ? "split (area kept)" : "remove");
+  s.emplace_back("repulsion", app.repulsion() > 0 ? number("%.1f mm", app.repulsion() * 1000.0) : std::string("off"));
   if (!app.lastEdit().reason.empty()) s.emplace_back("last swipe", app.lastEdit().reason);
   s.emplace_back("touches / fingers",
                  std::to_string(latest.touches.size()) + " / " + std::to_string(app.fingers().size()));

@@ -30,7 +30,7 @@ void setOverlayText(render::Overlay& ov, const StatusLines& lines);
 // The cloth app's status as the live window, replay videos and `run` videos show it:
 // time, mode, lift / top-only, finger radius, the tear threshold (tear_scale times
 // the scene's: the live window's hot-keys change it; 1 elsewhere), create outline,
-// contact shape, tearing, the last swipe's refusal, touches of `latest` / fingers,
+// contact shape, tearing, repulsion, the last swipe's refusal, touches of `latest` / fingers,
 // cloths / pins.
 StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& latest, double tear_scale = 1.0);
 

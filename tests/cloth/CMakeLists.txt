@@ -16,4 +16,5 @@ sticky_add_test(test_cloth
     test_user_test.cpp
     test_contact_ellipse.cpp
     test_outline.cpp
+    test_repulsion.cpp
   LIBS sticky_cloth)

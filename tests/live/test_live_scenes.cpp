@@ -72,6 +72,18 @@ TEST_CASE("cloth scene: mode, lift, stick-to-top, finger size, region, tear thre
   for (const auto& l : s.status()) lift_on = lift_on || (l.first == "lift / top only" && l.second == "on / off");
   CHECK(lift_on);
   s.apply("lift", false);
+  // y: particle-particle repulsion on (8 mm, the scene names none) and off again.
+  const auto repulsionLine = [&] {
+    for (const auto& l : s.status())
+      if (l.first == "repulsion") return l.second;
+    return std::string("(none)");
+  };
+  CHECK(repulsionLine() == "off");
+  s.apply("repulsion", true);
+  CHECK(s.app().repulsion() == Approx(0.008f));
+  CHECK(repulsionLine() == "8.0 mm");
+  s.apply("repulsion", true);
+  CHECK(repulsionLine() == "off");
   // Reset: the cloth is back, the tear factor stays applied to the new cloth.
   s.ingest(oneTouch(0.1, 0.5, 0.5));
   for (int k = 0; k < 20; ++k) {

@@ -1,0 +1,58 @@
+// Particle-particle repulsion (thesis ch. 4: "a particle-to-particle repulsion
+// scheme ... may suffice ... to drape cloths over a laundry line modeled as a thin
+// rope"): self-collision and cloth-cloth collision kept to a minimum distance, the
+// cloth's thickness. Particles are binned in a hashed uniform grid of cells one
+// thickness wide (Teschner et al. 2003's hash of the cell's integer coordinates), so
+// only the 27 cells around a particle are searched: O(n) for a cloth that is not
+// crumpled into one cell.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cloth/cloth_model.h"
+#include "cloth/cloth_state.h"
+
+namespace sticky::cloth {
+
+// Scratch of the hash grid; sized on first use and whenever the particle count
+// changes (so a steady world allocates nothing).
+struct RepulsionGrid {
+  std::vector<std::int32_t> cell;   // (3n) integer cell coordinates of each particle
+  std::vector<std::int32_t> start;  // (T + 1) first slot of each hash bucket in `order`
+  std::vector<std::int32_t> order;  // (n) particle indices sorted by bucket, ascending within one
+  std::vector<std::uint32_t> key;   // (n) bucket of each particle
+  // Candidate pairs (findRepulsionPairs): i < j, and their minimum distance, m.
+  std::vector<std::int32_t> pair_i, pair_j;
+  std::vector<float> pair_min;
+};
+
+// Pairs are searched out to this many thicknesses, so that a pair closing in during
+// a substep's passes is already listed.
+constexpr float kRepulsionSearch = 1.5f;
+
+struct RepulsionReport {
+  int candidates = 0;  // pairs within kRepulsionSearch thicknesses (and not both held)
+  int pairs = 0;       // of those, pairs closer than their minimum distance, pushed apart
+};
+
+// Lists in `grid` every pair of particles closer than kRepulsionSearch · thickness_m
+// (m, >= 1e-4) that are not both held (state.w), in particle order, with its minimum
+// distance: thickness_m, or for two particles of one cloth the smaller of that and
+// their rest distance (model.rest_x; neighbours closer than the thickness at rest are
+// not pushed apart).
+void findRepulsionPairs(const ClothModel& model, const ClothState& state, float thickness_m, RepulsionGrid& grid);
+
+// One Gauss-Seidel pass over the listed pairs: a pair closer than its minimum distance
+// is pushed apart along the line between them to it, each end moving by its share of
+// the inverse weights state.w (stuck and fixed particles do not move), so momentum is
+// conserved. `friction` in [0, 1] removes that fraction of the pair's relative
+// tangential motion this substep (x - x_prev), as the floor's friction does. Two
+// particles at one point part along +z (the higher index up). Returns pairs pushed.
+int projectRepulsionPairs(ClothState& state, float friction, const RepulsionGrid& grid);
+
+// findRepulsionPairs, then one projectRepulsionPairs pass (the tests' one-call form).
+RepulsionReport repelParticles(const ClothModel& model, ClothState& state, float thickness_m, float friction,
+                               RepulsionGrid& grid);
+
+}  // namespace sticky::cloth
