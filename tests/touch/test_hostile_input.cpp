@@ -152,7 +152,7 @@ TEST_CASE("hostile 6: an address with a space or control byte is malformed; a ch
   // Found by fuzz_oscdump_line (this wave): an address holding CRs was accepted, written
   // raw, and read back shorter; a char ' ' or '\n' split its line.
   for (const std::string& path : {std::string("/tuio/2Dcur\n"), std::string("/a b"), std::string("/\xe8\r\r"),
-                                 std::string("/x\x7f")}) {
+                                 std::string("/x\x7f")}) {  // each has a byte that splits or ends a line
     CAPTURE(path);
     CHECK_FALSE(isOscAddress(path));
     const auto packet = encodeMessage(msg(path, {OscArg::i32(1)}));
@@ -163,6 +163,11 @@ TEST_CASE("hostile 6: an address with a space or control byte is malformed; a ch
     CHECK_FALSE(parseOscdumpLine("00000001.00000000 " + path + " i 1", error));
   }
   CHECK(isOscAddress("/tuio/2Dcur"));
+  // A high byte (an old file's UTF-8 address) does not break a line: the network drops
+  // it, a recording reads it as it is (and ignores the unknown address).
+  CHECK_FALSE(isOscAddress("/\xe2\x98\x83"));
+  std::string err;
+  CHECK(parseOscdumpLine("00000001.00000000 /\xe2\x98\x83 s \"x\"", err));
   for (int c : {0x20, 0x0a, 0x0d, 0x00, 0x27, 0x5c, 0x7f, 0xff, 0x41}) {
     CAPTURE(c);
     OscArg a;

@@ -43,8 +43,9 @@ enum class DecodeStatus {
 };
 
 // True when `path` is an OSC address as OSC 1.0 defines it: '/' first, then only
-// printable ASCII without space (0x21..0x7e). Nothing else can be written to, or
-// read back from, a recording line (a space or control byte would split it).
+// printable ASCII without space (0x21..0x7e). The decoder drops any other address as
+// malformed, so a recording never holds one (a space or control byte would split its
+// line, and the recording reader refuses those).
 bool isOscAddress(const std::string& path);
 
 // Decodes one packet of `size` bytes. Appends its messages to `out` in order (only

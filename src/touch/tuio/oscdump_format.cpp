@@ -161,10 +161,14 @@ std::optional<ParsedLine> parseOscdumpLine(const std::string& raw, std::string& 
     error = "path: must start with '/'";
     return std::nullopt;
   }
-  if (!isOscAddress(tok)) {
-    error = "path: only printable ASCII without spaces: " + text::printable(tok, 40);
-    return std::nullopt;
-  }
+  // No byte that could split or end a line (a space, a control byte, DEL). Other
+  // bytes are read as they are: sticky never records them (the decoder drops an
+  // address that is not printable ASCII), older files and other tools may have them.
+  for (char ch : tok)
+    if (static_cast<unsigned char>(ch) < 0x21 || static_cast<unsigned char>(ch) == 0x7f) {
+      error = "path: a space or control byte in it: " + text::printable(tok, 40);
+      return std::nullopt;
+    }
   out.message.path = tok;
   std::string types;
   const size_t before_types = pos;
