@@ -3,13 +3,13 @@
 # appeal to certain users seeking for physical correctness over manipulability").
 # As in fold.yaml (fig. 2.13), three fingers with the lift hot-key lift the left edge,
 # carry it over the right half and lay it down; with repulsion at 8 mm the upper layer rests on the lower one instead of in
-# it: the median height of the upper layer over the lower is 6-10 mm (7.9 mm at the
+# it: the median height of the upper layer over the lower is 6-10 mm (8.0 mm at the
 # end), where the thesis's solver (no self-collision) lays both at one height (0 mm).
 # The grid is 48 x 36 (8.5 mm spacing) so that a layer cannot sink through the
 # other's cells (their half-diagonal, 6 mm, is under the thickness), and one substep:
 # with 2 or 4 the stiffer bend constraints spring the fold open (fold_fraction 0.69,
-# 0.49). Known weakness: left longer, the fold creeps open (0.82 at 5 s, 0.81 at 7 s)
-# and the gap grows to 9.8 mm.
+# 0.49). Known weakness: left longer, the upper layer lifts (the gap 9.7 mm at 7 s;
+# fold_fraction stays 0.83).
 name: cloth_fold_layers
 app: cloth
 description: Fold a cloth in half; the two layers rest one thickness apart.

@@ -56,30 +56,34 @@ void findRepulsionPairs(const ClothModel& model, const ClothState& state, float 
   binParticles(state, search, grid, mask);
   const float* x = state.x.data();
   const float* rx = model.rest_x.size() == 3 * n ? model.rest_x.data() : nullptr;
+  // Each pair once: from particle i, its own cell (partners of higher index) and the
+  // 13 neighbour cells lexicographically after it (all partners).
   for (size_t i = 0; i < n; ++i) {
     const std::int32_t* ci = &grid.cell[3 * i];
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
+          const int order_key = (dz * 3 + dy) * 3 + dx;  // < 0: a cell before i's, seen from the other side
+          if (order_key < 0) continue;
           const std::int32_t cx = ci[0] + dx, cy = ci[1] + dy, cz = ci[2] + dz;
           const std::uint32_t b = bucketOf(cx, cy, cz, mask);
           for (std::int32_t k = grid.start[b]; k < grid.start[b + 1]; ++k) {
             const auto j = static_cast<size_t>(grid.order[static_cast<size_t>(k)]);
-            if (j <= i) continue;  // each pair once, from its lower index
+            if (order_key == 0 && j <= i) continue;  // own cell: each pair from its lower index
             const std::int32_t* cj = &grid.cell[3 * j];
             if (cj[0] != cx || cj[1] != cy || cj[2] != cz) continue;  // another cell in this bucket
             if (state.w[i] + state.w[j] <= 0) continue;
             const float d0 = x[3 * j] - x[3 * i], d1 = x[3 * j + 1] - x[3 * i + 1], d2 = x[3 * j + 2] - x[3 * i + 2];
             if (d0 * d0 + d1 * d1 + d2 * d2 >= search * search) continue;
-            float min_d = thickness_m;
             if (rx && model.cloth_of[i] == model.cloth_of[j] && std::isfinite(rx[3 * i]) && std::isfinite(rx[3 * j])) {
+              // Neighbours closer than the thickness at rest: their constraints keep
+              // them apart, and pushing them to the thickness would fight those.
               const float ex = rx[3 * j] - rx[3 * i], ey = rx[3 * j + 1] - rx[3 * i + 1], ez = rx[3 * j + 2] - rx[3 * i + 2];
-              min_d = std::min(min_d, std::sqrt(ex * ex + ey * ey + ez * ez));
+              if (ex * ex + ey * ey + ez * ez < thickness_m * thickness_m) continue;
             }
-            if (!(min_d > 0)) continue;
-            grid.pair_i.push_back(static_cast<std::int32_t>(i));
-            grid.pair_j.push_back(static_cast<std::int32_t>(j));
-            grid.pair_min.push_back(min_d);
+            grid.pair_i.push_back(static_cast<std::int32_t>(std::min(i, j)));
+            grid.pair_j.push_back(static_cast<std::int32_t>(std::max(i, j)));
+            grid.pair_min.push_back(thickness_m);
           }
         }
   }

@@ -22,7 +22,8 @@ struct RepulsionGrid {
   std::vector<std::int32_t> start;  // (T + 1) first slot of each hash bucket in `order`
   std::vector<std::int32_t> order;  // (n) particle indices sorted by bucket, ascending within one
   std::vector<std::uint32_t> key;   // (n) bucket of each particle
-  // Candidate pairs (findRepulsionPairs): i < j, and their minimum distance, m.
+  // Candidate pairs (findRepulsionPairs): i < j, and their minimum distance, m
+  // (one value today; kept per pair so that a rule per material can come later).
   std::vector<std::int32_t> pair_i, pair_j;
   std::vector<float> pair_min;
 };
@@ -37,10 +38,11 @@ struct RepulsionReport {
 };
 
 // Lists in `grid` every pair of particles closer than kRepulsionSearch · thickness_m
-// (m, >= 1e-4) that are not both held (state.w), in particle order, with its minimum
-// distance: thickness_m, or for two particles of one cloth the smaller of that and
-// their rest distance (model.rest_x; neighbours closer than the thickness at rest are
-// not pushed apart).
+// (m, >= 1e-4) that are not both held (state.w), in particle order, lower index
+// first, with its minimum distance (thickness_m). Two particles of one cloth closer
+// than the thickness at rest (model.rest_x) are not listed: their constraints keep
+// them apart (on a grid finer than the thickness, listing them cost 5x, measured at
+// 128 x 128).
 void findRepulsionPairs(const ClothModel& model, const ClothState& state, float thickness_m, RepulsionGrid& grid);
 
 // One Gauss-Seidel pass over the listed pairs: a pair closer than its minimum distance

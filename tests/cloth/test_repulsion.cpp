@@ -38,7 +38,7 @@ TEST_CASE("repulsion: a fixed particle does not move; the free one takes the who
   CHECK(repelParticles(w.model, w.state, kThick, 0.3f, g).pairs == 0);
 }
 
-TEST_CASE("repulsion: neighbours closer than the thickness at rest keep their distance; another cloth does not",
+TEST_CASE("repulsion: neighbours closer than the thickness at rest are left alone; another cloth's are not",
           "[cloth][repulsion]") {
   ClothWorld w = customWorld({{0, 0, 0}, {0.003f, 0, 0}}, {});
   w.model.rest_x = w.state.x;  // both of cloth 0, 3 mm apart at rest
