@@ -20,6 +20,7 @@
 #include "cloth/constraints.h"
 #include "cloth/measures.h"
 #include "cloth/step.h"
+#include "touch/text.h"
 
 namespace sticky::bench {
 
@@ -36,12 +37,6 @@ struct StickySetting {
   int simd_width = 0;  // StepSettings::simd_width: 0 = the default width
   float repulsion_m = 0;  // StepSettings::repulsion_m: 0 = off
 };
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   cloth::ClothWorld world;
@@ -81,12 +76,12 @@ Row runSticky(int n, const StickySetting& s, double settle_s, int reps) {
   r.sim_s = kFrameS;
   r.error = err.max;
   r.error_unit = "fraction";
-  r.settings = "substeps=" + std::to_string(s.substeps) + " relax=" + fmt("%.2f", s.relaxation) +
+  r.settings = "substeps=" + std::to_string(s.substeps) + " relax=" + text::number("%.2f", s.relaxation) +
                " stiffness=1/1/1" + (s.tethers ? " tethers=on" : "") +
-               (s.repulsion_m > 0 ? " repulsion=" + fmt("%.1f", s.repulsion_m * 1000) + "mm" : std::string()) +
+               (s.repulsion_m > 0 ? " repulsion=" + text::number("%.1f", s.repulsion_m * 1000) + "mm" : std::string()) +
                " constraints=" + std::to_string(world.model.constraints()) +
-               " mean_stretch=" + fmt("%.5f", err.mean) +
-               " Mproj_per_s=" + fmt("%.1f", us > 0 ? projections / us : 0.0) +
+               " mean_stretch=" + text::number("%.5f", err.mean) +
+               " Mproj_per_s=" + text::number("%.1f", us > 0 ? projections / us : 0.0) +
                " simd=" + std::to_string(cloth::solveConstraints(world.model, world.state, 0, 1.0f, s.simd_width,
                                                                  &world.projection));
   return r;
@@ -172,10 +167,10 @@ bool runMujoco(int n, double settle_s, int reps, Row& row) {
   row.sim_s = steps_per_frame * timestep;
   row.error = max_e;
   row.error_unit = "fraction";
-  row.settings = "timestep=" + fmt("%.4f", timestep) + " steps_per_frame=" +
-                 std::to_string(steps_per_frame) + " settle_s=" + fmt("%.2f", settle_s) +
-                 " nv=" + std::to_string(m->nv) + " mean_stretch=" + fmt("%.5f", mean_e) +
-                 " step_us=" + fmt("%.1f", step_us);
+  row.settings = "timestep=" + text::number("%.4f", timestep) + " steps_per_frame=" +
+                 std::to_string(steps_per_frame) + " settle_s=" + text::number("%.2f", settle_s) +
+                 " nv=" + std::to_string(m->nv) + " mean_stretch=" + text::number("%.5f", mean_e) +
+                 " step_us=" + text::number("%.1f", step_us);
   mj_deleteData(d);
   mj_deleteModel(m);
   return true;

@@ -38,6 +38,7 @@
 #include "cloth/cloth_world.h"
 #include "cloth/measures.h"
 #include "cloth/step.h"
+#include "touch/text.h"
 
 namespace sticky::bench {
 
@@ -85,12 +86,6 @@ double threadCpuUs() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 // Largest distance of any particle from the nearer of two points, m (inf if not finite).
@@ -189,14 +184,14 @@ Row runSetting(const Setting& st) {
   const auto& k = st.types->stiffness;
   r.settings = "substeps=" + std::to_string(st.substeps) + " method=" + methodName(st.method) +
                " types=" + st.types->name + " stiffness=" +
-               fmt("%g", k[0]) + "/" + (st.types->shear ? fmt("%g", k[1]) : "-") + "/" +
-               (st.types->bend ? fmt("%g", k[2]) : "-") + " stable=" + (why.empty() ? "yes" : "no") +
-               (why.empty() ? "" : " unstable_by=" + why) + " peak_stretch=" + fmt("%.4f", peak_stretch) +
-               " late_peak_stretch=" + fmt("%.4f", late_stretch) +
-               " peak_ke_J=" + fmt("%.4f", peak_ke) +
-               " cpu_us=" + fmt("%.1f", frame_cpu_us[frame_cpu_us.size() / 2]) +
+               text::number("%g", k[0]) + "/" + (st.types->shear ? text::number("%g", k[1]) : "-") + "/" +
+               (st.types->bend ? text::number("%g", k[2]) : "-") + " stable=" + (why.empty() ? "yes" : "no") +
+               (why.empty() ? "" : " unstable_by=" + why) + " peak_stretch=" + text::number("%.4f", peak_stretch) +
+               " late_peak_stretch=" + text::number("%.4f", late_stretch) +
+               " peak_ke_J=" + text::number("%.4f", peak_ke) +
+               " cpu_us=" + text::number("%.1f", frame_cpu_us[frame_cpu_us.size() / 2]) +
                " constraints=" + std::to_string(world.model.constraints()) +
-               " Mproj_per_frame=" + fmt("%.3f", projections * 1e-6);
+               " Mproj_per_frame=" + text::number("%.3f", projections * 1e-6);
   return r;
 }
 

@@ -124,12 +124,16 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
   double watcher_done_s = -1;
   // The errant touch of the hidden conditions: a brief extra contact, not the operator's.
   touch::TouchFrame from_operator;
-  bool errant_down = false;
+  bool errant_down = false;  // as in the frame last handed to the app
+  const auto errantDownAt = [&](double t) {
+    const HiddenDraw& h = def.hidden;
+    return h.errant && t >= h.errant_t_s && t < h.errant_t_s + h.errant_duration_s;
+  };
+  // The operator's latest frame, stamped t, with the errant touch while it is down.
   const auto withErrant = [&](double t) {
     touch::TouchFrame f = from_operator;
     const HiddenDraw& h = def.hidden;
-    errant_down = h.errant && t >= h.errant_t_s && t < h.errant_t_s + h.errant_duration_s;
-    if (errant_down) {
+    if (errantDownAt(t)) {
       touch::Touch e;
       e.uid = std::int64_t{1} << 40;  // after every operator touch in arrival order
       e.id = 1 << 20;
@@ -245,9 +249,9 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
       take(op.advance(t, app.region().region));
     }
     if (!track) {
-      const bool was_down = errant_down;
-      const touch::TouchFrame f = withErrant(t);
-      if (fresh || errant_down != was_down) latest = f, fresh = true;
+      const bool down = errantDownAt(t);
+      if (fresh || down != errant_down) latest = withErrant(t), fresh = true;
+      errant_down = down;
     }
     const auto step0 = std::chrono::steady_clock::now();
     app.step(fresh ? &latest : nullptr);
