@@ -48,7 +48,6 @@ void binParticles(const ClothState& s, float cell_m, RepulsionGrid& g, std::uint
 void findRepulsionPairs(const ClothModel& model, const ClothState& state, float thickness_m, RepulsionGrid& grid) {
   grid.pair_i.clear();
   grid.pair_j.clear();
-  grid.pair_min.clear();
   const size_t n = state.w.size();
   if (n < 2 || !(thickness_m >= 1e-4f) || !std::isfinite(thickness_m)) return;
   const float search = kRepulsionSearch * thickness_m;
@@ -83,30 +82,28 @@ void findRepulsionPairs(const ClothModel& model, const ClothState& state, float 
             }
             grid.pair_i.push_back(static_cast<std::int32_t>(std::min(i, j)));
             grid.pair_j.push_back(static_cast<std::int32_t>(std::max(i, j)));
-            grid.pair_min.push_back(thickness_m);
           }
         }
   }
 }
 
-int projectRepulsionPairs(ClothState& state, float friction, const RepulsionGrid& grid) {
+int projectRepulsionPairs(ClothState& state, float thickness_m, float friction, const RepulsionGrid& grid) {
   friction = std::clamp(friction, 0.0f, 1.0f);
   float* x = state.x.data();
   const float* xp = state.x_prev.data();
   int pushed = 0;
   for (size_t p = 0; p < grid.pair_i.size(); ++p) {
     const auto i = static_cast<size_t>(grid.pair_i[p]), j = static_cast<size_t>(grid.pair_j[p]);
-    const float min_d = grid.pair_min[p];
     const float wi = state.w[i], wj = state.w[j];
     if (wi + wj <= 0) continue;  // stuck since the pairs were found
     float d[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
     const float r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    if (r2 >= min_d * min_d) continue;
+    if (r2 >= thickness_m * thickness_m) continue;
     float r = std::sqrt(r2);
     if (r < 1e-9f) d[0] = 0, d[1] = 0, d[2] = 1, r = 0;  // coincident: j goes up
     else d[0] /= r, d[1] /= r, d[2] /= r;
     const float share_i = wi / (wi + wj), share_j = wj / (wi + wj);
-    const float push = min_d - r;
+    const float push = thickness_m - r;
     for (int a = 0; a < 3; ++a) {
       x[3 * i + static_cast<size_t>(a)] -= d[a] * push * share_i;
       x[3 * j + static_cast<size_t>(a)] += d[a] * push * share_j;
@@ -134,8 +131,7 @@ RepulsionReport repelParticles(const ClothModel& model, ClothState& state, float
                                RepulsionGrid& grid) {
   RepulsionReport report;
   findRepulsionPairs(model, state, thickness_m, grid);
-  report.candidates = static_cast<int>(grid.pair_i.size());
-  report.pairs = projectRepulsionPairs(state, friction, grid);
+  report.pairs = projectRepulsionPairs(state, thickness_m, friction, grid);
   return report;
 }
 

@@ -53,7 +53,8 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
       findRepulsionPairs(model, state, settings.repulsion_m, world.repulsion);
       for (int it = 0; it < std::max(1, iterations); ++it) {
         if (it < iterations) solveConstraints(model, state, 1, relaxation, settings.simd_width, &world.projection);
-        report.repelled += projectRepulsionPairs(state, settings.repulsion_friction, world.repulsion);
+        report.repelled +=
+            projectRepulsionPairs(state, settings.repulsion_m, settings.repulsion_friction, world.repulsion);
         collideParticles(model, state, world.colliders, settings);
       }
     }
@@ -64,7 +65,8 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
                    std::clamp(settings.stretch_limit_passes, 0, 1000), settings.simd_width);
     // 4. collide: with repulsion, particle pairs, then the scene's shapes, once more
     //    after the tethers and limits
-    if (repel) report.repelled += projectRepulsionPairs(state, settings.repulsion_friction, world.repulsion);
+    if (repel)
+      report.repelled += projectRepulsionPairs(state, settings.repulsion_m, settings.repulsion_friction, world.repulsion);
     collideParticles(model, state, world.colliders, settings);
   }
   report.substeps = n;
