@@ -14,12 +14,8 @@
 # on the barrel's surface (it circles the axis by +-7 mm when the pen rolls), within
 # -1..+2 cm of its start height all run (not lifted, not fallen); longest_stall_s
 # <= 1 s; finite state.
-# Measured: 20/20 seeds 0..19 (turn 74-89 degrees, centre moved <= 2.5 cm).
-# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
-# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
-# fit that solver. With the thesis's known world and avoidance (the default) it
-# succeeds on 16/20 of seeds 0..19 (the couple turns the pen too far, up to 131 deg, and it rolls away)
-# Re-scripting it for the default IK is issue 12's work.
+# Measured with the default IK (the thesis's known world and stall rule, avoidance):
+# 20/20 seeds 0..19 (turn 82-84 degrees, centre moved <= 2.8 cm, no stalled step).
 name: teleop_rotate_pen
 app: teleop
 description: Thumb and index push the two halves of a pen in opposite directions and turn it ~80 degrees.
@@ -27,7 +23,6 @@ random:
   bx: [0.865, 0.875]
   by: [-0.30, -0.28]
 time_limit: 9.0
-ik: {pre_wave: true}
 scene:
   robot: true
   table: true

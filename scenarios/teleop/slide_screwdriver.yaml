@@ -16,12 +16,8 @@
 # <= 0.035 m; on_table = its origin never rises > 1 cm (not lifted out of the pinch;
 # turning onto the next flat of the hexagon raises the origin 6.5 mm); longest_stall_s
 # <= 1 s; finite state.
-# Measured: 20/20 seeds 0..19 (goal error <= 2.3 cm, no stall).
-# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
-# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
-# fit that solver. With the thesis's known world and avoidance (the default) it
-# succeeds on 0/20 of seeds 0..19 (the pinch slips: the screwdriver ends ~16 cm short of the goal)
-# Re-scripting it for the default IK is issue 12's work.
+# Measured with the default IK (the thesis's known world and stall rule, avoidance):
+# 20/20 seeds 0..19 (goal error 1.2-2.4 cm, origin rose <= 0.8 cm, no stalled step).
 name: teleop_slide_screwdriver
 app: teleop
 description: Thumb against index and middle pinch a screwdriver's handle and slide it 0.2 m across the table.
@@ -30,7 +26,6 @@ random:
   by: [-0.31, -0.29]
   a: [-60, 0]
 time_limit: 8.0
-ik: {pre_wave: true}
 scene:
   robot: true
   table: true
