@@ -104,6 +104,17 @@ std::string TeleopApp::traceLine() const {
   j["tips"] = tips;
   j["ik_error_m"] = ik.error_m;
   j["stalled"] = ik.stalled;
+  // The forbidden contacts that refused the step, as [body, body] name pairs (each once).
+  if (ik.stalled) {
+    json pairs = json::array();
+    for (const IkData::Contact& c : ik.stall_contacts) {
+      const char* a = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[c.g1]);
+      const char* b = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[c.g2]);
+      json pair = {a ? a : "?", b ? b : "?"};
+      if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+    }
+    j["stall_pairs"] = pairs;
+  }
   const auto& r = region_.region;
   j["region"] = {{"center", {r.center[0], r.center[1], r.center[2]}}, {"half", {r.half_x, r.half_y}}};
   return j.dump();
