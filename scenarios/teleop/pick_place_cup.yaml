@@ -10,15 +10,12 @@
 # Criteria: carried = cup height gain, worst over the carry (8.2-12.1 s), >= 3 cm;
 # at_goal = cup's xy distance from the goal at the end <= 0.04 m; upright = height
 # gain at the end within +-1 cm; longest_stall_s <= 1 s; finite state.
-# Measured: 19/20 seeds 0..19; seed 10 fails: the cup ends 1.1 cm up, it lands tilted
-# in the grasp and, after release, leans on the fingers, which stay in its opening
-# (opening the fingers and raising the hand before release instead dragged the cup
-# 4-7 cm on 4 of 20 seeds).
-# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
-# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
-# fit that solver. With the thesis's known world and avoidance (the default) it
-# succeeds on 12/20 of seeds 0..19 (the cup is set down short of the goal, 4-6 cm)
-# Re-scripting it for the default IK is issue 12's work.
+# Release: after the set-down the four tips move in to 0.3 of their grasp radius (off
+# the walls) in 0.5 s, then lift. Released from the walls directly, the cup leaned on
+# the fingers left in its opening and ended 1.0-1.7 cm up on 3 of 20 seeds.
+# Measured with the default IK (the thesis's known world and stall rule, avoidance):
+# 19/20 seeds 0..19, where the release was tuned (seed 13 fails: the cup is carried
+# only 0.6 cm up), and 20/20 seeds 100..119, not tuned on; no stalled step on either.
 name: teleop_pick_place_cup
 app: teleop
 description: Four-finger rim grasp lifts a cup, carries it 0.4 m and sets it down.
@@ -26,8 +23,7 @@ random:
   cx: [1.03, 1.06]
   cy: [-0.33, -0.27]
   a: [205, 220]
-time_limit: 17.0
-ik: {pre_wave: true}
+time_limit: 17.5
 scene:
   robot: true
   table: true
@@ -59,6 +55,8 @@ operator:
   - tilt: {pitch_deg: -18, duration: 0.2}
   - wait: 1.0
   - tilt: {pitch_deg: 0, duration: 0.2}
+  - move: {to: {thumb: [$cx + 0.4 * cos(deg($a)) - 0.0096, $cy + 0.4 * sin(deg($a)) + 0.0015], index: [$cx + 0.4 * cos(deg($a)) + 0.0069, $cy + 0.4 * sin(deg($a)) + 0.0069],
+                middle: [$cx + 0.4 * cos(deg($a)) + 0.0096, $cy + 0.4 * sin(deg($a))], ring: [$cx + 0.4 * cos(deg($a)) + 0.0069, $cy + 0.4 * sin(deg($a)) - 0.0069]}, duration: 0.5}
   - up: [thumb, index, middle, ring]
   - wait: 1.5
 success:
