@@ -87,6 +87,17 @@ void TeleopApp::run(touch::TouchSource& source, double max_time_s, std::ostream*
   }
 }
 
+std::vector<std::pair<std::string, std::string>> stallBodyPairs(const mjModel* m, const IkData& ik) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const IkData::Contact& c : ik.stall_contacts) {
+    const char* a = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[c.g1]);
+    const char* b = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[c.g2]);
+    std::pair<std::string, std::string> pair{a ? a : "?", b ? b : "?"};
+    if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+  }
+  return pairs;
+}
+
 std::string TeleopApp::traceLine() const {
   using json = nlohmann::ordered_json;  // keys in the documented order, "t" first
   json j;
@@ -104,15 +115,9 @@ std::string TeleopApp::traceLine() const {
   j["tips"] = tips;
   j["ik_error_m"] = ik.error_m;
   j["stalled"] = ik.stalled;
-  // The forbidden contacts that refused the step, as [body, body] name pairs (each once).
   if (ik.stalled) {
     json pairs = json::array();
-    for (const IkData::Contact& c : ik.stall_contacts) {
-      const char* a = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[c.g1]);
-      const char* b = mj_id2name(m_, mjOBJ_BODY, m_->geom_bodyid[c.g2]);
-      json pair = {a ? a : "?", b ? b : "?"};
-      if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
-    }
+    for (const auto& [a, b] : stallBodyPairs(m_, ik)) pairs.push_back({a, b});
     j["stall_pairs"] = pairs;
   }
   const auto& r = region_.region;

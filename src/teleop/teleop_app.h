@@ -10,6 +10,8 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "teleop/control_region.h"
 #include "teleop/ik.h"
@@ -90,5 +92,10 @@ class TeleopApp {
   int substeps_ = 10;
   PhysicsHook* hook_ = nullptr;
 };
+
+// The bodies of the forbidden contacts that refused the last IK step (IkData::stall_contacts),
+// as (body, body) names of model m, each pair once in the order first met; empty when
+// the step was not refused. m is the model the IK was built on (same geom ids).
+std::vector<std::pair<std::string, std::string>> stallBodyPairs(const mjModel* m, const IkData& ik);
 
 }  // namespace sticky::teleop

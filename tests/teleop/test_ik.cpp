@@ -9,6 +9,7 @@
 
 #include "mujoco_fixture.h"
 #include "teleop/ik_geometry.h"
+#include "teleop/teleop_app.h"
 
 using namespace sticky::teleop;
 using sticky::teleop::test::Context;
@@ -345,6 +346,12 @@ TEST_CASE("the thesis rule: a step that would make the hand hit the table is not
       ++stalls;
       CHECK(d.q == before);
       CHECK_FALSE(d.stall_contacts.empty());
+      // The trace's stall_pairs: each names a body of the robot and the table it meets.
+      const auto pairs = sticky::teleop::stallBodyPairs(c.m.get(), d);
+      CHECK_FALSE(pairs.empty());
+      for (const auto& [a, b] : pairs) CHECK((a == "table" || b == "table"));
+    } else {
+      CHECK(sticky::teleop::stallBodyPairs(c.m.get(), d).empty());
     }
   }
   CHECK(stalls > 0);
