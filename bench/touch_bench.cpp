@@ -1,5 +1,5 @@
 // Touch suite: packet-to-frame latency of the live TUIO path. A sender thread sends
-// TUIO bundles (source, alive, set, fseq) over loopback with liblo; the main thread
+// TUIO bundles (source, alive, set, fseq) over loopback (touch/tuio/tuio_writer.h); the main thread
 // polls the receiver as a simulation loop would and notes when each frame appears.
 // Latency = frame visible to the simulation thread - packet handed to the socket.
 // Flood cases: the sender floods (>= 10 000 touch updates/s) while a 50 Hz TeleopApp
@@ -11,12 +11,11 @@
 #include <cstdio>
 #include <thread>
 
-#include <lo/lo.h>
-
 #include "bench/bench.h"
 #include "teleop/teleop_app.h"
 #include "touch/region.h"
 #include "touch/tuio/tuio_receiver.h"
+#include "touch/tuio/tuio_writer.h"
 
 namespace sticky::bench {
 
@@ -24,29 +23,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Cursor { int id; float u, v; };
-
-// One TUIO 2Dcur frame as a bundle: source, alive, a set per cursor, fseq. The caller
-// sends it (lo_send_bundle) and frees it (lo_bundle_free_recursive).
-lo_bundle cursorBundle(const char* source, int fseq, const std::vector<Cursor>& cs) {
-  lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
-  lo_message src = lo_message_new();
-  lo_message_add(src, "ss", "source", source);
-  lo_bundle_add_message(b, "/tuio/2Dcur", src);
-  lo_message alive = lo_message_new();
-  lo_message_add_string(alive, "alive");
-  for (const Cursor& c : cs) lo_message_add_int32(alive, c.id);
-  lo_bundle_add_message(b, "/tuio/2Dcur", alive);
-  for (const Cursor& c : cs) {
-    lo_message set = lo_message_new();
-    lo_message_add(set, "sifffff", "set", c.id, c.u, c.v, 0.0f, 0.0f, 0.0f);
-    lo_bundle_add_message(b, "/tuio/2Dcur", set);
-  }
-  lo_message f = lo_message_new();
-  lo_message_add(f, "si", "fseq", fseq);
-  lo_bundle_add_message(b, "/tuio/2Dcur", f);
-  return b;
-}
+using touch::tuio::CursorOut;
 
 struct LatencyResult {
   std::vector<double> us;  // per frame seen
@@ -62,24 +39,22 @@ LatencyResult measure(int frames, double rate_hz, int touches) {
   std::vector<Clock::time_point> sent_at(static_cast<size_t>(frames));
   std::atomic<int> sent{0};
   std::thread sender([&] {
-    lo_address to = lo_address_new("127.0.0.1", std::to_string(rx.port()).c_str());
+    touch::tuio::TuioSender to(rx.port());
     const auto period = std::chrono::duration<double>(1.0 / rate_hz);
     const auto t0 = Clock::now();
     for (int k = 0; k < frames; ++k) {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(period * k));
-      std::vector<Cursor> cs;
+      std::vector<CursorOut> cs;
       for (int i = 0; i < touches; ++i) {
         const float u = i == 0 ? static_cast<float>(k + 1) / static_cast<float>(frames + 1)
                                : 0.1f + 0.001f * static_cast<float>(k % 100);
         cs.push_back({i + 1, u, 0.5f});
       }
-      lo_bundle b = cursorBundle("bench@127.0.0.1", k + 1, cs);
+      const std::vector<std::uint8_t> packet = touch::tuio::encodeCursorFrame("bench@127.0.0.1", k + 1, cs);
       sent_at[static_cast<size_t>(k)] = Clock::now();
-      sent = k + 1;  // before the send: the frame may be seen before lo_send returns
-      lo_send_bundle(to, b);
-      lo_bundle_free_recursive(b);
+      sent = k + 1;  // before the send: the frame may be seen before sendto returns
+      to.sendBytes(packet);
     }
-    lo_address_free(to);
   });
   LatencyResult r;
   int last_index = -1;
@@ -137,13 +112,13 @@ FloodResult flood(double bundles_hz, int cursors, double seconds) {
   std::atomic<bool> done{false};
   FloodResult r;
   std::thread sender([&] {
-    lo_address to = lo_address_new("127.0.0.1", std::to_string(rx.port()).c_str());
+    touch::tuio::TuioSender to(rx.port());
     const auto t0 = Clock::now();
     for (int k = 0; k < bundles; ++k) {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(
                                              std::chrono::duration<double>(k / bundles_hz)));
       const double a = 2 * M_PI * k / 100.0;
-      std::vector<Cursor> cs;
+      std::vector<CursorOut> cs;
       for (int i = 1; i <= cursors; ++i) {
         float x = 0.1f + 0.08f * static_cast<float>((i - 1) % 11), y = 0.1f + 0.2f * static_cast<float>(((i - 1) / 11) % 5);
         if (i <= 5) {
@@ -152,14 +127,11 @@ FloodResult flood(double bundles_hz, int cursors, double seconds) {
         }
         cs.push_back({i, x, y});
       }
-      lo_bundle b = cursorBundle("flood@127.0.0.1", k + 1, cs);
-      lo_send_bundle(to, b);
-      lo_bundle_free_recursive(b);
+      to.sendFrame("flood@127.0.0.1", k + 1, cs);
     }
     const double span = std::chrono::duration<double>(Clock::now() - t0).count();
     r.updates_per_s = bundles * cursors / span;
     r.packets_per_s = bundles / span;
-    lo_address_free(to);
     done = true;
   });
   const double dt = ts.ik.dt_s;

@@ -10,17 +10,15 @@
 #include <vector>
 
 #include "live/mouse_touches.h"
+#include "touch/tuio/tuio_writer.h"
 
 namespace sticky::live {
 
 class LoopbackSender {
  public:
   // To 127.0.0.1:port (the receiver's bound port). Throws std::runtime_error if
-  // liblo cannot make the address.
+  // the socket cannot be made.
   explicit LoopbackSender(int port, std::string source = "mouse");
-  ~LoopbackSender();
-  LoopbackSender(const LoopbackSender&) = delete;
-  LoopbackSender& operator=(const LoopbackSender&) = delete;
 
   // One bundled 2Dcur frame: source, alive, set per cursor, fseq (incremented).
   void sendFrame(const std::vector<MouseCursor>& cursors);
@@ -29,7 +27,7 @@ class LoopbackSender {
   void sendTilt(double pitch_rad, int axis, double sign);
 
  private:
-  void* to_ = nullptr;  // lo_address
+  touch::tuio::TuioSender to_;
   std::string source_;
   int fseq_ = 0;
 };

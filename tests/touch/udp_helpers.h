@@ -17,6 +17,7 @@
 #include <lo/lo.h>
 
 #include "touch/tuio/tuio_receiver.h"
+#include "touch/tuio/tuio_writer.h"
 
 namespace sticky::test {
 
@@ -51,45 +52,30 @@ struct LoopbackRx {
   std::vector<TouchFrame> frames;
 };
 
-// Sends TUIO through liblo's sender API, as a real tracker would.
+// Sends TUIO as a real tracker would: frames encoded by the project's writer
+// (touch/tuio/tuio_writer.h, liblo's encoding), other messages encoded by liblo, all
+// from one UDP socket (one sender address).
 struct TuioSender {
-  explicit TuioSender(int port, std::string source = "test@127.0.0.1")
-      : to(lo_address_new("127.0.0.1", std::to_string(port).c_str())), src(std::move(source)) {}
-  ~TuioSender() { lo_address_free(to); }
-  TuioSender(const TuioSender&) = delete;
-  TuioSender& operator=(const TuioSender&) = delete;
+  explicit TuioSender(int port, std::string source = "test@127.0.0.1") : to(port), src(std::move(source)) {}
 
-  struct Cur { int id; float x, y, X = 0, Y = 0; };
+  using Cur = touch::tuio::CursorOut;
 
-  // One bundled 2Dcur frame: source, alive, set..., fseq.
+  // One bundled 2Dcur frame: source (unless with_source is false), alive, set..., fseq.
   void frame(int fseq, const std::vector<Cur>& curs, bool with_source = true) {
-    lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
-    if (with_source) {
-      lo_message m = lo_message_new();
-      lo_message_add(m, "ss", "source", src.c_str());
-      lo_bundle_add_message(b, "/tuio/2Dcur", m);
-    }
-    lo_message alive = lo_message_new();
-    lo_message_add_string(alive, "alive");
-    for (const Cur& c : curs) lo_message_add_int32(alive, c.id);
-    lo_bundle_add_message(b, "/tuio/2Dcur", alive);
-    for (const Cur& c : curs) {
-      lo_message m = lo_message_new();
-      lo_message_add(m, "sifffff", "set", c.id, c.x, c.y, c.X, c.Y, 0.0f);
-      lo_bundle_add_message(b, "/tuio/2Dcur", m);
-    }
-    lo_message f = lo_message_new();
-    lo_message_add(f, "si", "fseq", fseq);
-    lo_bundle_add_message(b, "/tuio/2Dcur", f);
-    lo_send_bundle(to, b);
-    lo_bundle_free_recursive(b);
+    to.sendFrame(with_source ? src : std::string(), fseq, curs);
   }
-  // One message on its own (not bundled). Types as liblo's lo_send.
+  // One message on its own (not bundled). Types as liblo's lo_message_add.
   template <typename... A>
   void message(const char* path, const char* types, A... args) {
-    lo_send(to, path, types, args...);
+    lo_message m = lo_message_new();
+    lo_message_add(m, types, args...);
+    size_t len = 0;
+    void* data = lo_message_serialise(m, path, nullptr, &len);
+    to.sendBytes(std::vector<std::uint8_t>(static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + len));
+    free(data);
+    lo_message_free(m);
   }
-  lo_address to;
+  touch::tuio::TuioSender to;
   std::string src;
 };
 

@@ -1,5 +1,5 @@
 # TUIO side of the touch layer: OSC decoding (liblo), the TUIO state machine, the
-# live UDP receiver, recordings in oscdump text and their replay.
+# live UDP receiver and sender, recordings in oscdump text and their replay.
 add_library(sticky_touch_tuio STATIC
   osc.cpp
   oscdump_format.cpp
@@ -7,6 +7,7 @@ add_library(sticky_touch_tuio STATIC
   replay.cpp
   tuio_receiver.cpp
   tuio_tracker.cpp
+  tuio_writer.cpp
 )
 target_link_libraries(sticky_touch_tuio PUBLIC sticky_touch Threads::Threads PRIVATE PkgConfig::LIBLO sticky_version)
 sticky_target(sticky_touch_tuio)
