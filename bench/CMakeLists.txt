@@ -12,7 +12,7 @@ add_library(sticky_bench STATIC
 target_include_directories(sticky_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sticky_bench
   PUBLIC sticky_touch
-  PRIVATE sticky_touch_tuio nlohmann_json::nlohmann_json PkgConfig::LIBLO Threads::Threads sticky_version)
+  PRIVATE sticky_touch_tuio nlohmann_json::nlohmann_json Threads::Threads sticky_version)
 target_link_libraries(sticky_bench PRIVATE sticky_cloth mujoco::mujoco)
 find_package(orocos_kdl REQUIRED)  # Debian liborocos-kdl-dev: the IK suite's peer
 target_link_libraries(sticky_bench PRIVATE sticky_teleop ${orocos_kdl_LIBRARIES})
