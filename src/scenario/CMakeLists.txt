@@ -5,6 +5,7 @@ add_library(sticky_scenario STATIC
   cloth_run.cpp
   criteria_eval.cpp
   expression.cpp
+  measure_registry.cpp
   observer.cpp
   render_scene.cpp
   results.cpp

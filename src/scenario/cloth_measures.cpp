@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "cloth/colliders.h"
 #include "cloth/measures.h"
@@ -65,7 +66,7 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
   }
   if (m == "rotation_deg") return wrapPi(rowAngle(w, cc) - base.row_angle[static_cast<size_t>(cc)]) * 180 / M_PI;
   if (m == "pieces") return static_cast<double>(cloth::pieceSizes(w.model, w.state, sel).size());
-  if (m == "smallest_piece_fraction" || m == "second_piece_fraction") {
+  if (m == "smallest_piece_fraction") {
     const auto sizes = cloth::pieceSizes(w.model, w.state, sel);
     int total = 0;
     for (int s : sizes) total += s;
@@ -165,7 +166,7 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
     return now[m == "centroid_x" ? 0 : (m == "centroid_y" ? 1 : 2)];
   }
   if (m == "max_stretch") return cloth::stretchStats(w.model, w.state, cloth::ConstraintType::Stretch, sel).max;
-  return std::nan("");  // not a cloth measure
+  throw std::logic_error("clothMeasure: '" + m + "' is not a cloth measure (measure_registry.cpp)");
 }
 
 

@@ -25,8 +25,9 @@ struct ClothCounters {
   int edits_refused = 0;       // cut or stitch swipes refused
 };
 
-// The criterion's cloth measure now; NaN when it is not a cloth measure or does not
-// apply (a missing cloth).
+// The criterion's cloth measure now; NaN when it does not apply (a missing cloth).
+// Throws std::logic_error for a measure that is not a cloth measure of the registry
+// (measure_registry.h): a caller's mistake, never the scenario file's.
 double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothBaseline& base,
                     const ClothCounters& counters);
 

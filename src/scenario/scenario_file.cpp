@@ -10,6 +10,7 @@
 #include <set>
 
 #include "scenario/expression.h"
+#include "scenario/measure_registry.h"
 #include "teleop/scene.h"
 #include "touch/input_error.h"
 #include "touch/text.h"
@@ -322,23 +323,15 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   return s;
 }
 
-Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, const Budgets& b) {
+Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, const Budgets& b, const std::string& app) {
   checkKeys(c, n, {"measure", "min", "max", "at", "during", "cloth", "object", "goal", "name"});
   Criterion k;
   k.measure = string(c / "measure", need(c, n, n["measure"], "measure"));
-  static const std::set<std::string> measures = {
-      "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
-      "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
-      "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
-      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area", "height_variance_ratio", "layer_gap",
-      // teleop
-      "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
-      "longest_stall_s", "stall_fraction", "ik_error", "tip_object_distance", "held_particles"};
-  if (!measures.count(k.measure)) {
-    std::string list;
-    for (const auto& m : measures) list += (list.empty() ? "" : ", ") + m;
-    fail(c / "measure", n["measure"], "unknown measure '" + text::printable(k.measure, 60) + "' (known: " + list + ")");
-  }
+  const MeasureInfo* info = findMeasure(k.measure);
+  if (!info)
+    fail(c / "measure", n["measure"], "unknown measure '" + text::printable(k.measure, 60) + "' (known: " + measureNames() + ")");
+  if (info->app == MeasureApp::Teleop && app != "teleop")
+    fail(c / "measure", n["measure"], "'" + k.measure + "' is a measure of app: teleop");
   if (n["min"]) k.min = r.num(c / "min", n["min"]);
   if (n["max"]) k.max = r.num(c / "max", n["max"]);
   if (!k.min && !k.max) fail(c, n, "a criterion needs min or max");
@@ -350,7 +343,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, cons
     if (k.at_s) fail(c / "during", n["during"], "give at or during, not both");
   }
   if (n["object"]) k.object = string(c / "object", n["object"]);
-  if (k.measure.rfind("object_", 0) == 0 && k.object.empty()) fail(c, n, "an object measure needs object: NAME");
+  if (info->needs_object && k.object.empty()) fail(c, n, "measure '" + k.measure + "' needs object: NAME");
   if (n["cloth"]) {
     const long i = integer(c / "cloth", n["cloth"]);
     if (i < -1 || i >= b.max_cloths)
@@ -358,6 +351,7 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, cons
     k.cloth = static_cast<int>(i);
   }
   if (n["goal"]) k.goal = r.vecIn<2>(c / "goal", n["goal"], -kWorld_m, kWorld_m);
+  else if (info->needs_goal) fail(c, n, "measure '" + k.measure + "' needs goal: [x, y]");
   k.name = n["name"] ? label(c / "name", n["name"]) : k.measure;
   return k;
 }
@@ -755,7 +749,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
   if (root["success"]) {
     const YAML::Node l = sequence(c / "success", root["success"]);
     if (l.size() > 1000) fail(c / "success", l, "more than 1000 criteria");
-    for (size_t i = 0; i < l.size(); ++i) d.criteria.push_back(readCriterion(r, (c / "success")[i], l[i], b));
+    for (size_t i = 0; i < l.size(); ++i) d.criteria.push_back(readCriterion(r, (c / "success")[i], l[i], b, d.app));
   }
   if (d.criteria.empty()) fail(c / "success", root, "a scenario needs at least one success criterion");
   for (size_t i = 0; i < d.criteria.size(); ++i) {

@@ -10,6 +10,7 @@
 #include "cloth/measures.h"
 #include "scenario/app_setup.h"
 #include "scenario/cloth_measures.h"
+#include "scenario/measure_registry.h"
 #include "scenario/criteria_eval.h"
 #include "scenario/progress.h"
 #include "scenario/scene_export.h"
@@ -161,7 +162,8 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
       return towel && !cloth::allFinite(towel->world().state) ? 0.0 : 1.0;
     }
     if (k == "held_particles") return towel ? towel->heldParticles() : 0.0;
-    if (c.object.empty())  // a cloth measure: of the towel (NaN, so failing, without one)
+    const MeasureInfo* info = findMeasure(k);
+    if (info && info->app == MeasureApp::Cloth)  // of the towel (NaN, so failing, without one)
       return towel ? clothMeasure(c, towel->world(), towel_base, {}) : std::nan("");
     const ObjectStart& o = start.at(c.object);
     const double* p = d->xpos + 3 * o.body;
@@ -178,7 +180,7 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
       }
       return best;
     }
-    return std::nan("");
+    throw std::logic_error("teleop run: measure '" + k + "' is registered but not computed here");
   };
   CriteriaEval eval(def.criteria);
 

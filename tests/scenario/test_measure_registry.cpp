@@ -1,0 +1,89 @@
+// The measure registry (scenario/measure_registry.h) is the one list of measures: the
+// docs' table says the same, and every registered measure is computed by its runner
+// (a name registered without its code throws std::logic_error there).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "scenario/measure_registry.h"
+#include "scenario/run.h"
+#include "scenario/scenario_file.h"
+#include "test_files.h"
+
+using namespace sticky::scenario;
+
+namespace {
+
+const char* appName(MeasureApp a) {
+  return a == MeasureApp::Cloth ? "cloth" : a == MeasureApp::Teleop ? "teleop" : "both";
+}
+
+// A criterion line for measure m that any run satisfies (min far below any value).
+std::string anyValue(const MeasureInfo& m, const std::string& object) {
+  std::string s = "  - {measure: " + std::string(m.name) + ", min: -1.0e9";
+  if (m.needs_object) s += ", object: " + object;
+  if (m.needs_goal) s += ", goal: [0.9, -0.3]";
+  return s + "}\n";
+}
+
+// Runs the file `text` for its time limit; every criterion value is either a number
+// or NaN (for a measure that does not apply), never an exception.
+RunResult runText(const std::string& text) {
+  const std::string path = tempPath("measures");
+  { std::ofstream(path) << text; }
+  const ScenarioDef def = loadScenario(path);
+  std::remove(path.c_str());
+  return runScenario(def, RunOptions{});
+}
+
+}  // namespace
+
+TEST_CASE("measures: docs/scenarios.md's table lists exactly the registry, in order, with its apps", "[scenario]") {
+  const std::string doc = slurp(std::string(STICKY_SOURCE_DIR) + "/docs/scenarios.md");
+  const size_t start = doc.find("| measure | app | value |");
+  REQUIRE(start != std::string::npos);
+  const std::string table = doc.substr(start, doc.find("\n\n", start) - start);  // up to the blank line
+  const std::regex row(R"(\n\| `([a-z_]+)` \| ([a-z]+) \|)");
+  std::vector<std::pair<std::string, std::string>> rows;
+  for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it)
+    rows.emplace_back((*it)[1], (*it)[2]);
+  REQUIRE(rows.size() == measureRegistry().size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const MeasureInfo& m = measureRegistry()[i];
+    INFO("row " << i);
+    CHECK(rows[i].first == std::string(m.name));
+    CHECK(rows[i].second == appName(m.app));
+  }
+}
+
+TEST_CASE("measures: every cloth measure is computed in a cloth run", "[scenario]") {
+  std::string text = "name: every_cloth_measure\napp: cloth\ntime_limit: 0.1\nscene:\n  cloths:\n    - {particles: [8, 8]}\n"
+                     "success:\n";
+  int n = 0;
+  for (const MeasureInfo& m : measureRegistry())
+    if (m.app != MeasureApp::Teleop) text += anyValue(m, ""), ++n;
+  const RunResult r = runText(text);
+  REQUIRE(static_cast<int>(r.criteria.size()) == n);
+  int numbers = 0;
+  for (const CriterionResult& c : r.criteria) numbers += std::isfinite(c.value) ? 1 : 0;
+  CHECK(numbers >= n - 3);  // centroid_separation (one cloth), layer_gap (nothing over anything) may be NaN
+}
+
+TEST_CASE("measures: every teleop measure, and the cloth measures of a towel, are computed in a teleop run",
+          "[scenario]") {
+  std::string text = "name: every_teleop_measure\napp: teleop\ntime_limit: 0.1\nscene:\n  robot: true\n  table: true\n"
+                     "  objects:\n    - {name: pill_bottle, pos: [0.95, -0.30, 0.66]}\n"
+                     "  towel: {center: [0.80, -0.40], size: [0.1, 0.1], particles: [6, 6], mass: 0.1}\nsuccess:\n";
+  int n = 0;
+  for (const MeasureInfo& m : measureRegistry()) text += anyValue(m, "pill_bottle"), ++n;
+  const RunResult r = runText(text);
+  REQUIRE(static_cast<int>(r.criteria.size()) == n);
+  int numbers = 0;
+  for (const CriterionResult& c : r.criteria) numbers += std::isfinite(c.value) ? 1 : 0;
+  CHECK(numbers >= n - 3);
+}
