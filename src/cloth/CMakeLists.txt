@@ -5,6 +5,7 @@ add_library(sticky_cloth STATIC
   anchor_tethers.cpp
   anchors.cpp
   cloth_app.cpp
+  cloth_mode.cpp
   cloth_model.cpp
   cloth_world.cpp
   colliders.cpp

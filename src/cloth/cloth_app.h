@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "cloth/cloth_mode.h"
 #include "cloth/cloth_world.h"
 #include "cloth/creation.h"
 #include "cloth/cut.h"
@@ -19,18 +20,6 @@
 #include "touch/touch_frame.h"
 
 namespace sticky::cloth {
-
-enum class ClothMode : std::uint8_t {
-  Create,      // a single closed stroke draws a rectangular cloth (§2.2.1)
-  Manipulate,  // touches are sticky fingers (§2.2.2)
-  Pin,         // a tap pushes a pin through the cloth (§2.2.4)
-  DeletePin,   // a tap on a pin removes it
-  // Beyond the thesis (its ch. 4 future work):
-  Cut,         // a single swipe cuts the cloth under it (cut.h)
-  Stitch,      // a single swipe sews the cloth edges either side of it together
-  Smooth,      // touches are non-sticky fingers: they press the cloth down and slide
-               // over it with friction (ColliderKind::Pusher)
-};
 
 // How an overstretched constraint tears.
 enum class TearMode : std::uint8_t {

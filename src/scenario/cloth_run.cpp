@@ -99,14 +99,8 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
           app.ingest(*e.frame);
           latest = *e.frame;
         } else if (e.command.rfind("mode:", 0) == 0) {
-          const std::string mode = e.command.substr(5);
-          app.setMode(mode == "create" ? cloth::ClothMode::Create
-                      : mode == "pin"  ? cloth::ClothMode::Pin
-                      : mode == "delete_pin" ? cloth::ClothMode::DeletePin
-                      : mode == "cut" ? cloth::ClothMode::Cut
-                      : mode == "stitch" ? cloth::ClothMode::Stitch
-                      : mode == "smooth" ? cloth::ClothMode::Smooth
-                                             : cloth::ClothMode::Manipulate);
+          // The reader accepted only known names (clothModeFromName).
+          if (const auto mode = cloth::clothModeFromName(e.command.substr(5))) app.setMode(*mode);
         } else if (e.command == "hotkey:lift") {
           app.setLiftHotkey(e.on);
         } else if (e.command == "hotkey:stick_to_top") {

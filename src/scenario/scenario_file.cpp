@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 
+#include "cloth/cloth_mode.h"
 #include "scenario/expression.h"
 #include "scenario/measure_registry.h"
 #include "teleop/scene.h"
@@ -302,8 +303,7 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
   } else if (kind == "mode") {
     s.kind = Step::Mode;
     s.mode = string(ca, a);
-    static const std::set<std::string> modes = {"create", "manipulate", "pin", "delete_pin", "cut", "stitch", "smooth"};
-    if (!modes.count(s.mode)) fail(ca, a, "must be create, manipulate, pin, delete_pin, cut, stitch or smooth");
+    if (!cloth::clothModeFromName(s.mode)) fail(ca, a, "must be one of " + cloth::clothModeNames());
   } else if (kind == "hotkey") {
     s.kind = Step::Hotkey;
     if (!a.IsMap() || a.size() != 1) fail(ca, a, "expected one 'name: true|false'");

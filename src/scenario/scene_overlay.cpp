@@ -11,23 +11,6 @@
 
 namespace sticky::scenario {
 
-namespace {
-
-const char* modeName(cloth::ClothMode m) {
-  switch (m) {
-    case cloth::ClothMode::Create: return "create";
-    case cloth::ClothMode::Manipulate: return "manipulate";
-    case cloth::ClothMode::Pin: return "pin";
-    case cloth::ClothMode::DeletePin: return "delete pin";
-    case cloth::ClothMode::Cut: return "cut";
-    case cloth::ClothMode::Stitch: return "stitch";
-    case cloth::ClothMode::Smooth: return "smooth";
-  }
-  return "?";
-}
-
-}  // namespace
-
 void setOverlayText(render::Overlay& ov, const StatusLines& lines) {
   ov.text_left.clear();
   ov.text_right.clear();
@@ -42,7 +25,7 @@ StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& lat
   using text::number;
   StatusLines s;
   s.emplace_back("t", number("%.2f s", app.time()));
-  s.emplace_back("mode", modeName(app.mode()));
+  s.emplace_back("mode", cloth::clothModeName(app.mode()));
   s.emplace_back("lift / top only",
                  std::string(app.liftHotkey() ? "on" : "off") + " / " + (app.stickToTopOnly() ? "on" : "off"));
   s.emplace_back("finger radius", number("%.1f cm", app.fingerRadius() * 100.0));

@@ -217,3 +217,20 @@ TEST_CASE("finger radius from the touch's contact area, when enabled", "[cloth][
   CHECK(big.stuck > 3 * fixed.stuck);
   CHECK(stuckWith(true, 1e-9).radius == Approx(0.25f * 0.03f));  // clamped
 }
+
+TEST_CASE("cloth modes: each name reads back as its mode; unknown names are none", "[app]") {
+  using sticky::cloth::ClothMode;
+  int n = 0;
+  for (const ClothMode m : {ClothMode::Create, ClothMode::Manipulate, ClothMode::Pin, ClothMode::DeletePin,
+                            ClothMode::Cut, ClothMode::Stitch, ClothMode::Smooth}) {
+    const auto back = sticky::cloth::clothModeFromName(sticky::cloth::clothModeName(m));
+    REQUIRE(back);
+    CHECK(*back == m);
+    CHECK(sticky::cloth::clothModeNames().find(sticky::cloth::clothModeName(m)) != std::string::npos);
+    ++n;
+  }
+  CHECK(n == 7);
+  CHECK_FALSE(sticky::cloth::clothModeFromName("delete pin"));
+  CHECK_FALSE(sticky::cloth::clothModeFromName(""));
+  CHECK(sticky::cloth::clothModeNames() == "create, manipulate, pin, delete_pin, cut, stitch, smooth");
+}
