@@ -30,9 +30,10 @@ pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 
-# ---- Modules: app -> live -> scenario -> {teleop, cloth, render} -> touch -------------
+# ---- Modules: app -> live -> scenario -> {teleop, cloth, render} -> touch; teleop -> mj ---
 add_subdirectory(src/data)
 add_subdirectory(src/touch)
+add_subdirectory(src/mj)
 add_subdirectory(src/cloth)
 add_subdirectory(src/teleop)
 add_subdirectory(src/render)

@@ -49,6 +49,7 @@ namespace sticky::bench {
 namespace {
 
 using namespace sticky::teleop;
+namespace mj = sticky::mj;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kDt = 0.02;
@@ -160,7 +161,7 @@ struct Setting {
 
 std::vector<Row> runIkBench(const SuiteOptions& opt) {
   std::vector<Row> rows;
-  ModelPtr m = loadScene(SceneSpec{});  // robot + table
+  mj::ModelPtr m = loadScene(SceneSpec{});  // robot + table
   const IkModel k = makeIkModel(m.get());
   IkData d = makeIkData(k);
   Path path;

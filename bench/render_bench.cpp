@@ -18,8 +18,8 @@ std::vector<Row> runRenderBench(const SuiteOptions& opt) {
   render::OffscreenContext gl(64, 64);
   teleop::SceneSpec spec;
   spec.objects.push_back({"book", {0.95, -0.33, 0.66}, {1, 0, 0, 0}, false});
-  teleop::ModelPtr m = teleop::loadScene(spec);
-  teleop::DataPtr d(mj_makeData(m.get()));
+  mj::ModelPtr m = teleop::loadScene(spec);
+  mj::DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   render::CameraDef cam;
   cam.lookat = {0.85, -0.33, 0.7};

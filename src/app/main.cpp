@@ -5,21 +5,14 @@
 #include <exception>
 #include <map>
 
-#include <mujoco/mujoco.h>
-
 #include "app/commands.h"
 #include "data/data_dir.h"
+#include "mj/mj.h"
 #include "touch/input_error.h"
 #include "version/version.h"
 
-namespace {
-// MuJoCo's default writes warnings to MUJOCO_LOG.TXT in the working directory; ours
-// go to stderr, where the run's other messages are (runs also count them: results).
-void mujocoWarning(const char* msg) { std::fprintf(stderr, "sticky: MuJoCo warning: %s\n", msg); }
-}  // namespace
-
 int main(int argc, char** argv) {
-  mju_user_warning = &mujocoWarning;
+  sticky::mj::sendWarningsToStderr();
   // A pipe whose reader died (ffmpeg) must be a write error we report, not a signal.
   std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"sticky: sticky-finger manipulation testbed (Verlet cloth and SDA10 + Shadow Hand teleoperation)",

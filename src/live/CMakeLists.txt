@@ -16,6 +16,6 @@ add_library(sticky_live STATIC
 )
 target_include_directories(sticky_live PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_live
-  PUBLIC sticky_touch sticky_touch_tuio sticky_render sticky_scenario sticky_cloth sticky_teleop
+  PUBLIC sticky_touch sticky_touch_tuio sticky_render sticky_scenario sticky_cloth sticky_teleop sticky_mj
   PRIVATE PkgConfig::GLFW3 X11::X11 Eigen3::Eigen nlohmann_json::nlohmann_json)
 sticky_target(sticky_live)

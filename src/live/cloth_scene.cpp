@@ -22,7 +22,7 @@ constexpr float kRepulsionM = 0.008f;   // y turns repulsion on at this thicknes
 }  // namespace
 
 ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scenario::makeClothApp(def)) {
-  model_ = teleop::loadModelFromString(scenario::clothRenderXml(def.scene));
+  model_ = mj::loadModelFromString(scenario::clothRenderXml(def.scene));
   data_.reset(mj_makeData(model_.get()));
   mj_forward(model_.get(), data_.get());
   tear_scaled_ = app_->world().model.tear_ratio.size();

@@ -9,7 +9,7 @@
 #include "cloth/cloth_app.h"
 #include "live/live_scene.h"
 #include "scenario/scenario_def.h"
-#include "teleop/scene.h"
+#include "mj/mj.h"
 
 namespace sticky::live {
 
@@ -38,8 +38,8 @@ class ClothScene : public LiveScene {
 
   scenario::ScenarioDef def_;
   std::unique_ptr<cloth::ClothApp> app_;
-  teleop::ModelPtr model_;  // floor, shapes, lights: drawn under the cloth meshes
-  teleop::DataPtr data_;
+  mj::ModelPtr model_;  // floor, shapes, lights: drawn under the cloth meshes
+  mj::DataPtr data_;
   std::vector<KeyBinding> keys_;
   touch::TouchFrame latest_;
   std::vector<std::vector<std::int32_t>> tris_;  // visible triangles per cloth (render scratch)

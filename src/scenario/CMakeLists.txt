@@ -26,5 +26,5 @@ add_library(sticky_scenario STATIC
 target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_scenario
   PUBLIC sticky_touch sticky_render
-  PRIVATE sticky_touch_io sticky_cloth sticky_teleop nlohmann_json::nlohmann_json sticky_version)
+  PRIVATE sticky_touch_io sticky_cloth sticky_teleop sticky_mj nlohmann_json::nlohmann_json sticky_version)
 sticky_target(sticky_scenario)

@@ -23,7 +23,7 @@
 #include "scenario/scene_overlay.h"
 #include "scenario/scripted_operator.h"
 #include "scenario/video_out.h"
-#include "teleop/scene.h"
+#include "mj/mj.h"
 #include "touch/track.h"
 #include "touch/io/output_file.h"
 
@@ -59,11 +59,11 @@ RunResult runClothScenario(const ScenarioDef& def, const RunOptions& opt) {
     std::fprintf(stderr, "sticky: %s holds the backdrop only: the cloth is sticky's own, not MuJoCo's\n",
                  opt.save_scene_path.c_str());
   }
-  teleop::ModelPtr render_model;
-  teleop::DataPtr render_data;
+  mj::ModelPtr render_model;
+  mj::DataPtr render_data;
   std::unique_ptr<VideoOut> video;
   if (!opt.video_path.empty()) {
-    render_model = teleop::loadModelFromString(clothRenderXml(def.scene));
+    render_model = mj::loadModelFromString(clothRenderXml(def.scene));
     render_data.reset(mj_makeData(render_model.get()));
     mj_forward(render_model.get(), render_data.get());
     video = std::make_unique<VideoOut>(render_model.get(), opt, def.camera);

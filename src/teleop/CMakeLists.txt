@@ -1,5 +1,5 @@
 # Teleoperation (thesis ch. 3): scene composition, robot view, whole-tree IK,
-# registration, control region, TeleopApp. Only this module and render include MuJoCo.
+# registration, control region, TeleopApp. MuJoCo itself comes through src/mj.
 add_library(sticky_teleop STATIC
   scene.cpp
   robot.cpp
@@ -14,6 +14,6 @@ add_library(sticky_teleop STATIC
 )
 target_include_directories(sticky_teleop PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sticky_teleop
-  PUBLIC mujoco::mujoco Eigen3::Eigen sticky_touch
+  PUBLIC sticky_mj Eigen3::Eigen sticky_touch
   PRIVATE nlohmann_json::nlohmann_json sticky_data)
 sticky_target(sticky_teleop)

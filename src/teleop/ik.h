@@ -155,7 +155,7 @@ struct IkModel {
   // only generates contacts the §3.4 rule could forbid: no world-world pairs, no
   // fingertip-world and no tip-tip pairs, no pairs of neighbouring fingers, and no geom
   // of a body outside the known world. Same geoms and ids as m.
-  ModelPtr check_model;
+  mj::ModelPtr check_model;
   RobotView view;
   int nnode = 0;
   std::vector<int> parent;                       // node index, -1 = torso (fixed)
@@ -255,7 +255,7 @@ struct IkData {
   std::array<NearPair, kMaxNear> near{};
   PriorityStack<kMaxNear, kVars> stack;          // the levels of the current solve
   // ---- collision scratch
-  DataPtr scratch;                               // data of model.check_model
+  mj::DataPtr scratch;                               // data of model.check_model
   struct Contact { int g1, g2; double dist; };
   std::vector<Contact> base_contacts;            // forbidden contacts at the current q
   std::vector<Contact> cand_contacts;

@@ -151,7 +151,7 @@ IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world) {
   if (root < 0) throw std::runtime_error("scene has no body \"arm_right_link_1_s\"");
   // Torso frame in the world: static, so any qpos gives it.
   {
-    DataPtr d(mj_makeData(m));
+    mj::DataPtr d(mj_makeData(m));
     mj_kinematics(m, d.get());
     const int torso = m->body_parentid[root];
     k.base_pos = Eigen::Vector3d(d->xpos + 3 * torso);

@@ -1,6 +1,5 @@
 #include "teleop/scene.h"
 
-#include <cstring>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -99,24 +98,6 @@ std::string composeSceneXml(const SceneSpec& spec) {
   return xml;
 }
 
-ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error(name + ": cannot create in-memory model file");
-  const int i = mj_findFileVFS(vfs.get(), name.c_str());
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
-  char err[1024] = "";
-  mjModel* m = mj_loadXML(name.c_str(), vfs.get(), err, sizeof(err));
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(name + ": MuJoCo: " + err);
-  if (err[0]) {
-    mj_deleteModel(m);
-    throw std::runtime_error(name + ": MuJoCo warning: " + err);
-  }
-  return ModelPtr(m);
-}
-
 void applyPhysicalVariations(mjModel* m, const SceneSpec& spec) {
   bool changed = false;
   for (const ObjectPlacement& o : spec.objects) {
@@ -148,8 +129,8 @@ void applyPhysicalVariations(mjModel* m, const SceneSpec& spec) {
   }
 }
 
-ModelPtr loadScene(const SceneSpec& spec) {
-  ModelPtr m = loadModelFromString(composeSceneXml(spec));
+mj::ModelPtr loadScene(const SceneSpec& spec) {
+  mj::ModelPtr m = mj::loadModelFromString(composeSceneXml(spec));
   applyPhysicalVariations(m.get(), spec);
   return m;
 }

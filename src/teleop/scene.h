@@ -12,6 +12,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "mj/mj.h"
+
 namespace sticky::teleop {
 
 // The models directory: dataPath("models") (data/data_dir.h: --data-dir, STICKY_DATA,
@@ -53,17 +55,7 @@ std::string composeSceneXml(const SceneSpec& spec);
 // would see. Throws std::runtime_error naming the file.
 std::string inlineModelFile(const std::string& models_dir, const std::string& relative_path);
 
-struct ModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
-struct DataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-// Compiles an MJCF string (from memory, through a MuJoCo VFS). Throws
-// std::runtime_error with MuJoCo's message on failure; a compiler warning is an error
-// too, so a model that loads here loads clean.
-ModelPtr loadModelFromString(const std::string& xml, const std::string& name = "scene.xml");
-
-// composeSceneXml + loadModelFromString.
-ModelPtr loadScene(const SceneSpec& spec);
+// composeSceneXml + mj::loadModelFromString.
+mj::ModelPtr loadScene(const SceneSpec& spec);
 
 }  // namespace sticky::teleop

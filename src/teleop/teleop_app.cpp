@@ -9,7 +9,7 @@ namespace sticky::teleop {
 
 TeleopApp::TeleopApp(const TeleopSettings& s) : s_(s) {
   xml_ = composeSceneXml(s_.scene);
-  owned_ = loadModelFromString(xml_);
+  owned_ = mj::loadModelFromString(xml_);
   applyPhysicalVariations(owned_.get(), s_.scene);
   m_ = owned_.get();
   init();

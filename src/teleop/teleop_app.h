@@ -80,9 +80,9 @@ class TeleopApp {
   void init();
   TeleopSettings s_;
   std::string xml_;            // composed scene (empty when given a compiled one)
-  ModelPtr owned_;
+  mj::ModelPtr owned_;
   const mjModel* m_ = nullptr;
-  DataPtr d_;
+  mj::DataPtr d_;
   std::unique_ptr<IkModel> ik_;
   std::unique_ptr<IkData> ikd_;
   ControlRegion region_;

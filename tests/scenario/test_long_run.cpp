@@ -22,6 +22,7 @@
 #include "touch/region.h"
 
 using namespace sticky::teleop;
+namespace mj = sticky::mj;
 using sticky::teleop::test::WarningGuard;
 using sticky::touch::Touch;
 using sticky::touch::TouchFrame;
@@ -77,7 +78,7 @@ TEST_CASE("long run: 10 simulated minutes of slow teleop keep energy bounded, no
   s.scene.floor = false;
   s.scene.objects.push_back({"book"});  // at its home spot, beside the hand
   s.region.target_z_offset_m = kHover_m;
-  ModelPtr model = loadScene(s.scene);
+  mj::ModelPtr model = loadScene(s.scene);
   model->opt.enableflags |= mjENBL_ENERGY;  // d->energy = {potential, kinetic} each mj_step1
   TeleopApp app(s, model.get());
   const mjModel* m = app.model();

@@ -27,8 +27,8 @@ constexpr float kRadius = 0.002f;      // towel particle radius (TowelContactSet
 // A scene, a towel in it and the coupled step, as the teleop app runs it: mj_step1,
 // cloth step, contacts, wrenches into xfrc_applied, mj_step2.
 struct Coupled {
-  teleop::ModelPtr m;
-  teleop::DataPtr d;
+  mj::ModelPtr m;
+  mj::DataPtr d;
   cloth::ClothWorld w;
   cloth::StepSettings ss;
   scenario::TowelContactModel tm;
@@ -36,7 +36,7 @@ struct Coupled {
   double h = 0;
 
   Coupled(const std::string& xml, const cloth::GridDef& g) {
-    m = teleop::loadModelFromString(xml);
+    m = mj::loadModelFromString(xml);
     d.reset(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
     h = m->opt.timestep;

@@ -48,8 +48,8 @@ class WarningGuard {
 
 // A scene, its data at the start pose, and the IK over it.
 struct Context {
-  ModelPtr m;
-  DataPtr d;
+  mj::ModelPtr m;
+  mj::DataPtr d;
   std::unique_ptr<IkModel> ik;
   std::unique_ptr<IkData> ikd;
 };

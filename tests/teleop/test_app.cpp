@@ -1,6 +1,8 @@
 // Registration, control region (mapping, edge scrolling, tilt) and TeleopApp.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -13,6 +15,7 @@
 #include "touch/track.h"
 
 using namespace sticky::teleop;
+namespace mj = sticky::mj;
 using sticky::teleop::test::WarningGuard;
 using sticky::touch::Touch;
 using sticky::touch::TouchFrame;
@@ -226,7 +229,7 @@ TEST_CASE("TeleopApp: touches drive the registered fingertips onto their targets
   // Trace line: the DESIGN.md fields; its tips are MuJoCo's sites for its qpos.
   const auto j = nlohmann::json::parse(app.traceLine());
   {
-    DataPtr check(mj_makeData(app.model()));
+    mj::DataPtr check(mj_makeData(app.model()));
     const auto qpos = j["qpos"].get<std::vector<double>>();
     std::copy(qpos.begin(), qpos.end(), check->qpos);
     mj_kinematics(app.model(), check.get());
@@ -275,7 +278,7 @@ TEST_CASE("TeleopApp runs a scripted track and writes one trace line per control
     CHECK(std::isfinite(q));
   WarningGuard::checkData(app.data());
   // The saved scene reloads with the same qpos layout.
-  const std::string path = "/tmp/sticky_test_teleop_scene.xml";
+  const std::string path = "/tmp/sticky_test_teleop_scene_" + std::to_string(getpid()) + ".xml";
   REQUIRE(app.saveScene(path));
   char err[1000] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));

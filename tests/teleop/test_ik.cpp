@@ -12,6 +12,7 @@
 #include "teleop/teleop_app.h"
 
 using namespace sticky::teleop;
+namespace mj = sticky::mj;
 using sticky::teleop::test::Context;
 using sticky::teleop::test::makeContext;
 using sticky::teleop::test::WarningGuard;
@@ -477,8 +478,8 @@ TEST_CASE("the IK's world: table and links known, objects not unless named as fi
   ball.at_home = false;
   ball.pos = {centre.x(), centre.y(), centre.z() - 0.035};  // the geom sits 35 mm above pos
   spec.objects.push_back(ball);
-  const ModelPtr m = loadScene(spec);
-  DataPtr live(mj_makeData(m.get()));
+  const mj::ModelPtr m = loadScene(spec);
+  mj::DataPtr live(mj_makeData(m.get()));
   const int g_mid = mj_name2id(m.get(), mjOBJ_GEOM, mid.c_str());
   const int g_ball = mj_name2id(m.get(), mjOBJ_GEOM, "spongy_ball");
   REQUIRE(g_ball >= 0);

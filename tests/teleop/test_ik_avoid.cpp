@@ -12,6 +12,7 @@
 #include "mujoco_fixture.h"
 
 using namespace sticky::teleop;
+namespace mj = sticky::mj;
 using sticky::teleop::test::Context;
 using sticky::teleop::test::makeContext;
 
@@ -50,7 +51,7 @@ double maxAbsDiff(const Vars& a, const Vars& b, size_t from, size_t to) {
 // Deepest penetration (positive metres) of any robot geom into geom `g` at vars, by
 // MuJoCo's own collision on the full scene (the IK's model is the robot's geoms).
 double deepestInto(const Context& c, const IkModel& k, const Vars& vars, int g) {
-  DataPtr d(mj_makeData(c.m.get()));
+  mj::DataPtr d(mj_makeData(c.m.get()));
   setRobotPose(c.m.get(), d.get(), k.view, vars.data());
   double deepest = 0;
   for (int i = 0; i < d->ncon; ++i) {

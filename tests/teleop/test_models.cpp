@@ -10,6 +10,7 @@
 #include "mujoco_fixture.h"
 
 using namespace sticky::teleop;
+namespace mj = sticky::mj;
 using sticky::teleop::test::WarningGuard;
 
 namespace {
@@ -53,9 +54,9 @@ TEST_CASE("every model piece and composed scene loads without MuJoCo warnings", 
                                           return s;
                                         }()};
   for (const SceneSpec& spec : specs) {
-    ModelPtr m = loadScene(spec);
+    mj::ModelPtr m = loadScene(spec);
     REQUIRE(m);
-    DataPtr d(mj_makeData(m.get()));
+    mj::DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
     WarningGuard::checkData(d.get());
   }
@@ -73,11 +74,11 @@ TEST_CASE("every model piece and composed scene loads without MuJoCo warnings", 
 TEST_CASE("a composed scene holds only the pieces asked for", "[models]") {
   SceneSpec spec;
   spec.objects.push_back({"pen", {0.9, -0.3, 0.66}, {1, 0, 0, 0}, false});
-  ModelPtr m = loadScene(spec);
+  mj::ModelPtr m = loadScene(spec);
   CHECK(mj_name2id(m.get(), mjOBJ_BODY, "pen") >= 0);
   CHECK(mj_name2id(m.get(), mjOBJ_BODY, "cup") < 0);
   CHECK(mj_name2id(m.get(), mjOBJ_BODY, "table") >= 0);
-  DataPtr d(mj_makeData(m.get()));
+  mj::DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   const int pen = mj_name2id(m.get(), mjOBJ_BODY, "pen");
   CHECK(d->xpos[3 * pen] == Approx(0.9));
@@ -89,8 +90,8 @@ TEST_CASE("a composed scene holds only the pieces asked for", "[models]") {
 
 TEST_CASE("robot joints, world axes at q = 0 and ranges match the reference", "[models]") {
   WarningGuard guard;
-  ModelPtr m = loadScene(SceneSpec{});
-  DataPtr d(mj_makeData(m.get()));
+  mj::ModelPtr m = loadScene(SceneSpec{});
+  mj::DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());  // qpos0 = 0
   const RobotView v = makeRobotView(m.get());
   int robot_hinges = 0;
@@ -163,8 +164,8 @@ TEST_CASE("robot joints, world axes at q = 0 and ranges match the reference", "[
 }
 
 TEST_CASE("zero-pose fingertip points match the reference (palm frame)", "[models]") {
-  ModelPtr m = loadScene(SceneSpec{});
-  DataPtr d(mj_makeData(m.get()));
+  mj::ModelPtr m = loadScene(SceneSpec{});
+  mj::DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   struct TipRef { const char* site; Eigen::Vector3d palm; };
   // Section 1.3 tip frames and 1.4 contact points (derived figures, 0.1 mm).
@@ -192,7 +193,7 @@ TEST_CASE("zero-pose fingertip points match the reference (palm frame)", "[model
 }
 
 TEST_CASE("hand masses, actuators and the J1/J2 coupling follow the reference", "[models]") {
-  ModelPtr m = loadScene(SceneSpec{});
+  mj::ModelPtr m = loadScene(SceneSpec{});
   const int forearm = mj_name2id(m.get(), mjOBJ_BODY, "rh_forearm");
   CHECK(m->body_subtreemass[forearm] == Approx(3.794).margin(1e-3));  // reference 1.6 total
   struct Act { const char* name; double kp, force; };
@@ -227,8 +228,8 @@ TEST_CASE("hand masses, actuators and the J1/J2 coupling follow the reference", 
 TEST_CASE("start pose: palm level and down over the table, no contacts, and the robot holds it", "[models]") {
   WarningGuard guard;
   SceneSpec spec;
-  ModelPtr m = loadScene(spec);
-  DataPtr d(mj_makeData(m.get()));
+  mj::ModelPtr m = loadScene(spec);
+  mj::DataPtr d(mj_makeData(m.get()));
   const RobotView v = makeRobotView(m.get());
   setRobotPose(m.get(), d.get(), v, startPose().data());
   CHECK(d->ncon == 0);
@@ -262,8 +263,8 @@ TEST_CASE("every object rests on the table: no warnings, nothing sinks or flies 
   spec.robot = false;
   const char* names[] = {"floppy_disk", "screwdriver", "pill_bottle", "spongy_ball", "book", "pen", "cup"};
   for (const char* o : names) spec.objects.push_back({o});
-  ModelPtr m = loadScene(spec);
-  DataPtr d(mj_makeData(m.get()));
+  mj::ModelPtr m = loadScene(spec);
+  mj::DataPtr d(mj_makeData(m.get()));
   mj_forward(m.get(), d.get());
   std::vector<Eigen::Vector3d> start;
   for (const char* o : names) start.emplace_back(d->xpos + 3 * mj_name2id(m.get(), mjOBJ_BODY, o));
