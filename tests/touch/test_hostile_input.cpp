@@ -3,6 +3,8 @@
 // sends. Each case names the issue item it guards; each failed on main ff98d13.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <climits>
 #include <cstdio>
 #include <fstream>
@@ -40,7 +42,8 @@ void frame(TuioTracker& t, const std::string& sender, double at, const std::stri
   t.handle(sender, at, msg("/tuio/2Dcur", {OscArg::str("fseq"), OscArg::i32(f)}));
 }
 
-std::string tempPath(const std::string& name) { return "/tmp/sticky_hostile_" + name; }
+// Per process: ctest runs cases two at a time, and other checkouts may run theirs.
+std::string tempPath(const std::string& name) { return "/tmp/sticky_hostile_" + std::to_string(getpid()) + "_" + name; }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -5,6 +5,8 @@
 // the same frames, and a fresh client still connects afterwards.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -38,7 +40,7 @@ double rssMb() {
 
 TEST_CASE("tuio hostile: the session survives, stays bounded, replays, and admits a fresh client",
           "[tuio][udp][hostile]") {
-  const std::string rec = "/tmp/sticky_hostile_udp.osc";
+  const std::string rec = "/tmp/sticky_hostile_udp_" + std::to_string(getpid()) + ".osc";
   ReceiverSettings rs;
   rs.tuio.touch_timeout_s = 0.2;
   rs.record_path = rec;
@@ -123,7 +125,7 @@ TEST_CASE("tuio hostile 9: /sticky/ markers from the network are dropped and nev
   // On main a /sticky/key packet was recorded and applied on replay though live
   // ignored it; a /sticky/end or /sticky/sender packet would cut or re-attribute
   // the replay.
-  const std::string rec = "/tmp/sticky_hostile_markers.osc";
+  const std::string rec = "/tmp/sticky_hostile_markers_" + std::to_string(getpid()) + ".osc";
   ReceiverSettings rs;
   rs.record_path = rec;
   LoopbackRx r(rs);
