@@ -28,6 +28,11 @@ void holdParticle(const ClothModel& model, ClothState& state, AnchorSet& set, in
   updateWeight(model, state, i);
 }
 
+// Component along unit axis e of particle i's offset from p.
+float inPlane(const std::array<float, 3>& e, const ClothState& state, int i, const std::array<float, 3>& p) {
+  return (state.x[3 * i] - p[0]) * e[0] + (state.x[3 * i + 1] - p[1]) * e[1] + (state.x[3 * i + 2] - p[2]) * e[2];
+}
+
 }  // namespace
 
 void ensureAnchorScratch(AnchorSet& set, int n_particles) {
@@ -68,14 +73,18 @@ const Anchor* findAnchor(const AnchorSet& set, AnchorId id) {
 }
 
 int stickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
-                   StickSelect select) {
+                   StickSelect select, const CaptureFrame& frame) {
   if (!anchorAlive(set, id)) return 0;
   Anchor& a = set.slots[id.slot];
   const float r2 = a.radius * a.radius;
   const int n = model.particles();
   auto within = [&](int i) {
-    const float dx = state.x[3 * i] - a.p[0], dy = state.x[3 * i + 1] - a.p[1];
-    return dx * dx + dy * dy <= r2;
+    if (frame.level) {
+      const float dx = state.x[3 * i] - a.p[0], dy = state.x[3 * i + 1] - a.p[1];
+      return dx * dx + dy * dy <= r2;
+    }
+    const float s = inPlane(frame.u, state, i, a.p), t = inPlane(frame.v, state, i, a.p);
+    return s * s + t * t <= r2;
   };
   int top = -1;
   if (select == StickSelect::TopOnly)
@@ -100,12 +109,16 @@ ContactShape ellipseShape(float a, float b, float angle) {
 }
 
 int restickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
-                     StickSelect select, const ContactShape& shape, bool release_outside) {
+                     StickSelect select, const ContactShape& shape, bool release_outside,
+                     const CaptureFrame& frame) {
   if (!anchorAlive(set, id)) return 0;
   Anchor& a = set.slots[id.slot];
   const int n = model.particles();
   // The state is at the start of the frame being prepared: the anchor is at p_start.
-  auto inside = [&](int i) { return shape.inside(state.x[3 * i] - a.p_start[0], state.x[3 * i + 1] - a.p_start[1]); };
+  auto inside = [&](int i) {
+    if (frame.level) return shape.inside(state.x[3 * i] - a.p_start[0], state.x[3 * i + 1] - a.p_start[1]);
+    return shape.inside(inPlane(frame.u, state, i, a.p_start), inPlane(frame.v, state, i, a.p_start));
+  };
   std::vector<char> held(static_cast<size_t>(n), 0);  // outside the step: may allocate
   size_t keep = 0;
   for (size_t e = 0; e < set.entries.size(); ++e) {

@@ -62,13 +62,23 @@ enum class StickSelect : std::uint8_t {
   TopOnly,    // only those of the topmost layer among the particles within the radius
 };
 
-// Sticks every particle whose xy distance to the anchor is <= its radius (and, for
-// TopOnly, of the topmost layer there). Returns the number stuck.
-int stickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
-                   StickSelect select);
+// The plane an anchor captures in: a particle's offset d from the anchor counts by
+// its components (d·u, d·v) along the touch plane's unit axes, so the capture volume
+// is a cylinder along the plane's normal. The default (level) is world x and y: the
+// thesis's xy distance, by the original code path bit for bit.
+struct CaptureFrame {
+  std::array<float, 3> u{1, 0, 0};  // world, unit: the touch plane's u axis
+  std::array<float, 3> v{0, 1, 0};  // world, unit: its v axis
+  bool level = true;                // u, v are world x, y: the xy code path
+};
 
-// A contact shape in the floor plane: a particle at xy offset q from the anchor lies
-// inside when |M·q|² <= 1 (M row-major 2 x 2, 1/m). A disc of radius r is M = I/r; an
+// Sticks every particle whose in-plane distance (xy by default) to the anchor is <=
+// its radius (and, for TopOnly, of the topmost layer there). Returns the number stuck.
+int stickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
+                   StickSelect select, const CaptureFrame& frame = {});
+
+// A contact shape in the touch plane: a particle at in-plane offset q from the anchor
+// (xy by default; (d·u, d·v) in a CaptureFrame) lies inside when |M·q|² <= 1 (M row-major 2 x 2, 1/m). A disc of radius r is M = I/r; an
 // ellipse of semi-axes (a, b) with its a-axis at angle θ from world +x is
 // M = diag(1/a, 1/b)·R(-θ).
 struct ContactShape {
@@ -86,7 +96,8 @@ ContactShape ellipseShape(float semi_a_m, float semi_b_m, float angle_rad);
 // first lets go of the anchor's particles now outside it (a contact that changes
 // shape as the touch's blob does). Returns the number the anchor holds after.
 int restickParticles(const ClothModel& model, ClothState& state, AnchorSet& set, AnchorId id,
-                     StickSelect select, const ContactShape& shape, bool release_outside);
+                     StickSelect select, const ContactShape& shape, bool release_outside,
+                     const CaptureFrame& frame = {});
 
 // Moves a finger (takes effect over the next stepped frame, interpolated per substep).
 void moveAnchor(AnchorSet& set, AnchorId id, const std::array<float, 3>& p_world);

@@ -15,6 +15,14 @@ std::array<float, 3> toFloat(const std::array<double, 3>& p) {
   return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
 }
 
+// Distance between two points within the region's plane (their offset's part along
+// the normal left out): xy distance on the thesis's plane, as it always was.
+double inPlaneDistance(const touch::Region& r, const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  if (touch::isLevel(r)) return std::hypot(a[0] - b[0], a[1] - b[1]);
+  const touch::Axis3 d{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return std::hypot(touch::dot(d, r.axis_u), touch::dot(d, r.axis_v));
+}
+
 }  // namespace
 
 ClothApp::ClothApp(const ClothAppSettings& settings)
@@ -54,6 +62,11 @@ void ClothApp::setFingerRadius(float radius_m) {
 
 void ClothApp::applyAspect() {
   if (!(region_.half_x > 0) || !std::isfinite(region_.half_x)) region_.half_x = 0.5;
+  // A tilted plane's axes are made orthonormal; axes that cannot be are the thesis's.
+  if (!touch::isLevel(region_) && !touch::setPlaneAxes(region_, region_.axis_u, region_.axis_v)) {
+    region_.axis_u = {1, 0, 0};
+    region_.axis_v = {0, 1, 0};
+  }
   if (aspect_override_ && *aspect_override_ > 0)
     region_.half_y = region_.half_x * *aspect_override_;
   else
@@ -67,8 +80,21 @@ void ClothApp::setRegion(const touch::Region& r) {
 
 void ClothApp::moveRegion(double dx_m, double dy_m) {
   if (!std::isfinite(dx_m) || !std::isfinite(dy_m)) return;
-  region_.center[0] += dx_m;
-  region_.center[1] += dy_m;
+  if (touch::isLevel(region_)) {
+    region_.center[0] += dx_m;
+    region_.center[1] += dy_m;
+    return;
+  }
+  for (int k = 0; k < 3; ++k) region_.center[k] += dx_m * region_.axis_u[k] + dy_m * region_.axis_v[k];
+}
+
+CaptureFrame ClothApp::captureFrame() const {
+  CaptureFrame f;
+  if (touch::isLevel(region_)) return f;
+  f.level = false;
+  f.u = toFloat(region_.axis_u);
+  f.v = toFloat(region_.axis_v);
+  return f;
 }
 
 void ClothApp::scaleRegion(double factor) {
@@ -134,10 +160,10 @@ void ClothApp::touchDown(const touch::Touch& t, double t_s) {
     f.anchor = createAnchor(world_.anchors, AnchorKind::Finger, toFloat(f.p), radius);
     const StickSelect sel = top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers;
     if (blob) {
-      restickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel, shape, false);
+      restickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel, shape, false, captureFrame());
       f.blob = {*t.width, *t.height, t.angle.value_or(0.0)};
     } else {
-      stickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel);
+      stickParticles(world_.model, world_.state, world_.anchors, f.anchor, sel, captureFrame());
     }
   }
   fingers_.push_back(f);
@@ -167,20 +193,33 @@ void ClothApp::touchMove(Finger& f, const touch::Touch& t) {
     const std::array<double, 3> blob{*t.width, *t.height, t.angle.value_or(0.0)};
     if (blob != f.blob) {  // the contact changed shape: hold what lies under it now
       restickParticles(world_.model, world_.state, world_.anchors, f.anchor,
-                       top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers, shape, true);
+                       top_only_ ? StickSelect::TopOnly : StickSelect::AllLayers, shape, true, captureFrame());
       if (anchorAlive(world_.anchors, f.anchor)) world_.anchors.slots[static_cast<size_t>(f.anchor.slot)].radius = radius;
       f.blob = blob;
     }
   }
-  const auto a = touch::padToWorld(region_, f.pad_last[0], f.pad_last[1]);
-  const auto b = touch::padToWorld(region_, t.u, t.v);
-  const double dx = b[0] - a[0], dy = b[1] - a[1];
-  f.p[0] += dx;
-  if (f.lifting) {
-    // Pad-y motion becomes motion along +z (fig. 2.6, §2.2.3); never below the plane.
-    f.p[2] = std::max(region_.center[2], f.p[2] + dy);
+  if (touch::isLevel(region_)) {
+    const auto a = touch::padToWorld(region_, f.pad_last[0], f.pad_last[1]);
+    const auto b = touch::padToWorld(region_, t.u, t.v);
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    f.p[0] += dx;
+    if (f.lifting) {
+      // Pad-y motion becomes motion along +z (fig. 2.6, §2.2.3); never below the plane.
+      f.p[2] = std::max(region_.center[2], f.p[2] + dy);
+    } else {
+      f.p[1] += dy;
+    }
   } else {
-    f.p[1] += dy;
+    // A tilted touch plane: pad x moves along axis_u, pad y along axis_v, or, lifting,
+    // along the plane's normal (towards the camera), never below the plane.
+    const double ds = (t.u - f.pad_last[0]) * 2.0 * region_.half_x, dt = (f.pad_last[1] - t.v) * 2.0 * region_.half_y;
+    const touch::Axis3 n = touch::regionNormal(region_);
+    const touch::Axis3& along = f.lifting ? n : region_.axis_v;
+    for (int k = 0; k < 3; ++k) f.p[k] += ds * region_.axis_u[k] + dt * along[k];
+    const double h = (f.p[0] - region_.center[0]) * n[0] + (f.p[1] - region_.center[1]) * n[1] +
+                     (f.p[2] - region_.center[2]) * n[2];
+    if (f.lifting && h < 0)
+      for (int k = 0; k < 3; ++k) f.p[k] -= h * n[k];
   }
   f.pad_last = {t.u, t.v};
   f.max_move_pad = std::max(f.max_move_pad, std::hypot(t.u - f.pad_start[0], t.v - f.pad_start[1]));
@@ -200,7 +239,7 @@ void ClothApp::liftOff(Finger& f, double t_s) {
       if (tap) {
         const AnchorId pin = createAnchor(world_.anchors, AnchorKind::Pin, toFloat(f.p),
                                           settings_.pin_radius_m);
-        if (stickParticles(world_.model, world_.state, world_.anchors, pin, StickSelect::AllLayers) > 0)
+        if (stickParticles(world_.model, world_.state, world_.anchors, pin, StickSelect::AllLayers, captureFrame()) > 0)
           pins_.push_back(pin);
         else
           releaseAnchor(world_.model, world_.state, world_.anchors, pin);  // no cloth there
@@ -213,7 +252,7 @@ void ClothApp::liftOff(Finger& f, double t_s) {
         for (size_t k = 0; k < pins_.size(); ++k) {
           const Anchor* a = findAnchor(world_.anchors, pins_[k]);
           if (!a) continue;
-          const double d = std::hypot(a->p[0] - f.p[0], a->p[1] - f.p[1]);
+          const double d = inPlaneDistance(region_, {a->p[0], a->p[1], a->p[2]}, f.p);
           if (d <= best_d) {
             best_d = d;
             best = static_cast<int>(k);
@@ -253,6 +292,10 @@ void ClothApp::finishStroke(bool valid) {
   last_creation_ = recognizeRectangle(stroke_, settings_.creation);
   stroke_.clear();
   if (!last_creation_.ok) return;
+  if (!touch::isLevel(region_)) {
+    finishRectangleInPlane();
+    return;
+  }
   const auto lo = touch::padToWorld(region_, last_creation_.u_min, last_creation_.v_max);
   const auto hi = touch::padToWorld(region_, last_creation_.u_max, last_creation_.v_min);
   const double wx = hi[0] - lo[0], wy = hi[1] - lo[1];
@@ -282,12 +325,50 @@ void ClothApp::finishStroke(bool valid) {
   }
 }
 
+void ClothApp::finishRectangleInPlane() {
+  // The rectangle lies in the tilted touch plane, its edges along the plane's axes,
+  // one surface offset above the plane (along its normal) and above every particle
+  // already over it (the creation rule of fig. 2.1, heights measured along the normal).
+  const StrokeRect& rc = last_creation_;
+  const auto lo = touch::padToWorld(region_, rc.u_min, rc.v_max);
+  const double wx = (rc.u_max - rc.u_min) * 2.0 * region_.half_x, wy = (rc.v_max - rc.v_min) * 2.0 * region_.half_y;
+  const double sp = std::max(1e-3f, settings_.particle_spacing_m);
+  const int side = std::max(2, settings_.max_grid_side);
+  GridDef def;
+  def.cols = std::clamp(static_cast<int>(std::lround(wx / sp)) + 1, 2, side);
+  def.rows = std::clamp(static_cast<int>(std::lround(wy / sp)) + 1, 2, side);
+  const touch::Axis3 n = touch::regionNormal(region_);
+  double h = settings_.step.surface_offset_m;
+  const ClothState& s = world_.state;
+  for (int i = 0; i < world_.model.particles(); ++i) {
+    const touch::Axis3 d{s.x[3 * i] - lo[0], s.x[3 * i + 1] - lo[1], s.x[3 * i + 2] - lo[2]};
+    const double a = touch::dot(d, region_.axis_u), b = touch::dot(d, region_.axis_v);
+    if (a >= 0 && a <= wx && b >= 0 && b <= wy) h = std::max(h, touch::dot(d, n) + settings_.layer_gap_m);
+  }
+  for (int k = 0; k < 3; ++k) {
+    def.origin[static_cast<size_t>(k)] = static_cast<float>(lo[k] + h * n[k]);
+    def.edge_u[static_cast<size_t>(k)] = static_cast<float>(wx * region_.axis_u[k]);
+    def.edge_v[static_cast<size_t>(k)] = static_cast<float>(wy * region_.axis_v[k]);
+  }
+  def.mass_kg = static_cast<float>(std::max(1e-4, wx * wy * settings_.cloth_density_kg_m2));
+  def.material = settings_.material;
+  last_created_ = addCloth(def);
+  if (!last_created_.valid()) {
+    last_creation_.ok = false;
+    last_creation_.reason = "rectangle could not be built into a cloth";
+  }
+}
+
 void ClothApp::finishOutline() {
   const StrokeOutline o = recognizeOutline(stroke_, settings_.outline);
   stroke_.clear();
   last_creation_ = StrokeRect{};
   last_creation_.reason = o.reason;
   if (!o.ok) return;
+  if (!touch::isLevel(region_)) {  // MeshDef lays a mesh at one height (mesh_cloth.h)
+    last_creation_.reason = "outline cloths are made on the floor plane only: turn the camera touch plane off";
+    return;
+  }
   std::vector<std::array<double, 2>> poly;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& uv : o.polygon) {
@@ -379,7 +460,7 @@ void ClothApp::updatePinch() {
     for (size_t b = a + 1; b < fingers_.size(); ++b) {
       const Anchor* fb = findAnchor(world_.anchors, fingers_[b].anchor);
       if (!fb || fb->stuck == 0) continue;
-      const double d = std::hypot(fingers_[a].p[0] - fingers_[b].p[0], fingers_[a].p[1] - fingers_[b].p[1]);
+      const double d = inPlaneDistance(region_, fingers_[a].p, fingers_[b].p);
       const double limit = fingers_[a].pinched && fingers_[b].pinched ? d_off : d_on;
       if (d < limit) now[a] = now[b] = 1;
     }

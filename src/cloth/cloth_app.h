@@ -123,7 +123,14 @@ class ClothApp {
   TearMode tearMode() const { return tear_mode_; }
   void setFingerRadius(float radius_m);
   // Capture region (§2.2.5). The aspect b/a follows the pad's unless overridden.
+  // Its axes set the touch plane (touch/region.h): world x, y by default (the thesis's
+  // floor plane); any orthonormal pair tilts it (ch. 4: a plane that follows the
+  // camera). On a tilted plane fingers drag particles within it, lift along its
+  // normal, and capture the particles whose offset within the plane is inside their
+  // radius; Smooth mode's fingers still press along world -z (a floor tool).
   void setRegion(const touch::Region& r);
+  // Moves the centre by dx along the region's u axis and dy along its v axis (world x
+  // and y on the thesis's plane).
   void moveRegion(double dx_m, double dy_m);
   void scaleRegion(double factor);
   void setAspectOverride(std::optional<double> half_y_over_half_x);
@@ -177,6 +184,7 @@ class ClothApp {
   void finishSwipe(bool valid);
   void updatePushers(double dt_s);
   void applyAspect();
+  CaptureFrame captureFrame() const;  // the region's plane as anchors capture in it
 
   ClothAppSettings settings_;
   ClothWorld world_;
@@ -189,6 +197,7 @@ class ClothApp {
   bool ellipse_;
   bool outline_;
   void finishOutline();
+  void finishRectangleInPlane();  // creation on a tilted touch plane
   int pushers_ = 0;  // smoothing fingers' pushers at the end of world_.colliders (last frame)
   EditReport last_edit_;
   int edits_refused_ = 0;
