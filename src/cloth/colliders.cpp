@@ -21,6 +21,20 @@ Collider boxCollider(const std::array<float, 3>& center, const std::array<float,
   return c;
 }
 
+Collider rotatedBoxCollider(const std::array<float, 3>& center, const std::array<float, 3>& half_m,
+                            const std::array<double, 3>& axis, double angle_rad) {
+  Collider c = boxCollider(center, half_m);
+  const double l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (!(l > 0) || !std::isfinite(l) || !std::isfinite(angle_rad) || angle_rad == 0) return c;
+  const double x = axis[0] / l, y = axis[1] / l, z = axis[2] / l;
+  const double cs = std::cos(angle_rad), sn = std::sin(angle_rad), t = 1 - cs;
+  const double r[9] = {t * x * x + cs,     t * x * y - sn * z, t * x * z + sn * y,
+                       t * x * y + sn * z, t * y * y + cs,     t * y * z - sn * x,
+                       t * x * z - sn * y, t * y * z + sn * x, t * z * z + cs};
+  for (int k = 0; k < 9; ++k) c.rot[static_cast<size_t>(k)] = static_cast<float>(r[k]);
+  return c;
+}
+
 Collider capsuleCollider(const std::array<float, 3>& a, const std::array<float, 3>& b,
                          float radius_m) {
   Collider c;
@@ -95,6 +109,29 @@ bool projectOut(const Collider& c, float offset, std::array<float, 3>& p, std::a
       return true;
     }
     case ColliderKind::Box: {
+      static constexpr std::array<float, 9> kIdentity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+      if (c.rot != kIdentity) {
+        // In the box's frame: local = R^T (world - centre); solved as an axis-aligned
+        // box at the origin with every face open, then turned back.
+        const auto& R = c.rot;
+        auto toLocal = [&](const float* w, float* l) {
+          const float d[3] = {w[0] - c.a[0], w[1] - c.a[1], w[2] - c.a[2]};
+          for (int k = 0; k < 3; ++k) l[k] = R[k] * d[0] + R[3 + k] * d[1] + R[6 + k] * d[2];
+        };
+        Collider local = c;
+        local.a = {0, 0, 0};
+        local.rot = kIdentity;
+        std::array<float, 3> pl{}, nl{};
+        float prev_l[3];
+        toLocal(p.data(), pl.data());
+        if (prev) toLocal(prev, prev_l);
+        if (!projectOut(local, offset, pl, nl, prev ? prev_l : nullptr, -INFINITY)) return false;
+        for (int k = 0; k < 3; ++k) {
+          p[static_cast<size_t>(k)] = c.a[k] + R[3 * k] * pl[0] + R[3 * k + 1] * pl[1] + R[3 * k + 2] * pl[2];
+          n[static_cast<size_t>(k)] = R[3 * k] * nl[0] + R[3 * k + 1] * nl[1] + R[3 * k + 2] * nl[2];
+        }
+        return true;
+      }
       // Inside the inflated box? Remember each axis's offset from the centre.
       float d[3], h[3];
       for (int k = 0; k < 3; ++k) {
@@ -166,7 +203,12 @@ void collideParticles(const ClothModel& model, ClothState& state,
       const float vx = pp[0] - q[0] - c.velocity[0] * h, vy = pp[1] - q[1] - c.velocity[1] * h,
                   vz = pp[2] - q[2] - c.velocity[2] * h;
       const float vn = vx * nn[0] + vy * nn[1] + vz * nn[2];
-      const float mc = std::clamp(c.friction, 0.0f, 1.0f);
+      float mc = std::clamp(c.friction, 0.0f, 1.0f);
+      if (c.static_friction > 0) {
+        const float depth = (pp[0] - p[0]) * nn[0] + (pp[1] - p[1]) * nn[1] + (pp[2] - p[2]) * nn[2];
+        const float tx = vx - vn * nn[0], ty = vy - vn * nn[1], tz = vz - vn * nn[2];
+        if (tx * tx + ty * ty + tz * tz <= c.static_friction * c.static_friction * depth * std::fabs(depth)) mc = 1.0f;
+      }
       p[0] = pp[0] - mc * (vx - vn * nn[0]);
       p[1] = pp[1] - mc * (vy - vn * nn[1]);
       p[2] = pp[2] - mc * (vz - vn * nn[2]);
