@@ -9,9 +9,36 @@
 
 namespace sticky::scenario {
 
+namespace {
+
+// v turned by angle_deg about the axis (Rodrigues), double precision.
+std::array<double, 3> turned(const std::array<double, 4>& aa, const std::array<double, 3>& v) {
+  const double l = std::hypot(aa[0], aa[1], aa[2]);
+  const double k[3] = {aa[0] / l, aa[1] / l, aa[2] / l};
+  const double th = aa[3] * M_PI / 180, c = std::cos(th), s = std::sin(th);
+  const double kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
+  const double kxv[3] = {k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]};
+  std::array<double, 3> out{};
+  for (int i = 0; i < 3; ++i) out[static_cast<size_t>(i)] = v[static_cast<size_t>(i)] * c + kxv[i] * s + k[i] * kv * (1 - c);
+  return out;
+}
+
+}  // namespace
+
+touch::Region cameraTouchRegion(const touch::Region& region, const render::CameraDef& camera) {
+  touch::Region r = region;
+  r.center = camera.lookat;
+  touch::Axis3 u, v;
+  touch::viewPlaneAxes(camera.azimuth_deg, camera.elevation_deg, u, v);
+  r.axis_u = u;
+  r.axis_v = v;
+  return r;
+}
+
 std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
   cloth::ClothAppSettings settings;
   if (def.scene.region) settings.region = *def.scene.region;
+  if (def.scene.touch_plane == "camera") settings.region = cameraTouchRegion(settings.region, def.camera);
   if (def.scene.tear == "split") settings.tear_mode = cloth::TearMode::SplitParticles;
   settings.stick_by_contact_ellipse = def.scene.contact == "ellipse";
   settings.create_outline = def.scene.create == "outline";
@@ -31,6 +58,15 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
                 static_cast<float>(p.z)};
     g.edge_u = {static_cast<float>(p.size[0]), 0, 0};
     g.edge_v = {0, static_cast<float>(p.size[1]), 0};
+    if (p.axisangle) {  // turned about its centre
+      const std::array<double, 3> eu = turned(*p.axisangle, {p.size[0], 0, 0}), ev = turned(*p.axisangle, {0, p.size[1], 0});
+      for (size_t k = 0; k < 3; ++k) {
+        const double c = k < 2 ? p.center[k] : p.z;
+        g.origin[k] = static_cast<float>(c - eu[k] / 2 - ev[k] / 2);
+        g.edge_u[k] = static_cast<float>(eu[k]);
+        g.edge_v[k] = static_cast<float>(ev[k]);
+      }
+    }
     g.mass_kg = static_cast<float>(p.mass_kg);
     g.wrinkle_amplitude_m = static_cast<float>(p.wrinkles[0]);
     g.wrinkle_waves = static_cast<int>(p.wrinkles[1]);
@@ -47,12 +83,16 @@ std::unique_ptr<cloth::ClothApp> makeClothApp(const ScenarioDef& def) {
     const std::array<float, 3> c{static_cast<float>(s.center[0]), static_cast<float>(s.center[1]), static_cast<float>(s.center[2])};
     cloth::Collider col;
     if (s.type == "sphere") col = cloth::sphereCollider(c, static_cast<float>(s.radius));
+    else if (s.type == "box" && s.axisangle)
+      col = cloth::rotatedBoxCollider(c, {static_cast<float>(s.half[0]), static_cast<float>(s.half[1]), static_cast<float>(s.half[2])},
+                                      {(*s.axisangle)[0], (*s.axisangle)[1], (*s.axisangle)[2]}, (*s.axisangle)[3] * M_PI / 180);
     else if (s.type == "box")
       col = cloth::boxCollider(c, {static_cast<float>(s.half[0]), static_cast<float>(s.half[1]), static_cast<float>(s.half[2])});
     else
       col = cloth::capsuleCollider(c, {static_cast<float>(s.end[0]), static_cast<float>(s.end[1]), static_cast<float>(s.end[2])},
                                    static_cast<float>(s.radius));
     col.friction = static_cast<float>(s.friction);
+    col.static_friction = static_cast<float>(s.static_friction);
     app.addCollider(col);
   }
   return app_ptr;

@@ -160,6 +160,11 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
     const auto b = cloth::centroid(w.model, w.state, {1});
     return std::hypot(a[0] - b[0], a[1] - b[1]);
   }
+  if (m == "centroid_shift") {  // displacement since the start along a unit direction
+    const auto now = cloth::centroid(w.model, w.state, sel);
+    const auto& b0 = base.centroid[static_cast<size_t>(cc)];
+    return (now[0] - b0[0]) * k.along[0] + (now[1] - b0[1]) * k.along[1] + (now[2] - b0[2]) * k.along[2];
+  }
   if (m == "centroid_x" || m == "centroid_y" || m == "centroid_z") {
     const auto now = cloth::centroid(w.model, w.state, sel);
     return now[m == "centroid_x" ? 0 : (m == "centroid_y" ? 1 : 2)];

@@ -25,6 +25,12 @@ std::string clothRenderXml(const SceneDef& scene) {
     } else if (s.type == "box") {
       x << "type=\"box\" size=\"" << s.half[0] << ' ' << s.half[1] << ' ' << s.half[2] << "\" pos=\"" << s.center[0] << ' '
         << s.center[1] << ' ' << s.center[2] << "\"";
+      if (s.axisangle) {  // as a quaternion: no dependence on the compiler's angle unit
+        const auto& a = *s.axisangle;
+        const double l = std::hypot(a[0], a[1], a[2]), h = a[3] * M_PI / 360;
+        x << " quat=\"" << std::cos(h) << ' ' << std::sin(h) * a[0] / l << ' ' << std::sin(h) * a[1] / l << ' '
+          << std::sin(h) * a[2] / l << "\"";
+      }
     } else {
       x << "type=\"capsule\" size=\"" << s.radius << "\" fromto=\"" << s.center[0] << ' ' << s.center[1] << ' ' << s.center[2]
         << ' ' << s.end[0] << ' ' << s.end[1] << ' ' << s.end[2] << "\"";

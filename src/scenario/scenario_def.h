@@ -35,6 +35,9 @@ struct ClothPiece {            // a rectangular cloth lying on the floor (or ove
   std::optional<std::array<double, 3>> stiffness;
   std::array<double, 2> wrinkles{0, 0};  // [amplitude m, waves across x]: a rippled rest shape
   bool fixed = false;                    // every particle fixed in space (a laundry line of particles)
+  // [x, y, z, angle_deg]: the cloth turned about its centre (center, z) by angle_deg
+  // about the axis (x, y, z), e.g. laid on a ramp; none = flat (the thesis's).
+  std::optional<std::array<double, 4>> axisangle;
 };
 
 struct ShapePiece {            // a scene shape the cloth collides with
@@ -44,6 +47,8 @@ struct ShapePiece {            // a scene shape the cloth collides with
   Vec3 half{0.1, 0.1, 0.1};    // box half extents, m
   double radius = 0.1;         // sphere/capsule radius, m
   double friction = 0.9;
+  double static_friction = 0;  // Coulomb's static coefficient (colliders.h); 0 = off
+  std::optional<std::array<double, 4>> axisangle;  // box: [x, y, z, angle_deg] about its centre; none = axis-aligned
 };
 
 struct ObjectPiece {           // a MuJoCo object piece (models/objects/NAME.xml)
@@ -68,6 +73,10 @@ struct SceneDef {
   std::optional<double> finger_radius_m;    // cloth: sticky / smoothing finger radius
   std::string create = "rectangle";    // cloth: rectangle (§2.2.1) | outline (any closed shape, ch. 4)
   std::string contact = "disc";        // cloth: disc (§2.4.1) | ellipse (a touch's 2Dblb ellipse, ch. 4)
+  // cloth: floor (the thesis's plane z = region z, pad x/y = world x/y) | camera (ch. 4:
+  // the plane through the camera's lookat facing the camera, pad x/y = the camera's
+  // right/up; see touch/region.h viewPlaneAxes)
+  std::string touch_plane = "floor";
 };
 
 // ---- the operator ----
@@ -116,6 +125,7 @@ struct Criterion {
   std::string object;              // teleop object measures: which object
   int cloth = -1;                  // cloth measures: which cloth (-1 all)
   std::array<double, 2> goal{0, 0};  // centroid_error: the commanded displacement
+  std::array<double, 3> along{0, 0, 0};  // centroid_shift: the direction (world; made unit)
   std::string name;                // label in results (default: measure)
 };
 

@@ -109,8 +109,17 @@ const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node&
   return n;
 }
 
+// [x, y, z, angle_deg]: a rotation about a non-zero axis by at most one turn either way.
+std::array<double, 4> readAxisAngle(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  const auto a = r.vec<4>(c, n);
+  if (!(std::fabs(a[3]) <= 360)) fail(c, n, "the angle must be in [-360, 360] degrees");
+  if (!(std::hypot(a[0], a[1], a[2]) > 1e-9) || !std::isfinite(std::hypot(a[0], a[1], a[2])))
+    fail(c, n, "expected [x, y, z, angle_deg] with a non-zero axis");
+  return a;
+}
+
 ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles", "fixed"});
+  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles", "fixed", "axisangle"});
   ClothPiece p;
   if (n["center"]) p.center = r.vecIn<2>(c / "center", n["center"], -kWorld_m, kWorld_m);
   if (n["size"]) {
@@ -130,6 +139,10 @@ ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (n["z"]) p.z = r.numIn(c / "z", n["z"], 0, 10);
   if (n["mass"]) p.mass_kg = r.numIn(c / "mass", n["mass"], 1e-6, 1e3);
   if (n["fixed"]) p.fixed = boolean(c / "fixed", n["fixed"]);
+  if (n["axisangle"]) {
+    p.axisangle = readAxisAngle(r, c / "axisangle", n["axisangle"]);
+    if (n["wrinkles"]) fail(c / "axisangle", n["axisangle"], "a turned cloth cannot have wrinkles (they rise along world z)");
+  }
   if (n["tear_ratio"]) p.tear_ratio = r.vecIn<3>(c / "tear_ratio", n["tear_ratio"], 1e-3, 1e6);
   if (n["wrinkles"]) {
     p.wrinkles = r.vec<2>(c / "wrinkles", n["wrinkles"]);
@@ -146,7 +159,7 @@ ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
 }
 
 ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"type", "center", "end", "half", "radius", "friction"});
+  checkKeys(c, n, {"type", "center", "end", "half", "radius", "friction", "static_friction", "axisangle"});
   ShapePiece s;
   s.type = string(c / "type", need(c, n, n["type"], "type"));
   if (s.type != "sphere" && s.type != "box" && s.type != "capsule")
@@ -162,6 +175,11 @@ ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
   }
   if (s.type == "capsule") s.end = r.vecIn<3>(c / "end", need(c, n, n["end"], "end"), -kWorld_m, kWorld_m);
   if (n["friction"]) s.friction = r.numIn(c / "friction", n["friction"], 0, 1);
+  if (n["static_friction"]) s.static_friction = r.numIn(c / "static_friction", n["static_friction"], 0, 10);
+  if (n["axisangle"]) {
+    if (s.type != "box") fail(c / "axisangle", n["axisangle"], "only a box is turned (a sphere is round, a capsule has its end)");
+    s.axisangle = readAxisAngle(r, c / "axisangle", n["axisangle"]);
+  }
   return s;
 }
 
@@ -323,14 +341,14 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
 }
 
 Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, const Budgets& b) {
-  checkKeys(c, n, {"measure", "min", "max", "at", "during", "cloth", "object", "goal", "name"});
+  checkKeys(c, n, {"measure", "min", "max", "at", "during", "cloth", "object", "goal", "along", "name"});
   Criterion k;
   k.measure = string(c / "measure", need(c, n, n["measure"], "measure"));
   static const std::set<std::string> measures = {
       "footprint_ratio", "centroid_error", "rotation_deg", "pieces", "smallest_piece_fraction",
       "fold_fraction", "max_height", "min_corner_height", "particles_inside", "cloth_count",
       "centroid_separation", "centroid_x", "centroid_y", "centroid_z", "max_stretch",
-      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area", "height_variance_ratio", "layer_gap",
+      "finite", "creations_rejected", "layer_rank", "area_ratio", "edits_refused", "cloth_area", "height_variance_ratio", "layer_gap", "centroid_shift",
       // teleop
       "object_goal_distance", "object_displacement", "object_rise", "object_yaw_deg",
       "longest_stall_s", "stall_fraction", "ik_error", "tip_object_distance", "held_particles"};
@@ -358,6 +376,14 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, cons
     k.cloth = static_cast<int>(i);
   }
   if (n["goal"]) k.goal = r.vecIn<2>(c / "goal", n["goal"], -kWorld_m, kWorld_m);
+  if (k.measure == "centroid_shift") {
+    k.along = r.vec<3>(c / "along", need(c, n, n["along"], "along"));
+    const double l = std::hypot(k.along[0], k.along[1], k.along[2]);
+    if (!(l > 1e-9) || !std::isfinite(l)) fail(c / "along", n["along"], "expected a non-zero direction [x, y, z]");
+    for (double& x : k.along) x /= l;
+  } else if (n["along"]) {
+    fail(c / "along", n["along"], "along: is for measure centroid_shift");
+  }
   k.name = n["name"] ? label(c / "name", n["name"]) : k.measure;
   return k;
 }
@@ -599,7 +625,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
   if (root["scene"]) {
     const YAML::Node s = root["scene"];
     const Ctx cs = c / "scene";
-    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create", "solver", "finger_radius"});
+    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create", "solver", "finger_radius", "touch_plane"});
     if (s["solver"]) {
       const YAML::Node g = s["solver"];
       checkKeys(cs / "solver", g, {"iterations", "substeps", "repulsion"});
@@ -624,6 +650,16 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
     if (s["contact"]) {
       d.scene.contact = string(cs / "contact", s["contact"]);
       if (d.scene.contact != "disc" && d.scene.contact != "ellipse") fail(cs / "contact", s["contact"], "must be disc or ellipse");
+    }
+    if (s["touch_plane"]) {
+      d.scene.touch_plane = string(cs / "touch_plane", s["touch_plane"]);
+      if (d.scene.touch_plane != "floor" && d.scene.touch_plane != "camera")
+        fail(cs / "touch_plane", s["touch_plane"], "must be floor or camera");
+      if (d.app != "cloth") fail(cs / "touch_plane", s["touch_plane"], "the touch plane is the cloth app's");
+      // The camera plane passes through the camera's lookat: a region centre would be ignored.
+      if (d.scene.touch_plane == "camera" && s["region"] && s["region"]["center"])
+        fail(cs / "region" / "center", s["region"]["center"],
+             "with touch_plane: camera the region is centred on camera.lookat; give the point there");
     }
     if (s["tear"]) {
       d.scene.tear = string(cs / "tear", s["tear"]);

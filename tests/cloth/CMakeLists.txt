@@ -17,4 +17,5 @@ sticky_add_test(test_cloth
     test_contact_ellipse.cpp
     test_outline.cpp
     test_repulsion.cpp
+    test_touch_plane.cpp
   LIBS sticky_cloth)
