@@ -36,11 +36,13 @@ struct Overlay {
     Vec3 center{};
     double radius = 0.01;
     Rgba rgba{0.1f, 0.6f, 1.0f, 1.0f};
+    Vec3 normal{0, 0, 1};  // the disk's axis (unit): +z on the thesis's plane
   };
-  struct Rect {       // a region: an outline in the plane z = center[2]
+  struct Rect {       // a region: an outline in its plane (z = center[2] by default)
     Vec3 center{};
     double half_x = 0, half_y = 0;
     Rgba rgba{1.0f, 0.85f, 0.1f, 1.0f};
+    Vec3 axis_u{1, 0, 0}, axis_v{0, 1, 0};  // unit, world: the half sizes' directions
   };
   struct Marker {     // a target: a small sphere
     Vec3 center{};

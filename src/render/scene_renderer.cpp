@@ -106,11 +106,40 @@ void SceneRenderer::addDecor(const Overlay& ov) {
     mjvGeom* g = next();
     if (!g) return;
     const mjtNum size[3] = {d.radius, d.radius, 0.0015};
-    const mjtNum pos[3] = {d.center[0], d.center[1], d.center[2] + 0.002};
-    mjv_initGeom(g, mjGEOM_CYLINDER, size, pos, eye, d.rgba.data());
+    if (d.normal[0] == 0 && d.normal[1] == 0 && d.normal[2] == 1) {
+      const mjtNum pos[3] = {d.center[0], d.center[1], d.center[2] + 0.002};
+      mjv_initGeom(g, mjGEOM_CYLINDER, size, pos, eye, d.rgba.data());
+    } else {  // a disk on a tilted plane: its axis along the normal, 2 mm out along it
+      const mjtNum pos[3] = {d.center[0] + 0.002 * d.normal[0], d.center[1] + 0.002 * d.normal[1],
+                             d.center[2] + 0.002 * d.normal[2]};
+      mjtNum quat[4], mat[9];
+      const mjtNum z[3] = {d.normal[0], d.normal[1], d.normal[2]};
+      mju_quatZ2Vec(quat, z);
+      mju_quat2Mat(mat, quat);
+      mjv_initGeom(g, mjGEOM_CYLINDER, size, pos, mat, d.rgba.data());
+    }
     g->category = mjCAT_DECOR;
   }
   for (const auto& r : ov.regions) {
+    if (r.axis_u != Vec3{1, 0, 0} || r.axis_v != Vec3{0, 1, 0}) {  // a tilted region
+      const Vec3 n{r.axis_u[1] * r.axis_v[2] - r.axis_u[2] * r.axis_v[1], r.axis_u[2] * r.axis_v[0] - r.axis_u[0] * r.axis_v[2],
+                   r.axis_u[0] * r.axis_v[1] - r.axis_u[1] * r.axis_v[0]};
+      const double sx[5] = {-1, 1, 1, -1, -1}, sy[5] = {-1, -1, 1, 1, -1};
+      mjtNum pts[5][3];
+      for (int k = 0; k < 5; ++k)
+        for (int i = 0; i < 3; ++i)
+          pts[k][i] = r.center[static_cast<size_t>(i)] + sx[k] * r.half_x * r.axis_u[static_cast<size_t>(i)] +
+                      sy[k] * r.half_y * r.axis_v[static_cast<size_t>(i)] + 0.002 * n[static_cast<size_t>(i)];
+      for (int k = 0; k < 4; ++k) {
+        mjvGeom* g = next();
+        if (!g) return;
+        mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, r.rgba.data());
+        mjv_makeConnector(g, mjGEOM_CAPSULE, 0.003, pts[k][0], pts[k][1], pts[k][2], pts[k + 1][0], pts[k + 1][1],
+                          pts[k + 1][2]);
+        g->category = mjCAT_DECOR;
+      }
+      continue;
+    }
     const double x0 = r.center[0] - r.half_x, x1 = r.center[0] + r.half_x;
     const double y0 = r.center[1] - r.half_y, y1 = r.center[1] + r.half_y;
     const double z = r.center[2] + 0.002;

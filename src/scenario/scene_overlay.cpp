@@ -1,6 +1,7 @@
 #include "scenario/scene_overlay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "cloth/cloth_app.h"
@@ -51,6 +52,11 @@ StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& lat
   s.emplace_back("contact", app.contactEllipse() ? "2Dblb ellipse" : "disc");
   s.emplace_back("tearing", app.tearMode() == cloth::TearMode::SplitParticles ? "split (area kept)" : "remove");
   s.emplace_back("repulsion", app.repulsion() > 0 ? number("%.1f mm", app.repulsion() * 1000.0) : std::string("off"));
+  {  // the touch plane: the thesis's floor plane, or tilted (a camera's view plane)
+    const auto& r = app.region();
+    const double tilt = std::acos(std::clamp(touch::regionNormal(r)[2], -1.0, 1.0)) * 180 / M_PI;
+    s.emplace_back("touch plane", touch::isLevel(r) ? std::string("floor") : number("tilted %.0f deg", tilt));
+  }
   if (!app.lastEdit().reason.empty()) s.emplace_back("last swipe", app.lastEdit().reason);
   s.emplace_back("touches / fingers",
                  std::to_string(latest.touches.size()) + " / " + std::to_string(app.fingers().size()));
@@ -88,9 +94,17 @@ void visibleTrianglesByCloth(const cloth::ClothApp& app, std::vector<std::vector
 render::Overlay clothOverlay(const cloth::ClothApp& app, const std::vector<std::vector<std::int32_t>>& tris,
                              const touch::TouchFrame& frame) {
   render::Overlay ov;
+  const auto& r = app.region();
+  const bool level = touch::isLevel(r);
+  const touch::Axis3 n = touch::regionNormal(r);
   for (const auto& f : app.fingers()) {
     render::Overlay::Disk d;
-    d.center = {f.p[0], f.p[1], std::max(0.0f, f.p[2]) + 0.008};  // drawn just above the cloth it holds
+    if (level) {
+      d.center = {f.p[0], f.p[1], std::max(0.0f, f.p[2]) + 0.008};  // drawn just above the cloth it holds
+    } else {  // on a tilted touch plane: just out of it, towards the camera
+      d.center = {f.p[0] + 0.008 * n[0], f.p[1] + 0.008 * n[1], f.p[2] + 0.008 * n[2]};
+      d.normal = n;
+    }
     d.radius = f.radius;
     d.rgba = f.pinched ? render::Rgba{1.0f, 0.4f, 0.9f, 1.0f} : render::Rgba{0.1f, 0.5f, 1.0f, 1.0f};
     ov.touches.push_back(d);
@@ -102,14 +116,15 @@ render::Overlay clothOverlay(const cloth::ClothApp& app, const std::vector<std::
     mk.rgba = {0.9f, 0.1f, 0.1f, 1.0f};
     ov.markers.push_back(mk);
   }
-  const auto& r = app.region();
-  ov.regions.push_back({{r.center[0], r.center[1], r.center[2]}, r.half_x, r.half_y, {1.0f, 0.85f, 0.1f, 1.0f}});
+  ov.regions.push_back({{r.center[0], r.center[1], r.center[2]}, r.half_x, r.half_y, {1.0f, 0.85f, 0.1f, 1.0f},
+                        r.axis_u, r.axis_v});
   // Every touch as a small white dot at its pad point on the region plane, drawn below
   // the finger disks: it shows where a lifted finger's touch is on the pad.
   for (const touch::Touch& t : frame.touches) {
     render::Overlay::Marker m;
     const auto p = touch::padToWorld(r, t.u, t.v);
-    m.center = {p[0], p[1], p[2] + 0.004};
+    m.center = level ? render::Vec3{p[0], p[1], p[2] + 0.004}
+                     : render::Vec3{p[0] + 0.004 * n[0], p[1] + 0.004 * n[1], p[2] + 0.004 * n[2]};
     m.radius = 0.005;
     m.rgba = {1.0f, 1.0f, 1.0f, 1.0f};
     ov.markers.push_back(m);

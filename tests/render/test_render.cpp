@@ -9,6 +9,7 @@
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
+#include "touch/region.h"
 
 using namespace sticky::render;
 
@@ -129,6 +130,44 @@ TEST_CASE("render: meshes are drawn two-sided in the same camera, depth-tested",
   REQUIRE(r.project({0.3, 0.2, 0.2}, px, py));  // top of the ball: the hidden square stays hidden
   const Pixel red = at(rgb, rs.width, px, py);
   CHECK(red.r > 2 * red.g);
+}
+
+TEST_CASE("render: a camera's view plane (touch::viewPlaneAxes) is the screen: its rectangle projects square-on, centred",
+          "[render][touch_plane]") {
+  // The touch plane that follows the camera (scene touch_plane: camera) is built from
+  // MuJoCo's free-camera angles by our own formula; this checks it against MuJoCo's
+  // projection: a rectangle on it must come out axis-aligned and centred, u to the
+  // right, v up.
+  Scene& s = scene();
+  const RendererSettings rs = size(320, 240, false);
+  SceneRenderer r(s.m, rs);
+  for (const auto& [az, el] : std::vector<std::pair<double, double>>{{0, -60}, {35, -20}, {120, -75}, {90, -90}}) {
+    INFO("azimuth " << az << ", elevation " << el);
+    CameraDef c;
+    c.lookat = {0.1, -0.2, 0.15};
+    c.distance = 1.5;
+    c.azimuth_deg = az;
+    c.elevation_deg = el;
+    r.setCamera(c);
+    r.render(s.d, {});
+    sticky::touch::Axis3 u, v;
+    sticky::touch::viewPlaneAxes(az, el, u, v);
+    double px[4], py[4];
+    const double su[4] = {-1, 1, 1, -1}, sv[4] = {1, 1, -1, -1};  // top left, top right, bottom right, bottom left
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p{c.lookat[0] + 0.2 * su[k] * u[0] + 0.15 * sv[k] * v[0], c.lookat[1] + 0.2 * su[k] * u[1] + 0.15 * sv[k] * v[1],
+                   c.lookat[2] + 0.2 * su[k] * u[2] + 0.15 * sv[k] * v[2]};
+      REQUIRE(r.project(p, px[k], py[k]));
+    }
+    CHECK(py[0] == Approx(py[1]).margin(0.05));  // top edge level
+    CHECK(py[2] == Approx(py[3]).margin(0.05));
+    CHECK(px[0] == Approx(px[3]).margin(0.05));  // left edge upright
+    CHECK(px[1] == Approx(px[2]).margin(0.05));
+    CHECK(px[1] > px[0] + 10);                   // u is to the right, v up (y down)
+    CHECK(py[3] > py[0] + 10);
+    CHECK((px[0] + px[1]) / 2 == Approx(rs.width / 2.0).margin(0.5));
+    CHECK((py[0] + py[3]) / 2 == Approx(rs.height / 2.0).margin(0.5));
+  }
 }
 
 TEST_CASE("render: decor shows touches at their world points", "[render]") {
