@@ -1,5 +1,6 @@
 #include "live/cloth_scene.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #define GLFW_INCLUDE_NONE
@@ -18,10 +19,16 @@ constexpr double kRegionScale = 1.1;    // ] and [ scale it by this
 constexpr float kFingerScale = 1.2f;    // = and - scale the finger radius by this
 constexpr double kTearScale = 1.25;     // . and , scale the tear threshold by this
 constexpr float kRepulsionM = 0.008f;   // y turns repulsion on at this thickness (unless the scene names one)
+constexpr double kCameraStepDeg = 5;    // camera keys turn the camera this far (30° slopes are 6 steps)
+constexpr double kCameraZoom = 1.1;     // Insert / PageUp scale its distance by this
 
 }  // namespace
 
-ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scenario::makeClothApp(def)) {
+ClothScene::ClothScene(const scenario::ScenarioDef& def)
+    : def_(def), app_(scenario::makeClothApp(def)), camera_(def.camera), camera_plane_(def.scene.touch_plane == "camera") {
+  level_region_ = app_->region();
+  level_region_.axis_u = {1, 0, 0};
+  level_region_.axis_v = {0, 1, 0};
   model_ = teleop::loadModelFromString(scenario::clothRenderXml(def.scene));
   data_.reset(mj_makeData(model_.get()));
   mj_forward(model_.get(), data_.get());
@@ -53,9 +60,27 @@ ClothScene::ClothScene(const scenario::ScenarioDef& def) : def_(def), app_(scena
   add(GLFW_KEY_DOWN, "Down", "region_down", "capture region nearer");
   add(GLFW_KEY_RIGHT_BRACKET, "]", "region_grow", "capture region larger");
   add(GLFW_KEY_LEFT_BRACKET, "[", "region_shrink", "capture region smaller");
+  add(GLFW_KEY_V, "v", "touch_plane", "toggle the touch plane: floor / the camera's view plane (ch. 4)");
+  add(GLFW_KEY_DELETE, "Delete", "camera_left", "camera azimuth -5 deg (turns a camera touch plane)");
+  add(GLFW_KEY_PAGE_DOWN, "PageDown", "camera_right", "camera azimuth +5 deg");
+  add(GLFW_KEY_HOME, "Home", "camera_up", "camera elevation -5 deg (look down more)");
+  add(GLFW_KEY_END, "End", "camera_down", "camera elevation +5 deg");
+  add(GLFW_KEY_INSERT, "Insert", "camera_in", "camera nearer");
+  add(GLFW_KEY_PAGE_UP, "PageUp", "camera_out", "camera farther");
   add(GLFW_KEY_PERIOD, ".", "tear_up", "tear threshold up");
   add(GLFW_KEY_COMMA, ",", "tear_down", "tear threshold down");
   add(GLFW_KEY_R, "r", "reset", "reset the scene");
+}
+
+void ClothScene::syncPlane() {
+  if (camera_plane_) {
+    app_->setRegion(scenario::cameraTouchRegion(app_->region(), camera_));
+  } else if (!touch::isLevel(app_->region())) {
+    touch::Region r = level_region_;
+    r.half_x = app_->region().half_x;  // keeps a resize made meanwhile
+    r.half_y = app_->region().half_y;
+    app_->setRegion(r);
+  }
 }
 
 void ClothScene::ingest(const touch::TouchFrame& f) {
@@ -98,6 +123,29 @@ bool ClothScene::apply(const std::string& a, bool down) {
                                              : (def_.scene.repulsion_m ? static_cast<float>(*def_.scene.repulsion_m) : kRepulsionM));
   else if (a == "finger_up") app_->setFingerRadius(finger_radius_ *= kFingerScale);
   else if (a == "finger_down") app_->setFingerRadius(finger_radius_ /= kFingerScale);
+  else if (a == "touch_plane") {
+    if (!camera_plane_ && touch::isLevel(app_->region())) level_region_ = app_->region();
+    camera_plane_ = !camera_plane_;
+    syncPlane();
+  } else if (a.rfind("camera_", 0) == 0) {
+    if (a == "camera_left") camera_.azimuth_deg -= kCameraStepDeg;
+    else if (a == "camera_right") camera_.azimuth_deg += kCameraStepDeg;
+    else if (a == "camera_up") camera_.elevation_deg = std::max(-90.0, camera_.elevation_deg - kCameraStepDeg);
+    else if (a == "camera_down") camera_.elevation_deg = std::min(90.0, camera_.elevation_deg + kCameraStepDeg);
+    else if (a == "camera_in") camera_.distance = std::max(0.05, camera_.distance / kCameraZoom);
+    else if (a == "camera_out") camera_.distance = std::min(50.0, camera_.distance * kCameraZoom);
+    else return false;
+    syncPlane();
+  } else if (camera_plane_ && a.rfind("region_", 0) == 0 && a != "region_grow" && a != "region_shrink") {
+    // The plane follows the camera: the arrows pan the camera's lookat within the
+    // plane, and the region (centred on it) and the view go along.
+    const touch::Region& r = app_->region();
+    const double su = a == "region_left" ? -1 : a == "region_right" ? 1 : 0;
+    const double sv = a == "region_up" ? 1 : a == "region_down" ? -1 : 0;
+    if (su == 0 && sv == 0) return false;
+    for (size_t k = 0; k < 3; ++k) camera_.lookat[k] += kRegionStepM * (su * r.axis_u[k] + sv * r.axis_v[k]);
+    syncPlane();
+  }
   else if (a == "region_left") app_->moveRegion(-kRegionStepM, 0);
   else if (a == "region_right") app_->moveRegion(kRegionStepM, 0);
   else if (a == "region_up") app_->moveRegion(0, kRegionStepM);
@@ -123,6 +171,7 @@ bool ClothScene::apply(const std::string& a, bool down) {
     app_->setTearMode(tear_mode);
     app_->setContactEllipse(ellipse);
     app_->setCreateOutline(outline);
+    syncPlane();  // the scenario's region, put on the camera's plane if that is on
     tear_scaled_ = 0;
     scaleNewTearRatios();
   } else {
@@ -137,7 +186,14 @@ render::Overlay ClothScene::overlay() {
 }
 
 std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
-  return scenario::clothStatus(*app_, latest_, tear_scale_);
+  auto s = scenario::clothStatus(*app_, latest_, tear_scale_);
+  for (auto& [name, value] : s)
+    if (name == "touch plane" && camera_plane_) value = "camera (" + value + ")";
+  char cam[96];
+  std::snprintf(cam, sizeof cam, "az %.0f / el %.0f deg, %.2f m", camera_.azimuth_deg, camera_.elevation_deg,
+                camera_.distance);
+  s.emplace_back("camera", cam);
+  return s;
 }
 
 }  // namespace sticky::live

@@ -1,7 +1,10 @@
 // The cloth application as a live scene: a ClothApp built from a scenario's scene,
 // drawn over the floor-and-shapes MJCF of the scenario videos, with the hot-keys of
 // thesis chapter 2 (modes, lift, stick to top, finger size, capture region, tear
-// threshold, reset).
+// threshold, reset), those of its ch. 4 features, and camera keys: with the touch
+// plane that follows the camera on (key v, or the scene's touch_plane: camera) the
+// capture region is the camera's view plane through its lookat
+// (scenario::cameraTouchRegion), so turning the camera turns the plane.
 #pragma once
 
 #include <memory>
@@ -28,13 +31,17 @@ class ClothScene : public LiveScene {
   render::Overlay overlay() override;
   std::vector<std::pair<std::string, std::string>> status() const override;
   touch::Region region() const override { return app_->region(); }
-  render::CameraDef camera() const override { return def_.camera; }
+  render::CameraDef camera() const override { return camera_; }
+  bool cameraPlane() const { return camera_plane_; }
 
   const cloth::ClothApp& app() const { return *app_; }
   double tearScale() const { return tear_scale_; }
 
  private:
   void scaleNewTearRatios();  // applies tear_scale_ to constraints made since the last call
+  // Puts the app's region on the camera's view plane (plane on) or back on the level
+  // plane it had before (off).
+  void syncPlane();
 
   scenario::ScenarioDef def_;
   std::unique_ptr<cloth::ClothApp> app_;
@@ -47,6 +54,9 @@ class ClothScene : public LiveScene {
   float finger_radius_ = 0;    // m, as last set
   double tear_scale_ = 1.0;     // factor on every constraint's tear ratio
   size_t tear_scaled_ = 0;      // constraints the factor has been applied to
+  render::CameraDef camera_;    // as the camera keys left it (the scenario's at the start)
+  bool camera_plane_ = false;   // the touch plane follows the camera
+  touch::Region level_region_;  // the region before the plane followed the camera
 };
 
 }  // namespace sticky::live

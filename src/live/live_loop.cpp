@@ -244,6 +244,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
         lines.emplace_back("h", "help");
       }
       scenario::setOverlayText(ov, lines);
+      renderer->setCamera(scene.camera());  // camera keys may have moved it
       renderer->render(scene.data(), ov);
       renderer->readRgb(rgb);
       render_ms += msSince(r0);

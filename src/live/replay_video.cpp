@@ -57,6 +57,7 @@ ReplayVideoResult replayScene(LiveScene& scene, const touch::tuio::ReplayResult&
       }
       render::Overlay ov = scene.overlay();
       scenario::setOverlayText(ov, scene.status());
+      renderer->setCamera(scene.camera());  // camera keys may have moved it
       renderer->render(scene.data(), ov);
       renderer->readRgb(rgb);
       video->write(rgb.data());

@@ -97,6 +97,78 @@ TEST_CASE("cloth scene: mode, lift, stick-to-top, finger size, region, tear thre
   CHECK(s.app().time() == 0.0);
 }
 
+TEST_CASE("cloth scene: v puts the touch plane on the camera's view plane; camera keys turn it; arrows pan", "[live][touch_plane]") {
+  live::ClothScene s(clothDef());  // translate.yaml: camera az 90, el -60, lookat (0.05, 0, 0)
+  const auto line = [&](const char* name) {
+    for (const auto& l : s.status())
+      if (l.first == name) return l.second;
+    return std::string("(none)");
+  };
+  const touch::Region level = s.app().region();
+  REQUIRE(touch::isLevel(level));
+  CHECK(line("touch plane") == "floor");
+  CHECK(line("camera") == "az 90 / el -60 deg, 1.30 m");
+  // Camera keys alone move only the view.
+  s.apply("camera_left", true);
+  CHECK(s.camera().azimuth_deg == 85);
+  CHECK(touch::isLevel(s.app().region()));
+  s.apply("camera_right", true);
+  // v: the plane through the lookat facing the camera, 30° from level.
+  s.apply("touch_plane", true);
+  REQUIRE(s.cameraPlane());
+  touch::Region r = s.app().region();
+  CHECK(r.center == s.camera().lookat);
+  CHECK(touch::regionNormal(r)[2] == Approx(std::cos(M_PI / 6)).margin(1e-12));
+  CHECK(line("touch plane") == "camera (tilted 30 deg)");
+  // Six Home presses look straight down: the plane is level again, with the thesis's axes.
+  for (int k = 0; k < 6; ++k) s.apply("camera_up", true);
+  CHECK(s.camera().elevation_deg == -90);
+  CHECK(touch::isLevel(s.app().region()));
+  s.apply("camera_up", true);  // clamped
+  CHECK(s.camera().elevation_deg == -90);
+  for (int k = 0; k < 6; ++k) s.apply("camera_down", true);
+  // Azimuth turns the plane about the vertical: pad x stays level.
+  s.apply("camera_right", true);
+  r = s.app().region();
+  CHECK(r.axis_u[0] == Approx(std::sin(95 * M_PI / 180)).margin(1e-12));
+  CHECK(r.axis_u[2] == 0);
+  // Arrows pan the lookat (and so the region) within the plane by 2 cm.
+  const auto c0 = r.center;
+  s.apply("region_up", true);
+  const auto c1 = s.app().region().center;
+  CHECK(s.camera().lookat == c1);
+  const touch::Axis3 d{c1[0] - c0[0], c1[1] - c0[1], c1[2] - c0[2]};
+  CHECK(touch::dot(d, r.axis_v) == Approx(0.02).margin(1e-12));
+  CHECK(touch::dot(d, r.axis_u) == Approx(0).margin(1e-12));
+  // A finger drag on the tilted plane moves the cloth along the plane's u axis.
+  s.ingest(oneTouch(0.1, 0.5, 0.5));
+  s.step();
+  REQUIRE(s.app().fingers().at(0).stuck > 0);
+  const auto f0 = s.app().fingers().at(0).p;
+  s.ingest(oneTouch(0.2, 0.6, 0.5));
+  s.step();
+  const auto f1 = s.app().fingers().at(0).p;
+  const touch::Axis3 df{double(f1[0]) - f0[0], double(f1[1]) - f0[1], double(f1[2]) - f0[2]};
+  CHECK(touch::dot(df, r.axis_u) == Approx(0.1 * 2 * r.half_x).margin(1e-6));
+  // Reset keeps the plane on; v again restores the level region the scene had.
+  s.apply("reset", true);
+  CHECK_FALSE(touch::isLevel(s.app().region()));
+  s.apply("touch_plane", true);
+  CHECK_FALSE(s.cameraPlane());
+  CHECK(s.app().region().center == level.center);
+  CHECK(touch::isLevel(s.app().region()));
+  CHECK(line("touch plane") == "floor");
+}
+
+TEST_CASE("cloth scene of the slope scenario starts on the camera plane, in the ramp's surface", "[live][touch_plane]") {
+  live::ClothScene s(scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/cloth/slope.yaml"));
+  CHECK(s.cameraPlane());
+  const touch::Axis3 n = touch::regionNormal(s.app().region());
+  CHECK(n[0] == Approx(-0.5).margin(1e-12));
+  CHECK(n[2] == Approx(std::sqrt(0.75)).margin(1e-12));
+  CHECK(s.app().region().center == touch::Axis3{0, 0, 0.25});
+}
+
 TEST_CASE("teleop scene: pause stops time, region height keys move it within limits, re-register, reset", "[live]") {
   live::TeleopScene s(teleopDef());
   CHECK(s.dt() == Approx(0.02));
