@@ -303,3 +303,38 @@ TEST_CASE("a cloth on a 30° ramp dragged 10 cm up the slope on the camera plane
   drag(false, up, normal, side, inside);
   CHECK(inside > 10);
 }
+
+TEST_CASE("touch plane: a rectangle drawn in create mode on a tilted plane lies in it, edges along its axes",
+          "[cloth][touch_plane][creation]") {
+  const touch::Region r = cameraRegion(0, -60, {0, 0, 0.3});
+  ClothAppSettings st;
+  st.region = r;
+  ClothApp app(st);
+  app.setMode(ClothMode::Create);
+  // A closed stroke round pad [0.3, 0.7] x [0.35, 0.65], drawn in 1 s.
+  touch::TrackDef def;
+  touch::TrackTouch tt;
+  tt.id = 1;
+  tt.keys = {{0.1, 0.3, 0.35}, {0.35, 0.7, 0.35}, {0.6, 0.7, 0.65}, {0.85, 0.3, 0.65}, {1.1, 0.3, 0.36}};
+  def.touches.push_back(tt);
+  app.play(touch::sampleTrack(def), touch::trackEnd(def) + 0.05);
+  REQUIRE(app.lastCreation().ok);
+  const ClothWorld& w = app.world();
+  REQUIRE(w.cloths.size() == 1);
+  const ClothInfo& ci = w.cloths[0];
+  const touch::Axis3 n = touch::regionNormal(r);
+  const auto p0 = pos(w, ci.first_particle), p1 = pos(w, ci.first_particle + ci.cols - 1),
+             p2 = pos(w, ci.first_particle + ci.cols * (ci.rows - 1));
+  // Width 0.4 x 2a along u, height 0.3 x 2b along v, nothing along the normal (the
+  // cloth has fallen a few frames since, as a whole: its shape is the drawn one).
+  CHECK(along(p0, p1, r.axis_u) == Approx(0.4 * 2 * r.half_x).margin(1e-4));
+  CHECK(along(p0, p1, n) == Approx(0).margin(1e-4));
+  CHECK(along(p0, p2, r.axis_v) == Approx(0.3 * 2 * r.half_y).margin(1e-4));
+  CHECK(along(p0, p2, n) == Approx(0).margin(1e-4));
+  CHECK(ci.cols == static_cast<int>(std::lround(0.4 * 2 * r.half_x / 0.025)) + 1);
+  // Its corner started at the stroke's pad corner (u 0.3, v 0.65), one surface offset
+  // out along the normal; since then it only fell (no component along u).
+  const auto c = touch::padToWorld(r, 0.3, 0.65);
+  const std::array<float, 3> cf{float(c[0]), float(c[1]), float(c[2])};
+  CHECK(along(cf, p0, r.axis_u) == Approx(0).margin(1e-4));
+}
