@@ -22,6 +22,7 @@ struct MeasureInfo {
   MeasureApp app = MeasureApp::Both;
   bool needs_object = false;  // the criterion names `object: NAME`
   bool needs_goal = false;    // the criterion gives `goal: [x, y]`
+  bool needs_along = false;   // the criterion gives `along: [x, y, z]`
   std::string_view what;      // one line: what is measured, in what unit
 };
 

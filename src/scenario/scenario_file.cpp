@@ -111,8 +111,17 @@ const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node&
   return n;
 }
 
+// [x, y, z, angle_deg]: a rotation about a non-zero axis by at most one turn either way.
+std::array<double, 4> readAxisAngle(const Reader& r, const Ctx& c, const YAML::Node& n) {
+  const auto a = r.vec<4>(c, n);
+  if (!(std::fabs(a[3]) <= 360)) fail(c, n, "the angle must be in [-360, 360] degrees");
+  if (!(std::hypot(a[0], a[1], a[2]) > 1e-9) || !std::isfinite(std::hypot(a[0], a[1], a[2])))
+    fail(c, n, "expected [x, y, z, angle_deg] with a non-zero axis");
+  return a;
+}
+
 ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles", "fixed"});
+  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles", "fixed", "axisangle"});
   ClothPiece p;
   if (n["center"]) p.center = r.vecIn<2>(c / "center", n["center"], -kWorld_m, kWorld_m);
   if (n["size"]) {
@@ -132,6 +141,10 @@ ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (n["z"]) p.z = r.numIn(c / "z", n["z"], 0, 10);
   if (n["mass"]) p.mass_kg = r.numIn(c / "mass", n["mass"], 1e-6, 1e3);
   if (n["fixed"]) p.fixed = boolean(c / "fixed", n["fixed"]);
+  if (n["axisangle"]) {
+    p.axisangle = readAxisAngle(r, c / "axisangle", n["axisangle"]);
+    if (n["wrinkles"]) fail(c / "axisangle", n["axisangle"], "a turned cloth cannot have wrinkles (they rise along world z)");
+  }
   if (n["tear_ratio"]) p.tear_ratio = r.vecIn<3>(c / "tear_ratio", n["tear_ratio"], 1e-3, 1e6);
   if (n["wrinkles"]) {
     p.wrinkles = r.vec<2>(c / "wrinkles", n["wrinkles"]);
@@ -148,7 +161,7 @@ ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
 }
 
 ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"type", "center", "end", "half", "radius", "friction"});
+  checkKeys(c, n, {"type", "center", "end", "half", "radius", "friction", "static_friction", "axisangle"});
   ShapePiece s;
   s.type = string(c / "type", need(c, n, n["type"], "type"));
   if (s.type != "sphere" && s.type != "box" && s.type != "capsule")
@@ -164,6 +177,11 @@ ShapePiece readShape(const Reader& r, const Ctx& c, const YAML::Node& n) {
   }
   if (s.type == "capsule") s.end = r.vecIn<3>(c / "end", need(c, n, n["end"], "end"), -kWorld_m, kWorld_m);
   if (n["friction"]) s.friction = r.numIn(c / "friction", n["friction"], 0, 1);
+  if (n["static_friction"]) s.static_friction = r.numIn(c / "static_friction", n["static_friction"], 0, 10);
+  if (n["axisangle"]) {
+    if (s.type != "box") fail(c / "axisangle", n["axisangle"], "only a box is turned (a sphere is round, a capsule has its end)");
+    s.axisangle = readAxisAngle(r, c / "axisangle", n["axisangle"]);
+  }
   return s;
 }
 
@@ -324,7 +342,7 @@ Step readStep(const Reader& r, const Ctx& c, const YAML::Node& n) {
 }
 
 Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, const Budgets& b, const std::string& app) {
-  checkKeys(c, n, {"measure", "min", "max", "at", "during", "cloth", "object", "goal", "name"});
+  checkKeys(c, n, {"measure", "min", "max", "at", "during", "cloth", "object", "goal", "along", "name"});
   Criterion k;
   k.measure = string(c / "measure", need(c, n, n["measure"], "measure"));
   const MeasureInfo* info = findMeasure(k.measure);
@@ -352,6 +370,14 @@ Criterion readCriterion(const Reader& r, const Ctx& c, const YAML::Node& n, cons
   }
   if (n["goal"]) k.goal = r.vecIn<2>(c / "goal", n["goal"], -kWorld_m, kWorld_m);
   else if (info->needs_goal) fail(c, n, "measure '" + k.measure + "' needs goal: [x, y]");
+  if (info->needs_along) {
+    k.along = r.vec<3>(c / "along", need(c, n, n["along"], "along"));
+    const double l = std::hypot(k.along[0], k.along[1], k.along[2]);
+    if (!(l > 1e-9) || !std::isfinite(l)) fail(c / "along", n["along"], "expected a non-zero direction [x, y, z]");
+    for (double& x : k.along) x /= l;
+  } else if (n["along"]) {
+    fail(c / "along", n["along"], "along: is for measures with a direction (centroid_shift)");
+  }
   k.name = n["name"] ? label(c / "name", n["name"]) : k.measure;
   return k;
 }
@@ -593,7 +619,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
   if (root["scene"]) {
     const YAML::Node s = root["scene"];
     const Ctx cs = c / "scene";
-    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create", "solver", "finger_radius"});
+    checkKeys(cs, s, {"cloths", "shapes", "robot", "table", "objects", "towel", "region", "tear", "contact", "create", "solver", "finger_radius", "touch_plane"});
     if (s["solver"]) {
       const YAML::Node g = s["solver"];
       checkKeys(cs / "solver", g, {"iterations", "substeps", "repulsion"});
@@ -618,6 +644,16 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
     if (s["contact"]) {
       d.scene.contact = string(cs / "contact", s["contact"]);
       if (d.scene.contact != "disc" && d.scene.contact != "ellipse") fail(cs / "contact", s["contact"], "must be disc or ellipse");
+    }
+    if (s["touch_plane"]) {
+      d.scene.touch_plane = string(cs / "touch_plane", s["touch_plane"]);
+      if (d.scene.touch_plane != "floor" && d.scene.touch_plane != "camera")
+        fail(cs / "touch_plane", s["touch_plane"], "must be floor or camera");
+      if (d.app != "cloth") fail(cs / "touch_plane", s["touch_plane"], "the touch plane is the cloth app's");
+      // The camera plane passes through the camera's lookat: a region centre would be ignored.
+      if (d.scene.touch_plane == "camera" && s["region"] && s["region"]["center"])
+        fail(cs / "region" / "center", s["region"]["center"],
+             "with touch_plane: camera the region is centred on camera.lookat; give the point there");
     }
     if (s["tear"]) {
       d.scene.tear = string(cs / "tear", s["tear"]);

@@ -28,6 +28,7 @@ std::string anyValue(const MeasureInfo& m, const std::string& object) {
   std::string s = "  - {measure: " + std::string(m.name) + ", min: -1.0e9";
   if (m.needs_object) s += ", object: " + object;
   if (m.needs_goal) s += ", goal: [0.9, -0.3]";
+  if (m.needs_along) s += ", along: [0, 0, 1]";
   return s + "}\n";
 }
 
