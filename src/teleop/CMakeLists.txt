@@ -6,6 +6,7 @@ add_library(sticky_teleop STATIC
   ik_model.cpp
   ik_kinematics.cpp
   ik_geometry.cpp
+  ik_broadphase.cpp
   ik_collision.cpp
   ik_solve.cpp
   registration.cpp

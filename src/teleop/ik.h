@@ -188,6 +188,8 @@ struct IkModel {
   std::vector<ProxGeom> prox;
   std::vector<ProxPair> prox_pairs;
   int n_forbid_pairs = 0;                        // prox_pairs[0, n) are forbidden-capable
+  std::vector<double> pair_bound;                // per pair: the bounding-sphere radii of
+                                                 // a and b summed (b a plane: a's), m
 };
 
 // Builds the tree from a scene that holds the robot. Throws std::runtime_error if the
@@ -263,6 +265,16 @@ struct IkData {
                                                  // the last ikStep (empty when not stalled)
   std::vector<Eigen::Vector3d> prox_pos;         // shape centres, world (per IkModel::prox)
   std::vector<Eigen::Matrix3d> prox_rot;
+  // The broadphase's list of pairs that may be close (ik_broadphase.h).
+  struct Broadphase {
+    std::vector<int> pairs;                      // prox_pairs indices, ascending
+    std::vector<Eigen::Vector3d> at;             // prox_pos when the list was built
+    std::vector<Eigen::Vector3d> plane_n;        // prox_rot z axes then (planes: normal)
+    double reach_m = 0;                          // distance the list was built for, m
+    double want_m = 0;                           // largest distance asked since, m
+    bool built = false;                          // false: the next ask builds it
+    int builds = 0;                              // lists built so far
+  } broad;
   int prefilter_skips = 0;                       // collision passes the prefilter saved
 };
 

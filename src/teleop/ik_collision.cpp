@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "teleop/ik.h"
+#include "teleop/ik_broadphase.h"
 #include "teleop/ik_geometry.h"
 
 namespace sticky::teleop {
@@ -59,7 +60,9 @@ int ikForbiddenContacts(const IkModel& k, IkData& d, const double* vars, std::ve
 bool ikMayCollide(const IkModel& k, IkData& d, const double* vars, double margin_m) {
   ikForward(k, d, vars);
   shapePoses(k, d);
-  for (int p = 0; p < k.n_forbid_pairs; ++p) {
+  // The broadphase leaves out only pairs the bounding-sphere test below would skip.
+  for (int p : ikBroadPairs(k, d, margin_m)) {
+    if (p >= k.n_forbid_pairs) break;  // ascending: the surface pairs come last
     const ProxPair& pr = k.prox_pairs[static_cast<size_t>(p)];
     const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
     const ProxGeom &A = k.prox[a], &B = k.prox[b];
@@ -79,8 +82,9 @@ int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
   shapePoses(k, d);
   int n = 0;
   int farthest = -1;  // index in d.near of the farthest kept pair, once full
-  for (size_t p = 0; p < k.prox_pairs.size(); ++p) {
-    const ProxPair& pr = k.prox_pairs[p];
+  // The broadphase leaves out only pairs the bounding-sphere tests below would drop.
+  for (int p : ikBroadPairs(k, d, s.avoid_activation_m)) {
+    const ProxPair& pr = k.prox_pairs[static_cast<size_t>(p)];
     const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
     const ProxGeom &A = k.prox[a], &B = k.prox[b];
     // Cheap lower bounds first: a plane's height bound, or the bounding spheres and then
@@ -102,7 +106,7 @@ int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
     const ProxClosest c = proxClosest(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]);
     if (c.dist >= s.avoid_activation_m) continue;
     NearPair np;
-    np.pair = static_cast<int>(p);
+    np.pair = p;
     np.dist = c.dist;
     np.min_dist = pr.surface ? -s.tip_press_m : s.avoid_min_m;
     np.pa = c.pa;

@@ -138,6 +138,10 @@ void buildProxPairs(IkModel& k, const std::vector<int>& node_of) {
     for (size_t b = 0; b < k.prox.size(); ++b)
       if (!k.view.body_is_robot[static_cast<size_t>(c->geom_bodyid[k.prox[b].geom])]) add(a, b, true);
   }
+  for (const ProxPair& pr : k.prox_pairs) {
+    const ProxGeom &A = k.prox[static_cast<size_t>(pr.a)], &B = k.prox[static_cast<size_t>(pr.b)];
+    k.pair_bound.push_back(B.kind == ProxGeom::kPlane ? A.bound : A.bound + B.bound);
+  }
 }
 
 }  // namespace
@@ -249,6 +253,9 @@ IkData makeIkData(const IkModel& model) {
   mj_forward(model.check_model.get(), d.scratch.get());
   d.prox_pos.assign(model.prox.size(), Eigen::Vector3d::Zero());
   d.prox_rot.assign(model.prox.size(), Eigen::Matrix3d::Identity());
+  d.broad.pairs.reserve(model.prox_pairs.size());
+  d.broad.at.assign(model.prox.size(), Eigen::Vector3d::Zero());
+  d.broad.plane_n.assign(model.prox.size(), Eigen::Vector3d::Zero());
   d.base_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   d.cand_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   d.stall_contacts.reserve(static_cast<size_t>(model.m->nconmax));

@@ -605,6 +605,47 @@ TEST_CASE("near pairs: the cheap culls never drop a pair the full search finds",
   CHECK(box_pairs > 10000);  // ...and many pairs with a box
 }
 
+TEST_CASE("broadphase: a kept pair list gives the near pairs and the prefilter of a fresh one", "[ik]") {
+  // ikNearPairs and ikMayCollide visit only the broadphase's list, which is kept while the
+  // shapes move less than its skin. Along random walks of small steps (as a control step
+  // moves the hand) into and near the table, the kept list must give exactly what a list
+  // built at the same configuration gives: the same near pairs, in order, the same bits.
+  Context c = makeContext();
+  const IkModel& k = *c.ik;
+  IkData& d = *c.ikd;
+  IkData fresh = makeIkData(k);
+  IkSettings s;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int calls = 0, near_total = 0;
+  const int builds0 = d.broad.builds;
+  for (int walk = 0; walk < 20; ++walk) {
+    auto q = randomVars(rng, k, 0.15, 0.8);
+    q[1] += 0.05 * (walk % 3);
+    const double stride = walk % 2 ? 0.002 : 0.01;  // rad per step and variable
+    for (int step = 0; step < 40; ++step, ++calls) {
+      for (size_t i = 0; i < kVars; ++i) q[i] = std::min(k.hi[i], std::max(k.lo[i], q[i] + stride * u(rng)));
+      ikForward(k, d, q.data());
+      ikForward(k, fresh, q.data());
+      const int n = ikNearPairs(k, d, s);
+      fresh.broad.built = false;
+      const int nf = ikNearPairs(k, fresh, s);
+      INFO("walk " << walk << " step " << step);
+      REQUIRE(n == nf);
+      near_total += n;
+      for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
+        CHECK(d.near[i].pair == fresh.near[i].pair);
+        CHECK(d.near[i].dist == fresh.near[i].dist);
+      }
+      const bool may = ikMayCollide(k, d, q.data());
+      fresh.broad.built = false;
+      CHECK(may == ikMayCollide(k, fresh, q.data()));
+    }
+  }
+  CHECK(near_total > 1000);
+  CHECK(d.broad.builds - builds0 < calls / 2);  // a list serves several of the 2 * calls asks
+}
+
 TEST_CASE("FK cache: the active chains, then the rest, give the bits of the whole tree", "[ik]") {
   // ikForwardChains computes the nodes on the paths to the palm and the chosen tips;
   // ikForward at the same variables adds the rest. Same arithmetic per node: the cache
