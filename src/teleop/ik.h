@@ -246,6 +246,10 @@ struct IkData {
   std::array<double, kVars> fk_vars{};
   int fk_level = 0;
   int fk_fingers = 0;
+  // Per node with a hinge: its rotation at joint_angle (rad), so a joint whose angle
+  // is the same bits as last time costs no sin/cos (the same matrix either way).
+  std::vector<double> joint_angle;
+  std::vector<Eigen::Matrix3d> joint_rot;
   // ---- scratch for the solve (fixed capacity, no allocation)
   MatJ J, Jfree;
   RowV J2, J2free;

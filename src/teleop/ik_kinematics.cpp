@@ -18,7 +18,13 @@ inline void forwardNode(const IkModel& k, IkData& d, size_t i, const double* var
   d.p[i] = pp + Rp * k.pos_local[i];
   const int var = k.var[i];
   if (var >= 0) {
-    const Eigen::Matrix3d Rj = Eigen::AngleAxisd(vars[var], k.axis_local[i]).toRotationMatrix();
+    // The joint's own rotation, from the cache when the angle is the same bits (a locked
+    // or inactive finger's joints keep theirs through a step): no sin/cos.
+    if (std::memcmp(&d.joint_angle[i], &vars[var], sizeof(double)) != 0) {
+      d.joint_angle[i] = vars[var];
+      d.joint_rot[i] = Eigen::AngleAxisd(vars[var], k.axis_local[i]).toRotationMatrix();
+    }
+    const Eigen::Matrix3d& Rj = d.joint_rot[i];
     d.R[i] = Rp * k.rot_local[i] * Rj;
     d.axis[i] = d.R[i] * k.axis_local[i];
   } else {

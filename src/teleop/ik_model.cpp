@@ -238,6 +238,9 @@ IkData makeIkData(const IkModel& model) {
   d.p.assign(n, Eigen::Vector3d::Zero());
   d.R.assign(n, Eigen::Matrix3d::Identity());
   d.axis.assign(n, Eigen::Vector3d::Zero());
+  d.joint_angle.assign(n, 0.0);
+  d.joint_rot.resize(n);
+  for (size_t i = 0; i < n; ++i) d.joint_rot[i] = Eigen::AngleAxisd(0.0, model.axis_local[i]).toRotationMatrix();
   d.q = startPose();
   for (auto& t : d.target) t.setZero();
   d.J.resize(kMaxRows, kVars);
