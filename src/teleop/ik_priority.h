@@ -87,7 +87,7 @@ class PriorityStack {
     L.Ap = L.A;
     L.Ap.diagonal().array() += kProjLambda * kProjLambda - lmin2;
     L.proj_ready = false;
-    if (sigma0 > 0) {
+    if (sigma0 > 0 && !aboveSigma0(L.A, lmin2 + sigma0 * sigma0)) {
       // Smallest singular value of Rhat: inverse iteration on A = Rhat Rhat^T + lmin^2 I.
       VecS v = VecS::Constant(r, 1.0 / std::sqrt(static_cast<double>(r)));
       double rho = 0;
@@ -115,6 +115,21 @@ class PriorityStack {
   int levels() const { return levels_; }
 
  private:
+  // Whether A's smallest eigenvalue is certainly above `floor` (= lmin^2 + sigma0^2),
+  // i.e. Rhat's smallest singular value above sigma0, so the damping stays lambda_min:
+  // A - (floor + kSigmaSlack) I has a Cholesky factor. Then the inverse iteration would
+  // find so too (its estimate of 1 / lambda_min(A) never exceeds the true one), and it
+  // is skipped: one factorisation instead of twelve triangular solves, the same result.
+  // kSigmaSlack (m^2) covers the factorisation's and the iteration's rounding (~1e-15
+  // relative here); a NaN never certifies.
+  static constexpr double kSigmaSlack = 1e-9;
+  bool aboveSigma0(const MatS& A, double floor) {
+    shifted_ = A;
+    shifted_.diagonal().array() -= floor + kSigmaSlack;
+    llt_check_.compute(shifted_);
+    return llt_check_.info() == Eigen::Success && llt_check_.matrixLLT().diagonal().allFinite();
+  }
+
   struct Level {
     MatH H;                 // Rhat (r x n)
     MatS A;                 // Rhat Rhat^T + lambda^2 I
@@ -124,6 +139,8 @@ class PriorityStack {
     mutable bool proj_ready = false;     // llt_proj holds the factor of Ap
   };
   std::array<Level, kLevels> lv_;
+  MatS shifted_;                    // aboveSigma0's scratch
+  Eigen::LLT<MatS> llt_check_;
   VecQ row_;
   int n_ = 0;
   int levels_ = 0;
