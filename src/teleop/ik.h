@@ -166,6 +166,8 @@ struct IkModel {
   std::vector<int> body;                         // MuJoCo body id of each node
   std::vector<int> joint_parent;                 // nearest ancestor-or-self node with a
                                                  // joint (-1: none); walks a point's chain
+  std::vector<uint64_t> chain_joints;            // per node: bit j set for each joint node
+                                                 // j on the path root..node (nnode <= 64)
   Eigen::Vector3d base_pos;                      // torso frame in world
   Eigen::Matrix3d base_rot;
   std::array<int, kFingers> tip_node{};          // distal node of each finger
@@ -214,6 +216,9 @@ struct NearPair {
   double min_dist = 0;                           // level 0 keeps it at least this far
   Eigen::Vector3d pa, pb;                        // closest points on a and b, world
   Eigen::Vector3d n;                             // unit normal from b to a, world
+  bool inert = false;                            // a and b move as one body this solve (every
+                                                 // joint between them locked) and the pair
+                                                 // is clear of its minimum: its row is zero
 };
 
 struct IkData {

@@ -189,6 +189,8 @@ IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world) {
     k.var.push_back(var);
     const int pn = k.parent.back();
     k.joint_parent.push_back(var >= 0 ? n : (pn < 0 ? -1 : k.joint_parent[static_cast<size_t>(pn)]));
+    if (n >= 64) throw std::runtime_error("IK tree: more than 64 nodes");
+    k.chain_joints.push_back((pn < 0 ? 0 : k.chain_joints[static_cast<size_t>(pn)]) | (var >= 0 ? uint64_t{1} << n : 0));
   }
   for (int f = 0; f < kFingers; ++f) {
     const size_t fi = static_cast<size_t>(f);

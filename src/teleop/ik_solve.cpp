@@ -66,10 +66,36 @@ void stageUnowned(const IkModel& k, IkData& d, const Fingers& hold, StepState& s
   st.q_stage1 = st.q;
 }
 
+// Headroom above its minimum distance that lets a rigid pair be inert (NearPair::inert):
+// its row, zero but for rounding (~1e-16 per entry: the closest points' difference lies
+// along the normal, so a rigid motion changes the distance by nothing), could never make
+// it hard nor damped, whose tests have ~1e-6 m and ~1e-7 m of room here.
+constexpr double kInertHeadroom_m = 1e-6;
+
+double allowedApproach(const IkSettings& s, double dist, double min_dist);
+
+// Whether near pair np moves as one body under the unlocked variables (every joint on
+// the path between its two links is locked) and is well clear of its minimum: then its
+// row would be rounding noise the solve never acts on, and it is left zero.
+bool inertPair(const IkModel& k, const IkSettings& s, const NearPair& np, const std::array<bool, kVars>& lock) {
+  if (np.dist < np.min_dist + kInertHeadroom_m || allowedApproach(s, np.dist, np.min_dist) < 1e-9) return false;
+  const ProxPair& pr = k.prox_pairs[static_cast<size_t>(np.pair)];
+  auto joints = [&](int g) {
+    const int node = k.prox[static_cast<size_t>(g)].node;
+    return node < 0 ? uint64_t{0} : k.chain_joints[static_cast<size_t>(node)];
+  };
+  for (uint64_t between = joints(pr.a) ^ joints(pr.b); between; between &= between - 1) {
+    const int j = __builtin_ctzll(between);
+    if (!lock[static_cast<size_t>(k.var[static_cast<size_t>(j)])]) return false;
+  }
+  return true;
+}
+
 // Task rows at st.q: fingertip errors (clipped) and Jacobian over all variables, the
-// roll row, and the near pairs' rows (n^T (J_a - J_b)). The tips and the roll need only
-// the active chains' kinematics; the near pairs need the whole tree.
-void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState& st, Eigen::Index m) {
+// roll row, and the near pairs' rows (n^T (J_a - J_b); zero for inert pairs). The tips
+// and the roll need only the active chains' kinematics; the near pairs the whole tree.
+void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState& st, Eigen::Index m,
+               const std::array<bool, kVars>& lock) {
   if (s.avoidance) ikForward(k, d, st.q.data());
   else ikForwardChains(k, d, st.q.data(), st.act_bits);
   d.e.resize(m);
@@ -97,7 +123,9 @@ void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState
   if (!s.avoidance) d.near_pairs = 0;
   d.Anear.setZero(nn, kVars);
   for (int i = 0; i < nn; ++i) {
-    const NearPair& np = d.near[static_cast<size_t>(i)];
+    NearPair& np = d.near[static_cast<size_t>(i)];
+    np.inert = inertPair(k, s, np, lock);
+    if (np.inert) continue;
     const ProxPair& pr = k.prox_pairs[static_cast<size_t>(np.pair)];
     auto row = d.Anear.row(i);
     ikAddPointRow(k, d, k.prox[static_cast<size_t>(pr.a)].node, np.pa, np.n, 1.0, row);
@@ -127,14 +155,14 @@ double allowedApproach(const IkSettings& s, double dist, double min_dist) {
 void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, double roll_s, bool tips_met,
                bool* pushed) {
   const Eigen::Index m = 3 * st.nact;
-  buildRows(k, d, s, st, m);
-  const int nn = d.near_pairs;
-  const double x2dot = -s.roll_gain * roll_s;
   std::array<bool, kVars> lock = d.fixed;
   for (size_t i = 0; i < kVars; ++i) {
     const int f = k.var_finger[i];
     if (f >= 0 && !st.act[static_cast<size_t>(f)]) lock[i] = true;
   }
+  buildRows(k, d, s, st, m, lock);
+  const int nn = d.near_pairs;
+  const double x2dot = -s.roll_gain * roll_s;
   std::array<bool, kMaxNear> hard{};
   *pushed = false;
   // The palm-roll limit is a level-0 constraint too: beyond it the roll row joins level 0

@@ -646,6 +646,46 @@ TEST_CASE("broadphase: a kept pair list gives the near pairs and the prefilter o
   CHECK(d.broad.builds - builds0 < calls / 2);  // a list serves several of the 2 * calls asks
 }
 
+TEST_CASE("near pairs: a pair whose links move as one body has a row of rounding only", "[ik]") {
+  // The solver leaves the row of such a pair zero (NearPair::inert): every joint between
+  // its links is locked (here: the fingers without a target), and the closest points'
+  // difference lies along the normal, so no unlocked variable changes its distance. The
+  // row ikAddPointRow would give must be rounding over the unlocked variables.
+  Context c = makeContext();
+  const IkModel& k = *c.ik;
+  IkData& d = *c.ikd;
+  IkSettings s;
+  std::mt19937 rng(23);
+  int rigid = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto q = randomVars(rng, k, 0.3, 0.8);
+    const int active = trial % kFingers;  // one finger with a target, the others locked
+    std::array<bool, kVars> lock{};
+    for (size_t i = 0; i < kVars; ++i) lock[i] = k.var_finger[i] >= 0 && k.var_finger[i] != active;
+    ikForward(k, d, q.data());
+    const int n = ikNearPairs(k, d, s);
+    for (int i = 0; i < n; ++i) {
+      const NearPair& np = d.near[static_cast<size_t>(i)];
+      const ProxPair& pr = k.prox_pairs[static_cast<size_t>(np.pair)];
+      const int na = k.prox[static_cast<size_t>(pr.a)].node, nb = k.prox[static_cast<size_t>(pr.b)].node;
+      uint64_t between = k.chain_joints[static_cast<size_t>(na)] ^ (nb < 0 ? 0 : k.chain_joints[static_cast<size_t>(nb)]);
+      bool locked = true;
+      for (; between; between &= between - 1)
+        locked = locked && lock[static_cast<size_t>(k.var[static_cast<size_t>(__builtin_ctzll(between))])];
+      if (!locked) continue;
+      ++rigid;
+      RowV row = RowV::Zero(1, kVars);
+      ikAddPointRow(k, d, na, np.pa, np.n, 1.0, row);
+      ikAddPointRow(k, d, nb, np.pb, np.n, -1.0, row);
+      for (size_t v = 0; v < kVars; ++v) {
+        INFO("trial " << trial << " pair " << np.pair << " variable " << v);
+        if (!lock[v]) CHECK(std::abs(row(static_cast<Eigen::Index>(v))) < 1e-12);
+      }
+    }
+  }
+  CHECK(rigid > 1000);  // 1472 at this seed
+}
+
 TEST_CASE("FK cache: the active chains, then the rest, give the bits of the whole tree", "[ik]") {
   // ikForwardChains computes the nodes on the paths to the palm and the chosen tips;
   // ikForward at the same variables adds the rest. Same arithmetic per node: the cache
