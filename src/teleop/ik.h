@@ -23,9 +23,10 @@
 // fixtures. Objects being handled are not in it (MuJoCo's contacts handle them).
 //
 // Files: ik_model.cpp builds IkModel/IkData; ik_kinematics.cpp the tree FK and
-// Jacobians; ik_geometry.cpp distances between the IK's simple shapes; ik_collision.cpp
-// the §3.4 check, the prefilter and the near pairs; ik_priority.h the nullspace stack;
-// ik_solve.cpp the control step. Nothing allocates after makeIkData.
+// Jacobians; ik_geometry.cpp distances between the IK's simple shapes; ik_broadphase.cpp
+// the list of pairs that may be close; ik_collision.cpp the §3.4 check, the prefilter
+// and the near pairs; ik_priority.h the nullspace stack; ik_solve.cpp the control step.
+// Nothing allocates after makeIkData.
 #pragma once
 
 #include <array>
