@@ -21,6 +21,7 @@ bool listHolds(const IkModel& k, const IkData& d, double reach_m) {
   for (size_t i = 0; i < k.prox.size(); ++i) {
     if (k.prox[i].kind == ProxGeom::kPlane && d.prox_rot[i].col(2) != B.plane_n[i]) return false;
     const double m = (d.prox_pos[i] - B.at[i]).squaredNorm();
+    if (!std::isfinite(m)) return false;  // a NaN pose: rebuild (and keep its pairs)
     if (m > m2) {
       m2 = std::min(m, m1);
       m1 = std::max(m, m1);
@@ -40,8 +41,10 @@ void rebuild(const IkModel& k, IkData& d, double reach_m) {
     const size_t a = static_cast<size_t>(pr.a), b = static_cast<size_t>(pr.b);
     const Eigen::Vector3d ab = d.prox_pos[a] - d.prox_pos[b];
     const double r = grow + k.pair_bound[p];
-    const bool keep = k.prox[b].kind == ProxGeom::kPlane ? d.prox_rot[b].col(2).dot(ab) <= r
-                                                         : r >= 0 && ab.squaredNorm() <= r * r;
+    // Written as "not beyond", so a pair with a NaN pose is kept, as the loop over every
+    // pair would keep it.
+    const bool keep = k.prox[b].kind == ProxGeom::kPlane ? !(d.prox_rot[b].col(2).dot(ab) > r)
+                                                         : !(r < 0 || ab.squaredNorm() > r * r);
     if (keep) B.pairs.push_back(static_cast<int>(p));
   }
   for (size_t i = 0; i < k.prox.size(); ++i) {
