@@ -23,9 +23,10 @@
 // fixtures. Objects being handled are not in it (MuJoCo's contacts handle them).
 //
 // Files: ik_model.cpp builds IkModel/IkData; ik_kinematics.cpp the tree FK and
-// Jacobians; ik_geometry.cpp distances between the IK's simple shapes; ik_collision.cpp
-// the §3.4 check, the prefilter and the near pairs; ik_priority.h the nullspace stack;
-// ik_solve.cpp the control step. Nothing allocates after makeIkData.
+// Jacobians; ik_geometry.cpp distances between the IK's simple shapes; ik_broadphase.cpp
+// the list of pairs that may be close; ik_collision.cpp the §3.4 check, the prefilter
+// and the near pairs; ik_priority.h the nullspace stack; ik_solve.cpp the control step.
+// Nothing allocates after makeIkData.
 #pragma once
 
 #include <array>
@@ -166,6 +167,8 @@ struct IkModel {
   std::vector<int> body;                         // MuJoCo body id of each node
   std::vector<int> joint_parent;                 // nearest ancestor-or-self node with a
                                                  // joint (-1: none); walks a point's chain
+  std::vector<uint64_t> chain_joints;            // per node: bit j set for each joint node
+                                                 // j on the path root..node (nnode <= 64)
   Eigen::Vector3d base_pos;                      // torso frame in world
   Eigen::Matrix3d base_rot;
   std::array<int, kFingers> tip_node{};          // distal node of each finger
@@ -188,6 +191,8 @@ struct IkModel {
   std::vector<ProxGeom> prox;
   std::vector<ProxPair> prox_pairs;
   int n_forbid_pairs = 0;                        // prox_pairs[0, n) are forbidden-capable
+  std::vector<double> pair_bound;                // per pair: the bounding-sphere radii of
+                                                 // a and b summed (b a plane: a's), m
 };
 
 // Builds the tree from a scene that holds the robot. Throws std::runtime_error if the
@@ -212,6 +217,9 @@ struct NearPair {
   double min_dist = 0;                           // level 0 keeps it at least this far
   Eigen::Vector3d pa, pb;                        // closest points on a and b, world
   Eigen::Vector3d n;                             // unit normal from b to a, world
+  bool inert = false;                            // a and b move as one body this solve (every
+                                                 // joint between them locked) and the pair
+                                                 // is clear of its minimum: its row is zero
 };
 
 struct IkData {
@@ -244,6 +252,10 @@ struct IkData {
   std::array<double, kVars> fk_vars{};
   int fk_level = 0;
   int fk_fingers = 0;
+  // Per node with a hinge: its rotation at joint_angle (rad), so a joint whose angle
+  // is the same bits as last time costs no sin/cos (the same matrix either way).
+  std::vector<double> joint_angle;
+  std::vector<Eigen::Matrix3d> joint_rot;
   // ---- scratch for the solve (fixed capacity, no allocation)
   MatJ J, Jfree;
   RowV J2, J2free;
@@ -263,6 +275,16 @@ struct IkData {
                                                  // the last ikStep (empty when not stalled)
   std::vector<Eigen::Vector3d> prox_pos;         // shape centres, world (per IkModel::prox)
   std::vector<Eigen::Matrix3d> prox_rot;
+  // The broadphase's list of pairs that may be close (ik_broadphase.h).
+  struct Broadphase {
+    std::vector<int> pairs;                      // prox_pairs indices, ascending
+    std::vector<Eigen::Vector3d> at;             // prox_pos when the list was built
+    std::vector<Eigen::Vector3d> plane_n;        // prox_rot z axes then (planes: normal)
+    double reach_m = 0;                          // distance the list was built for, m
+    double want_m = 0;                           // largest distance asked since, m
+    bool built = false;                          // false: the next ask builds it
+    int builds = 0;                              // lists built so far
+  } broad;
   int prefilter_skips = 0;                       // collision passes the prefilter saved
 };
 

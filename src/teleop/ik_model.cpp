@@ -138,6 +138,10 @@ void buildProxPairs(IkModel& k, const std::vector<int>& node_of) {
     for (size_t b = 0; b < k.prox.size(); ++b)
       if (!k.view.body_is_robot[static_cast<size_t>(c->geom_bodyid[k.prox[b].geom])]) add(a, b, true);
   }
+  for (const ProxPair& pr : k.prox_pairs) {
+    const ProxGeom &A = k.prox[static_cast<size_t>(pr.a)], &B = k.prox[static_cast<size_t>(pr.b)];
+    k.pair_bound.push_back(B.kind == ProxGeom::kPlane ? A.bound : A.bound + B.bound);
+  }
 }
 
 }  // namespace
@@ -185,6 +189,8 @@ IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world) {
     k.var.push_back(var);
     const int pn = k.parent.back();
     k.joint_parent.push_back(var >= 0 ? n : (pn < 0 ? -1 : k.joint_parent[static_cast<size_t>(pn)]));
+    if (n >= 64) throw std::runtime_error("IK tree: more than 64 nodes");
+    k.chain_joints.push_back((pn < 0 ? 0 : k.chain_joints[static_cast<size_t>(pn)]) | (var >= 0 ? uint64_t{1} << n : 0));
   }
   for (int f = 0; f < kFingers; ++f) {
     const size_t fi = static_cast<size_t>(f);
@@ -234,6 +240,9 @@ IkData makeIkData(const IkModel& model) {
   d.p.assign(n, Eigen::Vector3d::Zero());
   d.R.assign(n, Eigen::Matrix3d::Identity());
   d.axis.assign(n, Eigen::Vector3d::Zero());
+  d.joint_angle.assign(n, 0.0);
+  d.joint_rot.resize(n);
+  for (size_t i = 0; i < n; ++i) d.joint_rot[i] = Eigen::AngleAxisd(0.0, model.axis_local[i]).toRotationMatrix();
   d.q = startPose();
   for (auto& t : d.target) t.setZero();
   d.J.resize(kMaxRows, kVars);
@@ -249,6 +258,9 @@ IkData makeIkData(const IkModel& model) {
   mj_forward(model.check_model.get(), d.scratch.get());
   d.prox_pos.assign(model.prox.size(), Eigen::Vector3d::Zero());
   d.prox_rot.assign(model.prox.size(), Eigen::Matrix3d::Identity());
+  d.broad.pairs.reserve(model.prox_pairs.size());
+  d.broad.at.assign(model.prox.size(), Eigen::Vector3d::Zero());
+  d.broad.plane_n.assign(model.prox.size(), Eigen::Vector3d::Zero());
   d.base_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   d.cand_contacts.reserve(static_cast<size_t>(model.m->nconmax));
   d.stall_contacts.reserve(static_cast<size_t>(model.m->nconmax));

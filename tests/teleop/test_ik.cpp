@@ -613,6 +613,87 @@ TEST_CASE("near pairs: the cheap culls never drop a pair the full search finds",
   CHECK(box_pairs > 10000);  // ...and many pairs with a box
 }
 
+TEST_CASE("broadphase: a kept pair list gives the near pairs and the prefilter of a fresh one", "[ik]") {
+  // ikNearPairs and ikMayCollide visit only the broadphase's list, which is kept while the
+  // shapes move less than its skin. Along random walks of small steps (as a control step
+  // moves the hand) into and near the table, the kept list must give exactly what a list
+  // built at the same configuration gives: the same near pairs, in order, the same bits.
+  Context c = makeContext();
+  const IkModel& k = *c.ik;
+  IkData& d = *c.ikd;
+  IkData fresh = makeIkData(k);
+  IkSettings s;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int calls = 0, near_total = 0;
+  const int builds0 = d.broad.builds;
+  for (int walk = 0; walk < 20; ++walk) {
+    auto q = randomVars(rng, k, 0.15, 0.8);
+    q[1] += 0.05 * (walk % 3);
+    const double stride = walk % 2 ? 0.002 : 0.01;  // rad per step and variable
+    for (int step = 0; step < 40; ++step, ++calls) {
+      for (size_t i = 0; i < kVars; ++i) q[i] = std::min(k.hi[i], std::max(k.lo[i], q[i] + stride * u(rng)));
+      ikForward(k, d, q.data());
+      ikForward(k, fresh, q.data());
+      const int n = ikNearPairs(k, d, s);
+      fresh.broad.built = false;
+      const int nf = ikNearPairs(k, fresh, s);
+      INFO("walk " << walk << " step " << step);
+      REQUIRE(n == nf);
+      near_total += n;
+      for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
+        CHECK(d.near[i].pair == fresh.near[i].pair);
+        CHECK(d.near[i].dist == fresh.near[i].dist);
+      }
+      const bool may = ikMayCollide(k, d, q.data());
+      fresh.broad.built = false;
+      CHECK(may == ikMayCollide(k, fresh, q.data()));
+    }
+  }
+  CHECK(near_total > 1000);
+  CHECK(d.broad.builds - builds0 < calls / 2);  // a list serves several of the 2 * calls asks
+}
+
+TEST_CASE("near pairs: a pair whose links move as one body has a row of rounding only", "[ik]") {
+  // The solver leaves the row of such a pair zero (NearPair::inert): every joint between
+  // its links is locked (here: the fingers without a target), and the closest points'
+  // difference lies along the normal, so no unlocked variable changes its distance. The
+  // row ikAddPointRow would give must be rounding over the unlocked variables.
+  Context c = makeContext();
+  const IkModel& k = *c.ik;
+  IkData& d = *c.ikd;
+  IkSettings s;
+  std::mt19937 rng(23);
+  int rigid = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto q = randomVars(rng, k, 0.3, 0.8);
+    const int active = trial % kFingers;  // one finger with a target, the others locked
+    std::array<bool, kVars> lock{};
+    for (size_t i = 0; i < kVars; ++i) lock[i] = k.var_finger[i] >= 0 && k.var_finger[i] != active;
+    ikForward(k, d, q.data());
+    const int n = ikNearPairs(k, d, s);
+    for (int i = 0; i < n; ++i) {
+      const NearPair& np = d.near[static_cast<size_t>(i)];
+      const ProxPair& pr = k.prox_pairs[static_cast<size_t>(np.pair)];
+      const int na = k.prox[static_cast<size_t>(pr.a)].node, nb = k.prox[static_cast<size_t>(pr.b)].node;
+      uint64_t between = k.chain_joints[static_cast<size_t>(na)] ^ (nb < 0 ? 0 : k.chain_joints[static_cast<size_t>(nb)]);
+      bool locked = true;
+      for (; between; between &= between - 1)
+        locked = locked && lock[static_cast<size_t>(k.var[static_cast<size_t>(__builtin_ctzll(between))])];
+      if (!locked) continue;
+      ++rigid;
+      RowV row = RowV::Zero(1, kVars);
+      ikAddPointRow(k, d, na, np.pa, np.n, 1.0, row);
+      ikAddPointRow(k, d, nb, np.pb, np.n, -1.0, row);
+      for (size_t v = 0; v < kVars; ++v) {
+        INFO("trial " << trial << " pair " << np.pair << " variable " << v);
+        if (!lock[v]) CHECK(std::abs(row(static_cast<Eigen::Index>(v))) < 1e-12);
+      }
+    }
+  }
+  CHECK(rigid > 1000);  // 1472 at this seed
+}
+
 TEST_CASE("FK cache: the active chains, then the rest, give the bits of the whole tree", "[ik]") {
   // ikForwardChains computes the nodes on the paths to the palm and the chosen tips;
   // ikForward at the same variables adds the rest. Same arithmetic per node: the cache
