@@ -73,14 +73,15 @@ ClothScene::ClothScene(const scenario::ScenarioDef& def)
 }
 
 void ClothScene::syncPlane() {
-  if (camera_plane_) {
-    app_->setRegion(scenario::cameraTouchRegion(app_->region(), camera_));
-  } else if (!touch::isLevel(app_->region())) {
-    touch::Region r = level_region_;
-    r.half_x = app_->region().half_x;  // keeps a resize made meanwhile
-    r.half_y = app_->region().half_y;
-    app_->setRegion(r);
-  }
+  if (camera_plane_) app_->setRegion(scenario::cameraTouchRegion(app_->region(), camera_));
+  else if (!touch::isLevel(app_->region())) restoreLevelRegion();
+}
+
+void ClothScene::restoreLevelRegion() {
+  touch::Region r = level_region_;
+  r.half_x = app_->region().half_x;  // keeps a resize made meanwhile
+  r.half_y = app_->region().half_y;
+  app_->setRegion(r);
 }
 
 void ClothScene::ingest(const touch::TouchFrame& f) {
@@ -105,16 +106,12 @@ bool ClothScene::apply(const std::string& a, bool down) {
     return true;
   }
   if (!down) return true;
-  if (a == "mode_create") app_->setMode(cloth::ClothMode::Create);
-  else if (a == "mode_manipulate") app_->setMode(cloth::ClothMode::Manipulate);
-  else if (a == "mode_pin") app_->setMode(cloth::ClothMode::Pin);
-  else if (a == "mode_delete_pin") app_->setMode(cloth::ClothMode::DeletePin);
+  // Mode keys are "mode_" + the mode's name (cloth_mode.h), as recordings hold them.
+  const auto mode = a.rfind("mode_", 0) == 0 ? cloth::clothModeFromName(a.substr(5)) : std::nullopt;
+  if (mode) app_->setMode(*mode);
   else if (a == "stick_to_top") app_->setStickToTopOnly(top_only_ = !top_only_);
   else if (a == "create_outline") app_->setCreateOutline(!app_->createOutline());
   else if (a == "contact_ellipse") app_->setContactEllipse(!app_->contactEllipse());
-  else if (a == "mode_cut") app_->setMode(cloth::ClothMode::Cut);
-  else if (a == "mode_stitch") app_->setMode(cloth::ClothMode::Stitch);
-  else if (a == "mode_smooth") app_->setMode(cloth::ClothMode::Smooth);
   else if (a == "tear_split")
     app_->setTearMode(app_->tearMode() == cloth::TearMode::SplitParticles ? cloth::TearMode::RemoveConstraints
                                                                           : cloth::TearMode::SplitParticles);
@@ -126,7 +123,10 @@ bool ClothScene::apply(const std::string& a, bool down) {
   else if (a == "touch_plane") {
     if (!camera_plane_ && touch::isLevel(app_->region())) level_region_ = app_->region();
     camera_plane_ = !camera_plane_;
-    syncPlane();
+    // Off: back to the level region even when the camera's plane was level too (the
+    // camera straight down), whose centre followed the panned lookat.
+    if (camera_plane_) syncPlane();
+    else restoreLevelRegion();
   } else if (a.rfind("camera_", 0) == 0) {
     if (a == "camera_left") camera_.azimuth_deg -= kCameraStepDeg;
     else if (a == "camera_right") camera_.azimuth_deg += kCameraStepDeg;

@@ -42,6 +42,7 @@ class ClothScene : public LiveScene {
   // Puts the app's region on the camera's view plane (plane on) or back on the level
   // plane it had before (off).
   void syncPlane();
+  void restoreLevelRegion();  // level_region_, at the current half sizes
 
   scenario::ScenarioDef def_;
   std::unique_ptr<cloth::ClothApp> app_;

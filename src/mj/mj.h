@@ -1,6 +1,7 @@
 // MuJoCo glue with one owner: model and data ownership, compiling MJCF from memory
-// through a VFS, and where MuJoCo's warnings go. Every module that holds a MuJoCo
-// model (teleop, render, scenario, live) takes these from here.
+// through a VFS, and where MuJoCo's warnings go. The modules that own or load a
+// MuJoCo model (teleop, scenario, live, app) take these from here; render only draws
+// a model it is given (raw mjModel*).
 #pragma once
 
 #include <memory>

@@ -40,6 +40,17 @@ double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothB
       k.measure != "edits_refused")
     return std::nan("");
   const int cc = one ? c : 0;
+  // Cloth cc exists now / existed at the start (a cloth drawn since has no baseline;
+  // a create-mode scene may start with none): the measures of one cloth, and those
+  // against the start, are NaN without them.
+  const bool cc_now = static_cast<size_t>(cc) < w.cloths.size();
+  const bool cc_start = static_cast<size_t>(cc) < base.centroid.size();
+  static const char* const kOfOneCloth[] = {"rotation_deg", "fold_fraction", "layer_gap", "layer_rank", "min_corner_height"};
+  static const char* const kAgainstStart[] = {"centroid_error", "rotation_deg", "height_variance_ratio", "centroid_shift"};
+  for (const char* n : kOfOneCloth)
+    if (!cc_now && k.measure == n) return std::nan("");
+  for (const char* n : kAgainstStart)
+    if (!cc_start && k.measure == n) return std::nan("");
   auto particles = [&](auto&& fn) {  // fn(index) over the selection
     for (size_t i = 0; i < w.model.cloth_of.size(); ++i)
       if (c < 0 || w.model.cloth_of[i] == c) fn(i);

@@ -1,5 +1,6 @@
-// Every measure a scenario criterion may name (docs/scenarios.md, "Measures"): where
-// it applies and what the criterion must give with it. The scenario reader accepts
+// Every measure a scenario criterion may name: where it applies and what the criterion
+// must give with it (docs/scenarios.md's table says what each measures; a test keeps
+// the two lists equal). The scenario reader accepts
 // exactly these names and checks their needs; clothMeasure (cloth_measures.h) and the
 // teleop runner compute them, and throw std::logic_error for a registered measure
 // they do not know, so a name added here without its code fails the first run.
@@ -23,7 +24,6 @@ struct MeasureInfo {
   bool needs_object = false;  // the criterion names `object: NAME`
   bool needs_goal = false;    // the criterion gives `goal: [x, y]`
   bool needs_along = false;   // the criterion gives `along: [x, y, z]`
-  std::string_view what;      // one line: what is measured, in what unit
 };
 
 // In the order of docs/scenarios.md's table.

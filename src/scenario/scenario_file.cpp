@@ -120,8 +120,13 @@ std::array<double, 4> readAxisAngle(const Reader& r, const Ctx& c, const YAML::N
   return a;
 }
 
-ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles", "fixed", "axisangle"});
+// A cloth of the cloth application, or (towel) the teleop towel, which lies flat on the
+// table and takes only its size, resolution, mass, stiffness and tear ratio (towel.cpp).
+ClothPiece readCloth(const Reader& r, const Ctx& c, const YAML::Node& n, bool towel = false) {
+  if (towel)
+    checkKeys(c, n, {"center", "size", "particles", "mass", "tear_ratio", "stiffness"});
+  else
+    checkKeys(c, n, {"center", "size", "particles", "z", "mass", "tear_ratio", "stiffness", "wrinkles", "fixed", "axisangle"});
   ClothPiece p;
   if (n["center"]) p.center = r.vecIn<2>(c / "center", n["center"], -kWorld_m, kWorld_m);
   if (n["size"]) {
@@ -669,7 +674,7 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
                  std::to_string(b.max_particles) + " (--max-particles)");
     };
     if (s["towel"]) {
-      d.scene.towel = readCloth(r, cs / "towel", s["towel"]);
+      d.scene.towel = readCloth(r, cs / "towel", s["towel"], true);
       count(*d.scene.towel, cs / "towel", s["towel"]);
     }
     if (s["cloths"]) {

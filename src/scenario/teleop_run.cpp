@@ -165,6 +165,8 @@ RunResult runTeleopScenario(const ScenarioDef& def, const RunOptions& opt) {
     const MeasureInfo* info = findMeasure(k);
     if (info && info->app == MeasureApp::Cloth)  // of the towel (NaN, so failing, without one)
       return towel ? clothMeasure(c, towel->world(), towel_base, {}) : std::nan("");
+    if (!info || !info->needs_object)
+      throw std::logic_error("teleop run: measure '" + k + "' is registered but not computed here");
     const ObjectStart& o = start.at(c.object);
     const double* p = d->xpos + 3 * o.body;
     if (k == "object_goal_distance") return std::hypot(p[0] - c.goal[0], p[1] - c.goal[1]);

@@ -158,6 +158,15 @@ TEST_CASE("cloth scene: v puts the touch plane on the camera's view plane; camer
   CHECK(s.app().region().center == level.center);
   CHECK(touch::isLevel(s.app().region()));
   CHECK(line("touch plane") == "floor");
+  // Also when the camera's plane was level itself (straight down) and its centre had
+  // followed a pan: v restores the scene's level region, not the panned one.
+  s.apply("touch_plane", true);
+  for (int k = 0; k < 6; ++k) s.apply("camera_up", true);
+  s.apply("region_up", true);
+  REQUIRE(touch::isLevel(s.app().region()));
+  REQUIRE_FALSE(s.app().region().center == level.center);
+  s.apply("touch_plane", true);
+  CHECK(s.app().region().center == level.center);
 }
 
 TEST_CASE("cloth scene of the slope scenario starts on the camera plane, in the ramp's surface", "[live][touch_plane]") {

@@ -20,10 +20,10 @@ namespace {
 // translate scenario) moved by du pad units along +u over `moves` frames at 60 Hz,
 // then lifted. The translate scene's cloth spans pad u 0.3..0.7 (world x -0.2..0.2
 // in the default capture region, 1 m by 0.75 m).
-void tuioDrag(TuioSender& s, double du, int moves) {
+void tuioDrag(TestSender& s, double du, int moves) {
   int fseq = 10;
   auto at = [&](float d) {
-    return std::vector<TuioSender::Cur>{{1, 0.4f + d, 0.5f}, {2, 0.6f + d, 0.5f}, {3, 0.5f + d, 0.3667f},
+    return std::vector<TestSender::Cur>{{1, 0.4f + d, 0.5f}, {2, 0.6f + d, 0.5f}, {3, 0.5f + d, 0.3667f},
                                         {4, 0.5f + d, 0.6333f}};
   };
   for (int k = 0; k < 10; ++k, sleepS(1.0 / 60)) s.frame(fseq++, at(0));
@@ -64,7 +64,7 @@ TEST_CASE("live cloth window: TUIO touches on loopback drag the cloth - latency 
   const Image before = ls.capture();
   REQUIRE(before.width == 1280);
   REQUIRE(before.height == 720);
-  TuioSender s(ls.port);
+  TestSender s(ls.port);
   // Input-to-photon from outside: one touch-down packet, then window captures until
   // one shows the finger's disk (blue) where the touch is.
   const auto f0 = ls.pixel(0.4, 0.5);
@@ -193,7 +193,7 @@ TEST_CASE("live teleop window: a TUIO touch shows on the control region and the 
   LiveSession ls(x, "teleop");
   sleepS(0.5);
   const Image before = ls.capture();
-  TuioSender s(ls.port);
+  TestSender s(ls.port);
   // Near the pad's far corner, off the book (the default scene's book lies under the
   // pad's middle; the IK does not know it, so a thumb sent into it stops on it with the
   // touch disk hidden inside the book), and ~30 cm from the thumb: after the 1 s of

@@ -63,7 +63,7 @@ TEST_CASE("mouse: positions are clamped to the pad", "[live]") {
 TEST_CASE("loopback sender: mouse touches arrive as TUIO source 'mouse', merged with a device's touches", "[live]") {
   sticky::test::LoopbackRx rx;
   sticky::live::LoopbackSender mouse(rx.rx.port());
-  sticky::test::TuioSender device(rx.rx.port(), "ipad@10.0.0.2");
+  sticky::test::TestSender device(rx.rx.port(), "ipad@10.0.0.2");
   device.frame(1, {{7, 0.1f, 0.1f}});
   MouseTouches m;
   m.press(0.5, 0.25, true, 0);

@@ -88,3 +88,20 @@ TEST_CASE("measures: every teleop measure, and the cloth measures of a towel, ar
   for (const CriterionResult& c : r.criteria) numbers += std::isfinite(c.value) ? 1 : 0;
   CHECK(numbers >= n - 3);
 }
+
+TEST_CASE("measures: a cloth that did not exist at the start measures NaN against the start", "[scenario]") {
+  // No cloth at the start (a create-mode scene): the measures of one cloth and those
+  // against its start state have nothing to read, and say so with NaN (failing).
+  std::string text = "name: no_cloth\napp: cloth\ntime_limit: 0.1\nscene:\n  cloths: []\nsuccess:\n";
+  for (const char* m : {"centroid_shift", "rotation_deg", "height_variance_ratio", "fold_fraction", "layer_rank",
+                        "min_corner_height"})
+    text += anyValue(*findMeasure(m), "");
+  text += "  - {measure: centroid_error, goal: [0.1, 0], max: 1}\n";
+  const RunResult r = runText(text);
+  REQUIRE(r.criteria.size() == 7);
+  for (const CriterionResult& c : r.criteria) {
+    INFO(c.name);
+    CHECK(std::isnan(c.value));
+    CHECK_FALSE(c.pass);
+  }
+}

@@ -110,6 +110,10 @@ TEST_CASE("scenario files: malformed files name file, line and field", "[scenari
       {"object measure without object",
        "name: x\napp: teleop\nscene:\n  robot: true\nsuccess:\n  - {measure: tip_object_distance, max: 1}\n", 6,
        "success[0]"},
+      {"towel with a cloth-only key",
+       "name: x\napp: teleop\nscene:\n  robot: true\n  table: true\n  towel: {size: [0.2, 0.2], axisangle: [1, 0, 0, 30]}\n" +
+           ok_success,
+       6, "scene.towel.axisangle"},
       {"goal distance without goal",
        "name: x\napp: teleop\nscene:\n  robot: true\nsuccess:\n  - {measure: object_goal_distance, object: cup, max: 1}\n",
        6, "success[0]"},

@@ -17,7 +17,7 @@
 
 using namespace sticky;
 using namespace sticky::test;
-using Cur = TuioSender::Cur;
+using Cur = TestSender::Cur;
 
 namespace {
 
@@ -49,7 +49,7 @@ TEST_CASE("tuio hostile: the session survives, stays bounded, replays, and admit
   std::uint64_t sent = 0;
 
   // Names a hostile or broken tracker sends as its TUIO source.
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   const std::vector<std::string> names = {std::string("bad\xff\xc0utf8", 10), "new\nline\r\n", std::string(8000, 'L'),
                                           "\x1b]0;title\x07\x1b[2J", "quote\"back\\slash"};
   for (size_t k = 0; k < names.size(); ++k) {
@@ -98,7 +98,7 @@ TEST_CASE("tuio hostile: the session survives, stays bounded, replays, and admit
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   r.collect();
   CHECK(r.rx.stats().senders <= 1);
-  TuioSender fresh(r.rx.port(), "fresh-ipad");
+  TestSender fresh(r.rx.port(), "fresh-ipad");
   const size_t before = r.frames.size();
   fresh.frame(1, {{7, 0.25f, 0.75f}});
   r.waitPackets(r.rx.stats().packets + 1);
@@ -129,7 +129,7 @@ TEST_CASE("tuio hostile 9: /sticky/ markers from the network are dropped and nev
   ReceiverSettings rs;
   rs.record_path = rec;
   LoopbackRx r(rs);
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.message("/sticky/key", "si", "lift", 1);
   s.message("/sticky/end", "");
   s.message("/sticky/sender", "s", "1.2.3.4:5");

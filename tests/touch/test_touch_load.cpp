@@ -41,7 +41,7 @@ constexpr int kLateEvery = 40;      // a late bundle (fseq 10 back) after every 
 // little, uid order) circle slowly 0.01 pad units around `home`; ids 6..49 sit on a
 // grid; the last id moves along u with k, so each bundle changes the state (one frame
 // each) and its frame says which bundle it was.
-using Cursor = test::TuioSender::Cur;
+using Cursor = test::TestSender::Cur;
 std::vector<Cursor> cursors(const Flood& fl, int k, const std::vector<std::array<double, 2>>& home) {
   std::vector<Cursor> c;
   const double a = 2 * M_PI * k / 100.0;
@@ -94,7 +94,7 @@ TEST_CASE("tuio flood: 10 000 touch updates/s on loopback, a 50 Hz TeleopApp loo
   int garbage = 0, late = 0;
   double send_span_s = 0;
   std::thread sender([&] {
-    test::TuioSender tx(rx.port(), "flood@127.0.0.1");
+    test::TestSender tx(rx.port(), "flood@127.0.0.1");
     const auto t0 = Clock::now();
     for (int k = 0; k < fl.bundles; ++k) {
       std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(

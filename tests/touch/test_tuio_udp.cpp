@@ -9,18 +9,19 @@
 
 #include "touch/io/frames_jsonl.h"
 #include "touch/tuio/replay.h"
+#include "touch/tuio/tuio_writer.h"
 #include "udp_helpers.h"
 
 using namespace sticky;
 using namespace sticky::test;
-using Cur = TuioSender::Cur;
+using Cur = TestSender::Cur;
 
 // Positions cross the wire as float32: compare with the float's value.
 static double f32(double x) { return static_cast<double>(static_cast<float>(x)); }
 
 TEST_CASE("tuio: alive/set/fseq make touches appear, move and vanish", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.frame(1, {{1, 0.25f, 0.75f, 0.5f, -0.5f}});
   r.waitPackets(1);
   REQUIRE(r.last().touches.size() == 1);
@@ -54,7 +55,7 @@ TEST_CASE("tuio: alive/set/fseq make touches appear, move and vanish", "[tuio][u
 
 TEST_CASE("tuio: unbundled messages commit on fseq", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.message("/tuio/2Dcur", "si", "alive", 3);
   s.message("/tuio/2Dcur", "sifffff", "set", 3, 0.5f, 0.5f, 0.0f, 0.0f, 0.0f);
   r.waitPackets(2);
@@ -67,7 +68,7 @@ TEST_CASE("tuio: unbundled messages commit on fseq", "[tuio][udp]") {
 
 TEST_CASE("tuio: two sources with the same session ids stay apart", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender a(r.rx.port(), "padA@127.0.0.1"), b(r.rx.port(), "padB@127.0.0.1");
+  TestSender a(r.rx.port(), "padA@127.0.0.1"), b(r.rx.port(), "padB@127.0.0.1");
   a.frame(1, {{1, 0.1f, 0.1f}});
   b.frame(1, {{1, 0.9f, 0.9f}});
   r.waitPackets(2);
@@ -82,7 +83,7 @@ TEST_CASE("tuio: two sources with the same session ids stay apart", "[tuio][udp]
 
 TEST_CASE("tuio: a frame split over packets with equal fseq is accepted", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.frame(5, {{1, 0.2f, 0.2f}});
   s.frame(5, {{1, 0.2f, 0.2f}, {2, 0.4f, 0.4f}});
   r.waitPackets(2);
@@ -92,7 +93,7 @@ TEST_CASE("tuio: a frame split over packets with equal fseq is accepted", "[tuio
 
 TEST_CASE("tuio: late frames are dropped, lost frames skipped, restarts accepted", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.frame(10, {{1, 0.6f, 0.5f}});
   s.frame(8, {{1, 0.2f, 0.5f}});  // arrives late (reordered): dropped
   r.waitPackets(2);
@@ -116,7 +117,7 @@ TEST_CASE("tuio: a vanished sender's touches time out at last traffic + timeout"
   ReceiverSettings rs;
   rs.tuio.touch_timeout_s = 0.15;
   LoopbackRx r(rs);
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.frame(1, {{1, 0.5f, 0.5f}});
   r.waitPackets(1);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -132,7 +133,7 @@ TEST_CASE("tuio: any traffic from the sender keeps its touches alive", "[tuio][u
   ReceiverSettings rs;
   rs.tuio.touch_timeout_s = 0.15;
   LoopbackRx r(rs);
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.frame(1, {{1, 0.5f, 0.5f}});
   for (int k = 0; k < 8; ++k) {  // 0.4 s of accelerometer traffic only
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -147,21 +148,7 @@ TEST_CASE("tuio: the allow list keeps only listed senders", "[tuio][udp]") {
   ReceiverSettings rs;
   rs.allow = {"127.0.0.2"};
   LoopbackRx r(rs);
-  lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
-  lo_message m = lo_message_new();
-  lo_message_add(m, "si", "alive", 1);
-  lo_bundle_add_message(b, "/tuio/2Dcur", m);
-  m = lo_message_new();
-  lo_message_add(m, "sifffff", "set", 1, 0.5f, 0.5f, 0.f, 0.f, 0.f);
-  lo_bundle_add_message(b, "/tuio/2Dcur", m);
-  m = lo_message_new();
-  lo_message_add(m, "si", "fseq", 1);
-  lo_bundle_add_message(b, "/tuio/2Dcur", m);
-  size_t len = 0;
-  void* data = lo_bundle_serialise(b, nullptr, &len);
-  const std::vector<std::uint8_t> frame(static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + len);
-  free(data);
-  lo_bundle_free_recursive(b);
+  const std::vector<std::uint8_t> frame = sticky::touch::tuio::encodeCursorFrame("", 1, {{1, 0.5f, 0.5f}});
   sendRaw(r.rx.port(), frame, "127.0.0.1");
   r.waitPackets(1);
   CHECK(r.frames.empty());
@@ -177,7 +164,7 @@ TEST_CASE("tuio: malformed packets and messages are dropped and counted", "[tuio
   ReceiverSettings rs;
   rs.max_packet_bytes = 1024;
   LoopbackRx r(rs);
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   const int port = r.rx.port();
   std::uint64_t sent = 0;
   // Wrong types: a string where x goes; a session id that is not an integer.
@@ -235,7 +222,7 @@ TEST_CASE("tuio: malformed packets and messages are dropped and counted", "[tuio
 
 TEST_CASE("tuio: numbers may be int, float or double, extra arguments are ignored", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.message("/tuio/2Dcur", "si", "alive", 4);
   s.message("/tuio/2Dcur", "sfddiiiii", "set", 4.0f, 0.25, 0.5, 0, 0, 0, 640, 480);
   s.message("/tuio/2Dcur", "sh", "fseq", int64_t{1});
@@ -249,7 +236,7 @@ TEST_CASE("tuio: numbers may be int, float or double, extra arguments are ignore
 
 TEST_CASE("tuio: 2Dblb gives area, width and height to the cursor with its session id", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.frame(1, {{9, 0.5f, 0.5f}});
   s.message("/tuio/2Dblb", "si", "alive", 9);
   s.message("/tuio/2Dblb", "sifffffffffff", "set", 9, 0.5f, 0.5f, 0.0f, 0.05f, 0.04f, 0.002f, 0.f,
@@ -273,7 +260,7 @@ TEST_CASE("tuio: 2Dblb angle is carried, and turned with a swapped and flipped p
     rs.tuio.swap_uv = swap == 1;
     rs.tuio.flip_u = swap == 1;
     LoopbackRx r(rs);
-    TuioSender s(r.rx.port());
+    TestSender s(r.rx.port());
     s.frame(1, {{9, 0.5f, 0.5f}});
     s.message("/tuio/2Dblb", "si", "alive", 9);
     s.message("/tuio/2Dblb", "sifffffffffff", "set", 9, 0.5f, 0.5f, 0.3f, 0.05f, 0.04f, 0.002f, 0.f,
@@ -297,7 +284,7 @@ TEST_CASE("tuio: axis flip and swap", "[tuio][udp]") {
   rs.tuio.swap_uv = true;
   rs.tuio.flip_u = true;
   LoopbackRx r(rs);
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.frame(1, {{1, 0.25f, 0.125f, 1.0f, 2.0f}});
   r.waitPackets(1);
   const auto& t = r.last().touches.at(0);
@@ -309,7 +296,7 @@ TEST_CASE("tuio: axis flip and swap", "[tuio][udp]") {
 
 TEST_CASE("tuio: accelerometer messages of every known address give filtered tilt", "[tuio][udp]") {
   LoopbackRx r;
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   s.message("/accxyz", "fff", 0.0f, 0.5f, -0.5f);  // pitch 45 degrees, in g
   r.waitPackets(1);
   REQUIRE(r.last().tilt_rad);
@@ -331,7 +318,7 @@ TEST_CASE("tuio: record then replay gives identical frames", "[tuio][udp][replay
   std::vector<std::string> live;
   {
     LoopbackRx r(rs);
-    TuioSender a(r.rx.port(), "a@127.0.0.1"), b(r.rx.port(), "b@127.0.0.1");
+    TestSender a(r.rx.port(), "a@127.0.0.1"), b(r.rx.port(), "b@127.0.0.1");
     for (int k = 0; k < 20; ++k) {
       a.frame(k + 1, {{1, 0.01f * k + 0.1f, 0.123456789f, 0.3f, -0.1f}});
       if (k % 3 == 0) b.frame(k + 1, {{1, 0.9f, 0.01f * k}, {2, 0.5f, 0.5f}});
@@ -360,7 +347,7 @@ TEST_CASE("tuio: an oscdump capture replays", "[tuio][udp][replay]") {
   REQUIRE(std::system(cmd.c_str()) == 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   {
-    TuioSender s(port);
+    TestSender s(port);
     s.frame(1, {{1, 0.25f, 0.5f}});
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     s.frame(2, {{1, 0.5f, 0.5f}, {2, 0.75f, 0.25f}});
@@ -388,7 +375,7 @@ TEST_CASE("tuio: a flood of sources or touches cannot grow state without bound",
   rs.tuio.max_sources = 3;
   rs.tuio.max_touches = 4;
   LoopbackRx r(rs);
-  TuioSender s(r.rx.port());
+  TestSender s(r.rx.port());
   for (int k = 0; k < 5; ++k) {
     s.src = "flood" + std::to_string(k);
     s.frame(1, {{1, 0.5f, 0.5f}});

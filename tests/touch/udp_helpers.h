@@ -55,8 +55,8 @@ struct LoopbackRx {
 // Sends TUIO as a real tracker would: frames encoded by the project's writer
 // (touch/tuio/tuio_writer.h, liblo's encoding), other messages encoded by liblo, all
 // from one UDP socket (one sender address).
-struct TuioSender {
-  explicit TuioSender(int port, std::string source = "test@127.0.0.1") : to(port), src(std::move(source)) {}
+struct TestSender {
+  explicit TestSender(int port, std::string source = "test@127.0.0.1") : to(port), src(std::move(source)) {}
 
   using Cur = touch::tuio::CursorOut;
 

@@ -51,7 +51,7 @@ class TuioSender {
 
  private:
   int fd_ = -1;
-  std::array<std::uint8_t, 16> to_{};  // sockaddr_in
+  alignas(8) std::array<std::uint8_t, 16> to_{};  // a sockaddr_in (kept out of this header)
   std::uint64_t sent_ = 0;
 };
 
