@@ -19,7 +19,8 @@ sticky_fuzz_target(fuzz_recording LIBS sticky_touch_tuio)
 set(scn ${PROJECT_SOURCE_DIR}/src/scenario)
 sticky_fuzz_target(fuzz_expression SOURCES ${scn}/expression.cpp)
 sticky_fuzz_target(fuzz_scenario_file
-  SOURCES ${scn}/scenario_file.cpp ${scn}/expression.cpp ${PROJECT_SOURCE_DIR}/src/teleop/scene.cpp
+  SOURCES ${scn}/scenario_file.cpp ${scn}/expression.cpp ${scn}/measure_registry.cpp ${PROJECT_SOURCE_DIR}/src/teleop/scene.cpp
+          ${PROJECT_SOURCE_DIR}/src/cloth/cloth_mode.cpp ${PROJECT_SOURCE_DIR}/src/mj/mj.cpp
   LIBS sticky_touch_io sticky_data mujoco::mujoco)
 # The libraries under test are instrumented too, so coverage reaches into them.
 foreach(lib sticky_touch sticky_touch_io sticky_touch_tuio)

@@ -26,7 +26,8 @@ std::vector<std::uint8_t> bytesOf(void* data, size_t len) {
 
 std::vector<std::uint8_t> encodeCursorFrame(const std::string& source, std::int32_t fseq,
                                             const std::vector<CursorOut>& cursors) {
-  lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+  const lo_timetag immediate{0U, 1U};  // LO_TT_IMMEDIATE, whose C compound literal clang refuses in C++
+  lo_bundle b = lo_bundle_new(immediate);
   if (!source.empty()) {
     lo_message m = lo_message_new();
     lo_message_add(m, "ss", "source", source.c_str());
