@@ -89,6 +89,21 @@ TEST_CASE("touch plane: a camera straight down at azimuth 90 gives the thesis's 
       const auto pa = touch::worldToPad(level, a[0], a[1]), pb = touch::worldToPad(cam, a[0], a[1]);
       CHECK(std::memcmp(pa.data(), pb.data(), sizeof pa) == 0);
     }
+  // The tilted-plane formulas agree with the level ones on the thesis's axes: a region
+  // off the level path only by a 1e-300 tilt maps every pad point to the same place.
+  touch::Region general = level;
+  general.axis_u = {1, 0, 1e-300};
+  REQUIRE_FALSE(touch::isLevel(general));
+  for (double pu = -0.1; pu <= 1.1; pu += 0.0625)
+    for (double pv = -0.1; pv <= 1.1; pv += 0.0625) {
+      const auto a = touch::padToWorld(level, pu, pv), g = touch::padToWorld(general, pu, pv);
+      for (size_t k = 0; k < 3; ++k) CHECK(g[k] == Approx(a[k]).margin(1e-15));
+      const auto pa = touch::worldToPad(level, a[0], a[1]), pg = touch::worldToPad(general, a[0], a[1]);
+      CHECK(pg[0] == Approx(pa[0]).margin(1e-12));
+      CHECK(pg[1] == Approx(pa[1]).margin(1e-12));
+      const auto va = touch::padVelocityToWorld(level, pu, pv), vg = touch::padVelocityToWorld(general, pu, pv);
+      for (size_t k = 0; k < 3; ++k) CHECK(vg[k] == Approx(va[k]).margin(1e-15));
+    }
   // A whole drag with lifting: the same state, byte for byte.
   auto run = [](const touch::Region& r) {
     ClothAppSettings st;
