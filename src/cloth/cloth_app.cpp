@@ -299,11 +299,7 @@ void ClothApp::finishStroke(bool valid) {
   const auto lo = touch::padToWorld(region_, last_creation_.u_min, last_creation_.v_max);
   const auto hi = touch::padToWorld(region_, last_creation_.u_max, last_creation_.v_min);
   const double wx = hi[0] - lo[0], wy = hi[1] - lo[1];
-  const double sp = std::max(1e-3f, settings_.particle_spacing_m);
-  const int side = std::max(2, settings_.max_grid_side);
-  GridDef def;
-  def.cols = std::clamp(static_cast<int>(std::lround(wx / sp)) + 1, 2, side);
-  def.rows = std::clamp(static_cast<int>(std::lround(wy / sp)) + 1, 2, side);
+  GridDef def = rectangleGrid(wx, wy);
   // On top: above every particle already under the new rectangle (fig. 2.1).
   double z = (settings_.step.floor ? settings_.step.floor_z_m : region_.center[2]) +
              settings_.step.surface_offset_m;
@@ -316,6 +312,19 @@ void ClothApp::finishStroke(bool valid) {
   def.origin = {static_cast<float>(lo[0]), static_cast<float>(lo[1]), static_cast<float>(z)};
   def.edge_u = {static_cast<float>(wx), 0, 0};
   def.edge_v = {0, static_cast<float>(wy), 0};
+  addCreatedRectangle(def, wx, wy);
+}
+
+GridDef ClothApp::rectangleGrid(double wx, double wy) const {
+  const double sp = std::max(1e-3f, settings_.particle_spacing_m);
+  const int side = std::max(2, settings_.max_grid_side);
+  GridDef def;
+  def.cols = std::clamp(static_cast<int>(std::lround(wx / sp)) + 1, 2, side);
+  def.rows = std::clamp(static_cast<int>(std::lround(wy / sp)) + 1, 2, side);
+  return def;
+}
+
+void ClothApp::addCreatedRectangle(GridDef def, double wx, double wy) {
   def.mass_kg = static_cast<float>(std::max(1e-4, wx * wy * settings_.cloth_density_kg_m2));
   def.material = settings_.material;
   last_created_ = addCloth(def);
@@ -332,11 +341,7 @@ void ClothApp::finishRectangleInPlane() {
   const StrokeRect& rc = last_creation_;
   const auto lo = touch::padToWorld(region_, rc.u_min, rc.v_max);
   const double wx = (rc.u_max - rc.u_min) * 2.0 * region_.half_x, wy = (rc.v_max - rc.v_min) * 2.0 * region_.half_y;
-  const double sp = std::max(1e-3f, settings_.particle_spacing_m);
-  const int side = std::max(2, settings_.max_grid_side);
-  GridDef def;
-  def.cols = std::clamp(static_cast<int>(std::lround(wx / sp)) + 1, 2, side);
-  def.rows = std::clamp(static_cast<int>(std::lround(wy / sp)) + 1, 2, side);
+  GridDef def = rectangleGrid(wx, wy);
   const touch::Axis3 n = touch::regionNormal(region_);
   double h = settings_.step.surface_offset_m;
   const ClothState& s = world_.state;
@@ -350,13 +355,7 @@ void ClothApp::finishRectangleInPlane() {
     def.edge_u[static_cast<size_t>(k)] = static_cast<float>(wx * region_.axis_u[k]);
     def.edge_v[static_cast<size_t>(k)] = static_cast<float>(wy * region_.axis_v[k]);
   }
-  def.mass_kg = static_cast<float>(std::max(1e-4, wx * wy * settings_.cloth_density_kg_m2));
-  def.material = settings_.material;
-  last_created_ = addCloth(def);
-  if (!last_created_.valid()) {
-    last_creation_.ok = false;
-    last_creation_.reason = "rectangle could not be built into a cloth";
-  }
+  addCreatedRectangle(def, wx, wy);
 }
 
 void ClothApp::finishOutline() {

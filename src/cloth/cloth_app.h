@@ -186,6 +186,11 @@ class ClothApp {
   bool ellipse_;
   bool outline_;
   void finishOutline();
+  // A created rectangle of wx x wy metres: its grid at the settings' spacing (at least
+  // 2 x 2, at most max_grid_side a side), then its mass and material, added to the world
+  // (last_created_; last_creation_ says why when it cannot be built).
+  GridDef rectangleGrid(double wx, double wy) const;
+  void addCreatedRectangle(GridDef def, double wx, double wy);
   void finishRectangleInPlane();  // creation on a tilted touch plane
   int pushers_ = 0;  // smoothing fingers' pushers at the end of world_.colliders (last frame)
   EditReport last_edit_;
