@@ -472,7 +472,22 @@ void ClothApp::updatePinch() {
   }
 }
 
-StepReport ClothApp::step() { return stepDt(settings_.step.frame_dt_s); }
+StepReport ClothApp::step() {
+  const StepReport r = stepDt(settings_.step.frame_dt_s);
+  std::vector<float>& ratio = world_.model.tear_ratio;
+  if (tear_scale_ != 1.0)  // constraints made since the last step take the scale too
+    for (; tear_scaled_ < ratio.size(); ++tear_scaled_) ratio[tear_scaled_] *= static_cast<float>(tear_scale_);
+  else
+    tear_scaled_ = ratio.size();
+  return r;
+}
+
+void ClothApp::scaleTearRatios(double f) {
+  std::vector<float>& ratio = world_.model.tear_ratio;
+  for (size_t i = 0; i < tear_scaled_ && i < ratio.size(); ++i) ratio[i] *= static_cast<float>(f);
+  tear_scale_ *= f;
+  for (; tear_scaled_ < ratio.size(); ++tear_scaled_) ratio[tear_scaled_] *= static_cast<float>(tear_scale_);
+}
 
 StepReport ClothApp::stepDt(double dt_s) {
   updatePushers(dt_s);

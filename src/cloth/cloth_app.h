@@ -101,6 +101,11 @@ class ClothApp {
   // Particle-particle repulsion at this thickness, m (StepSettings::repulsion_m); 0 = off.
   void setRepulsion(float thickness_m) { settings_.step.repulsion_m = thickness_m > 0 ? thickness_m : 0.0f; }
   float repulsion() const { return settings_.step.repulsion_m; }
+  // Multiplies every constraint's tear ratio by f, now and for constraints made later
+  // (new cloths, stitches), applied at the end of each step(); tearScale() is the
+  // product of the factors so far (1 at the start: the materials' ratios).
+  void scaleTearRatios(double f);
+  double tearScale() const { return tear_scale_; }
   bool liftHotkey() const { return lift_hotkey_; }
   bool stickToTopOnly() const { return top_only_; }
   float fingerRadius() const { return finger_radius_m_; }
@@ -196,6 +201,8 @@ class ClothApp {
   EditReport last_edit_;
   int edits_refused_ = 0;
   float finger_radius_m_;
+  double tear_scale_ = 1.0;   // scaleTearRatios' product
+  size_t tear_scaled_ = 0;    // constraints it has been applied to (the rest are newer)
   std::vector<Finger> fingers_;
   std::vector<AnchorId> pins_;
   std::vector<std::array<double, 2>> stroke_;

@@ -32,7 +32,6 @@ ClothScene::ClothScene(const scenario::ScenarioDef& def)
   model_ = mj::loadModelFromString(scenario::clothRenderXml(def.scene));
   data_.reset(mj_makeData(model_.get()));
   mj_forward(model_.get(), data_.get());
-  tear_scaled_ = app_->world().model.tear_ratio.size();
   finger_radius_ = app_->settings().finger_radius_m;
   auto add = [&](int key, const char* label, const char* action, const char* help, bool hold = false) {
     KeyBinding b;
@@ -89,15 +88,7 @@ void ClothScene::ingest(const touch::TouchFrame& f) {
   latest_ = f;
 }
 
-void ClothScene::step() {
-  app_->step();
-  scaleNewTearRatios();
-}
-
-void ClothScene::scaleNewTearRatios() {
-  auto& r = app_->world().model.tear_ratio;
-  for (; tear_scaled_ < r.size(); ++tear_scaled_) r[tear_scaled_] *= static_cast<float>(tear_scale_);
-}
+void ClothScene::step() { app_->step(); }
 
 bool ClothScene::apply(const std::string& a, bool down) {
   if (a == "lift") {
@@ -153,15 +144,14 @@ bool ClothScene::apply(const std::string& a, bool down) {
   else if (a == "region_grow") app_->scaleRegion(kRegionScale);
   else if (a == "region_shrink") app_->scaleRegion(1 / kRegionScale);
   else if (a == "tear_up" || a == "tear_down") {
-    const double f = a == "tear_up" ? kTearScale : 1 / kTearScale;
-    tear_scale_ *= f;
-    for (float& r : app_->world().model.tear_ratio) r *= static_cast<float>(f);
+    app_->scaleTearRatios(a == "tear_up" ? kTearScale : 1 / kTearScale);
   } else if (a == "reset") {
     const cloth::ClothMode mode = app_->mode();
     const cloth::TearMode tear_mode = app_->tearMode();
     const bool ellipse = app_->contactEllipse();
     const bool outline = app_->createOutline();
     const float repulsion = app_->repulsion();
+    const double tear_scale = app_->tearScale();
     app_ = scenario::makeClothApp(def_);
     app_->setRepulsion(repulsion);
     app_->setMode(mode);
@@ -172,8 +162,7 @@ bool ClothScene::apply(const std::string& a, bool down) {
     app_->setContactEllipse(ellipse);
     app_->setCreateOutline(outline);
     syncPlane();  // the scenario's region, put on the camera's plane if that is on
-    tear_scaled_ = 0;
-    scaleNewTearRatios();
+    app_->scaleTearRatios(tear_scale);  // the new app's constraints take the scale too
   } else {
     return false;
   }
@@ -186,7 +175,7 @@ render::Overlay ClothScene::overlay() {
 }
 
 std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
-  auto s = scenario::clothStatus(*app_, latest_, tear_scale_);
+  auto s = scenario::clothStatus(*app_, latest_);
   for (auto& [name, value] : s)
     if (name == "touch plane" && camera_plane_) value = "camera (" + value + ")";
   char cam[96];

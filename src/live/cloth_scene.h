@@ -35,10 +35,9 @@ class ClothScene : public LiveScene {
   bool cameraPlane() const { return camera_plane_; }
 
   const cloth::ClothApp& app() const { return *app_; }
-  double tearScale() const { return tear_scale_; }
+  double tearScale() const { return app_->tearScale(); }
 
  private:
-  void scaleNewTearRatios();  // applies tear_scale_ to constraints made since the last call
   // Puts the app's region on the camera's view plane (plane on) or back on the level
   // plane it had before (off).
   void syncPlane();
@@ -53,8 +52,6 @@ class ClothScene : public LiveScene {
   std::vector<std::vector<std::int32_t>> tris_;  // visible triangles per cloth (render scratch)
   bool lift_ = false, top_only_ = false;
   float finger_radius_ = 0;    // m, as last set
-  double tear_scale_ = 1.0;     // factor on every constraint's tear ratio
-  size_t tear_scaled_ = 0;      // constraints the factor has been applied to
   render::CameraDef camera_;    // as the camera keys left it (the scenario's at the start)
   bool camera_plane_ = false;   // the touch plane follows the camera
   touch::Region level_region_;  // the region before the plane followed the camera

@@ -22,7 +22,7 @@ void setOverlayText(render::Overlay& ov, const StatusLines& lines) {
   }
 }
 
-StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& latest, double tear_scale) {
+StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& latest) {
   using text::number;
   StatusLines s;
   s.emplace_back("t", number("%.2f s", app.time()));
@@ -30,7 +30,7 @@ StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& lat
   s.emplace_back("lift / top only",
                  std::string(app.liftHotkey() ? "on" : "off") + " / " + (app.stickToTopOnly() ? "on" : "off"));
   s.emplace_back("finger radius", number("%.1f cm", app.fingerRadius() * 100.0));
-  s.emplace_back("tear threshold", number("x%.2f", tear_scale));
+  s.emplace_back("tear threshold", number("x%.2f", app.tearScale()));
   s.emplace_back("create", app.createOutline() ? "any outline" : "rectangle");
   s.emplace_back("contact", app.contactEllipse() ? "2Dblb ellipse" : "disc");
   s.emplace_back("tearing", app.tearMode() == cloth::TearMode::SplitParticles ? "split (area kept)" : "remove");

@@ -28,11 +28,11 @@ using StatusLines = std::vector<std::pair<std::string, std::string>>;
 void setOverlayText(render::Overlay& ov, const StatusLines& lines);
 
 // The cloth app's status as the live window, replay videos and `run` videos show it:
-// time, mode, lift / top-only, finger radius, the tear threshold (tear_scale times
+// time, mode, lift / top-only, finger radius, the tear threshold (app.tearScale() times
 // the scene's: the live window's hot-keys change it; 1 elsewhere), create outline,
 // contact shape, tearing, repulsion, the last swipe's refusal, touches of `latest` / fingers,
 // cloths / pins.
-StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& latest, double tear_scale = 1.0);
+StatusLines clothStatus(const cloth::ClothApp& app, const touch::TouchFrame& latest);
 
 // The teleop app's status, shown the same three ways: time, IK error, touches of
 // `latest` / active fingers, stalled, region z, tilt and, with a towel, what it holds.

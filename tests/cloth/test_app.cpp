@@ -234,3 +234,26 @@ TEST_CASE("cloth modes: each name reads back as its mode; unknown names are none
   CHECK_FALSE(sticky::cloth::clothModeFromName(""));
   CHECK(sticky::cloth::clothModeNames() == "create, manipulate, pin, delete_pin, cut, stitch, smooth");
 }
+
+TEST_CASE("tear scale: every constraint's tear ratio, present and made later, takes the product of the factors",
+          "[app]") {
+  ClothAppSettings s;
+  ClothApp app(s);
+  app.addCloth(flatCloth(0, 0, 0.2, 0.2));
+  const std::vector<float> base = app.world().model.tear_ratio;
+  app.step();
+  CHECK(app.world().model.tear_ratio == base);  // scale 1: untouched, bit for bit
+  app.scaleTearRatios(1.25);
+  app.scaleTearRatios(2.0);
+  CHECK(app.tearScale() == Approx(2.5));
+  for (size_t i = 0; i < base.size(); ++i)
+    CHECK(app.world().model.tear_ratio[i] == base[i] * 1.25f * 2.0f);
+  // A cloth added now takes the scale at the end of the next step.
+  app.addCloth(flatCloth(0.5, 0, 0.2, 0.2));
+  const size_t n = app.world().model.tear_ratio.size();
+  REQUIRE(n == 2 * base.size());
+  const float fresh = app.world().model.tear_ratio[n - 1];
+  app.step();
+  CHECK(app.world().model.tear_ratio[n - 1] == fresh * static_cast<float>(2.5));
+  CHECK(app.world().model.tear_ratio[0] == base[0] * 1.25f * 2.0f);  // the old ones not twice
+}
