@@ -216,8 +216,7 @@ void ClothApp::touchMove(Finger& f, const touch::Touch& t) {
     const touch::Axis3 n = touch::regionNormal(region_);
     const touch::Axis3& along = f.lifting ? n : region_.axis_v;
     for (int k = 0; k < 3; ++k) f.p[k] += ds * region_.axis_u[k] + dt * along[k];
-    const double h = (f.p[0] - region_.center[0]) * n[0] + (f.p[1] - region_.center[1]) * n[1] +
-                     (f.p[2] - region_.center[2]) * n[2];
+    const double h = touch::dot({f.p[0] - region_.center[0], f.p[1] - region_.center[1], f.p[2] - region_.center[2]}, n);
     if (f.lifting && h < 0)
       for (int k = 0; k < 3; ++k) f.p[k] -= h * n[k];
   }
@@ -484,7 +483,7 @@ StepReport ClothApp::step() {
 
 void ClothApp::scaleTearRatios(double f) {
   std::vector<float>& ratio = world_.model.tear_ratio;
-  for (size_t i = 0; i < tear_scaled_ && i < ratio.size(); ++i) ratio[i] *= static_cast<float>(f);
+  for (size_t i = 0; i < tear_scaled_; ++i) ratio[i] *= static_cast<float>(f);  // the list only grows
   tear_scale_ *= f;
   for (; tear_scaled_ < ratio.size(); ++tear_scaled_) ratio[tear_scaled_] *= static_cast<float>(tear_scale_);
 }
