@@ -62,11 +62,17 @@ void mul(const Mat4& a, const double v[4], double out[4]) {
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(mjModel* m, const RendererSettings& s) : model_(m), settings_(s) {
+SceneRenderer::SceneRenderer(const mjModel* m, const RendererSettings& s) : model_(m), settings_(s) {
   if (s.width < 16 || s.height < 16 || s.width > 8192 || s.height > 8192)
     throw std::invalid_argument("frame size must be within 16..8192 pixels");
-  m->vis.global.offwidth = std::max(m->vis.global.offwidth, s.width);
-  m->vis.global.offheight = std::max(m->vis.global.offheight, s.height);
+  // MuJoCo sizes its offscreen buffer from the model's vis.global.offwidth/offheight
+  // when it makes the context, and reads nothing else there that a frame size
+  // changes. A shallow copy of the model's struct (the arrays stay the model's,
+  // read only) carries our frame size into mjr_makeContext; the model itself, which
+  // a running simulation may share, is never written.
+  mjModel sized = *m;
+  sized.vis.global.offwidth = std::max(m->vis.global.offwidth, s.width);
+  sized.vis.global.offheight = std::max(m->vis.global.offheight, s.height);
   mjv_defaultScene(&scene_);
   mjv_defaultCamera(&camera_);
   mjv_defaultOption(&option_);
@@ -75,7 +81,7 @@ SceneRenderer::SceneRenderer(mjModel* m, const RendererSettings& s) : model_(m),
   // Text scales with the frame: MuJoCo's 150% font at 720 rows, the nearest of its
   // font scales (50..300%) elsewhere, so a 640x360 video is not half text.
   const int font = std::clamp(50 * static_cast<int>(std::floor(3.0 * s.height / 720.0 + 0.25)), 50, 300);
-  mjr_makeContext(m, &context_, font);
+  mjr_makeContext(&sized, &context_, font);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN)
     throw std::runtime_error("MuJoCo: no offscreen framebuffer in this GL context");

@@ -30,9 +30,10 @@ struct RendererSettings {
 
 class SceneRenderer {
  public:
-  // `m` is written once: its offscreen buffer size (vis.global.offwidth/offheight)
-  // is raised to the frame size, which MuJoCo needs before making its context.
-  SceneRenderer(mjModel* m, const RendererSettings& s);
+  // Renders model `m` (which must outlive the renderer; it is never written) at the
+  // settings' frame size. Throws std::invalid_argument for a size outside 16..8192,
+  // std::runtime_error without an offscreen framebuffer.
+  SceneRenderer(const mjModel* m, const RendererSettings& s);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;

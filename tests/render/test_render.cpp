@@ -97,6 +97,10 @@ TEST_CASE("render: project() lands on MuJoCo's own drawing of a sphere", "[rende
   // A sphere's silhouette centroid is within a pixel or two of its projected centre.
   CHECK(sx / n == Approx(px).margin(2.0));
   CHECK(sy / n == Approx(py).margin(2.0));
+  // Drawn at 320x240 from a model whose offscreen buffer is 64x64: the renderer sized
+  // its own buffer and left the model as it was (a stepping simulation may share it).
+  CHECK(s.m->vis.global.offwidth == 64);
+  CHECK(s.m->vis.global.offheight == 64);
 }
 
 TEST_CASE("render: meshes are drawn two-sided in the same camera, depth-tested", "[render]") {
