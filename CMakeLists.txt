@@ -30,7 +30,9 @@ pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 
-# ---- Modules: app -> live -> scenario -> {teleop, cloth, render} -> touch; teleop -> mj ---
+# ---- Modules (docs/architecture.md; tools/check_layers checks the includes) -----
+# app -> {live, bench} -> session -> scenario -> {teleop, cloth, render} -> touch;
+# teleop -> mj. Nothing below session knows a driver; cloth never sees MuJoCo.
 add_subdirectory(src/data)
 add_subdirectory(src/touch)
 add_subdirectory(src/mj)
@@ -38,6 +40,7 @@ add_subdirectory(src/cloth)
 add_subdirectory(src/teleop)
 add_subdirectory(src/render)
 add_subdirectory(src/scenario)
+add_subdirectory(src/session)
 add_subdirectory(src/live)
 add_subdirectory(bench)
 add_subdirectory(src/app)

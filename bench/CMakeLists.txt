@@ -16,6 +16,6 @@ target_link_libraries(sticky_bench
 target_link_libraries(sticky_bench PRIVATE sticky_cloth mujoco::mujoco)
 find_package(orocos_kdl REQUIRED)  # Debian liborocos-kdl-dev: the IK suite's peer
 target_link_libraries(sticky_bench PRIVATE sticky_teleop ${orocos_kdl_LIBRARIES})
-target_link_libraries(sticky_bench PRIVATE sticky_render sticky_scenario)
+target_link_libraries(sticky_bench PRIVATE sticky_render sticky_scenario sticky_session)
 target_link_libraries(sticky_bench PRIVATE sticky_data)
 sticky_target(sticky_bench)

@@ -11,7 +11,7 @@
 
 #include "bench/bench.h"
 #include "data/data_dir.h"
-#include "scenario/run.h"
+#include "session/run.h"
 #include "scenario/scenario_file.h"
 
 
@@ -36,7 +36,7 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
     for (int seed = 0; seed < seeds; ++seed) {
       const auto def = scenario::loadScenario(f, seed);
       drawn = def.values.size();
-      const auto r = scenario::runScenario(def, {});
+      const auto r = session::runScenario(def, {});
       wall.push_back(r.wall_time_s * 1e6);
       failed += r.success ? 0 : 1;
       sim = r.sim_time_s;
@@ -69,7 +69,7 @@ std::vector<Row> runScenarioBench(const SuiteOptions& opt) {
     with_video.width = 640;
     with_video.height = 360;
     with_video.shadows = false;
-    const auto r = scenario::runScenario(scenario::loadScenario(f, 0), with_video);
+    const auto r = session::runScenario(scenario::loadScenario(f, 0), with_video);
     Row v = row;
     v.impl = "sticky+video";
     v.iterations = 1;

@@ -17,7 +17,7 @@ add_executable(sticky
   sweep_table.cpp
 )
 target_include_directories(sticky PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
-target_link_libraries(sticky PRIVATE sticky_touch sticky_touch_io sticky_touch_tuio sticky_scenario sticky_live sticky_bench sticky_mj CLI11::CLI11 sticky_version nlohmann_json::nlohmann_json sticky_data)
+target_link_libraries(sticky PRIVATE sticky_touch sticky_touch_io sticky_touch_tuio sticky_scenario sticky_session sticky_live sticky_bench sticky_mj CLI11::CLI11 sticky_version nlohmann_json::nlohmann_json sticky_data)
 sticky_target(sticky)
 set_target_properties(sticky PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

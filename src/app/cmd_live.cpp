@@ -16,10 +16,9 @@
 #include "app/input_options.h"
 #include "app/live_options.h"
 #include "app/monitor.h"
-#include "live/cloth_scene.h"
 #include "live/live_loop.h"
-#include "live/teleop_scene.h"
 #include "render/video_writer.h"
+#include "session/run.h"
 #include "touch/input_error.h"
 #include "touch/text.h"
 #include "touch/tuio/tuio_receiver.h"
@@ -115,9 +114,7 @@ int runLive(LiveOptions& o) {
 int runApp(LiveOptions& o) {
   const scenario::ScenarioDef def = loadLiveScene(o.scene, o.input.app_name);
   if (!o.input.video_path.empty()) render::checkVideoPath(o.input.video_path);
-  std::unique_ptr<live::LiveScene> scene;
-  if (o.input.app_name == "cloth") scene = std::make_unique<live::ClothScene>(def);
-  else scene = std::make_unique<live::TeleopScene>(def);
+  std::unique_ptr<session::Session> scene = session::makeSession(def);  // def.app is o.input.app_name
   if (!o.receiver.allow.empty() && !o.no_window) o.receiver.allow.push_back("127.0.0.1");
   Monitor monitor(o.input.frames_path, false, o.input.maxOutputBytes());
   touch::tuio::TuioReceiver rx(o.receiver);

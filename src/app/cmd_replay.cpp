@@ -8,11 +8,10 @@
 #include "app/input_options.h"
 #include "app/live_options.h"
 #include "app/monitor.h"
-#include "live/cloth_scene.h"
 #include "live/key_log.h"
 #include "live/replay_video.h"
-#include "live/teleop_scene.h"
 #include "render/video_writer.h"
+#include "session/run.h"
 #include "touch/input_error.h"
 #include "touch/tuio/replay.h"
 
@@ -52,9 +51,7 @@ int runReplayApp(ReplayOptions& o) {
     throw InputError(o.path, r.end_line, "time tag",
                      "the session lasts " + std::to_string(r.end_s) + " s, more than the replay budget of " +
                          std::to_string(o.max_duration_s) + " s (--max-duration)");
-  std::unique_ptr<live::LiveScene> scene;
-  if (o.input.app_name == "cloth") scene = std::make_unique<live::ClothScene>(def);
-  else scene = std::make_unique<live::TeleopScene>(def);
+  std::unique_ptr<session::Session> scene = session::makeSession(def);  // def.app is o.input.app_name
   const std::vector<live::KeyEvent> keys = live::readKeyEvents(o.path);
   Monitor monitor(o.input.frames_path, false, o.input.maxOutputBytes());
   for (const auto& f : r.frames) monitor.onFrame(f);

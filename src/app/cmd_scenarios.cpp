@@ -9,7 +9,7 @@
 #include "app/budget_options.h"
 #include "app/cli_checks.h"
 #include "app/commands.h"
-#include "scenario/run.h"
+#include "session/run.h"
 #include "scenario/scenario_file.h"
 #include "touch/input_error.h"
 #include "touch/io/output_file.h"
@@ -45,7 +45,7 @@ int runOne(RunCmd& c) {
   c.opt.progress = isatty(STDERR_FILENO) ? scenario::ProgressMode::bar : scenario::ProgressMode::lines;
   const scenario::ScenarioDef def =
       scenario::loadScenario(c.scenario, c.seed >= 0 ? std::optional<long>(c.seed) : std::nullopt, c.budgets);
-  const scenario::RunResult r = scenario::runScenario(def, c.opt);
+  const scenario::RunResult r = session::runScenario(def, c.opt);
   // The verdict goes to stdout unless stdout carries the results or the trace.
   std::FILE* verdict = c.results == "-" || c.opt.trace_path == "-" ? stderr : stdout;
   std::fprintf(verdict, "%s\n", scenario::verdictLine(r).c_str());

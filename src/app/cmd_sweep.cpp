@@ -12,7 +12,7 @@
 #include "app/sweep_files.h"
 #include "app/sweep_table.h"
 #include "scenario/progress.h"
-#include "scenario/run.h"
+#include "session/run.h"
 #include "scenario/scenario_file.h"
 #include "touch/input_error.h"
 
@@ -88,7 +88,7 @@ int runSweep(const SweepCmd& c) {
     if (was_resumed) {
       ++resumed;
     } else {
-      r = scenario::runScenario(scenario::loadScenario(f, seed, c.budgets), {});
+      r = session::runScenario(scenario::loadScenario(f, seed, c.budgets), {});
       r->sweep_id = manifest.sweep_id;
       writeResult(out, *r);
     }

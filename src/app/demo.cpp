@@ -9,7 +9,7 @@
 
 #include "app/commands.h"
 #include "data/data_dir.h"
-#include "scenario/run.h"
+#include "session/run.h"
 #include "scenario/scenario_file.h"
 
 namespace sticky::app {
@@ -27,7 +27,7 @@ int runDefaultDemo() {
               def.name.c_str(), path.c_str(), def.description.c_str(), def.time_limit_s, opt.width, opt.height,
               opt.fps, opt.video_path.c_str());
   std::fflush(stdout);
-  const scenario::RunResult r = scenario::runScenario(def, opt);
+  const scenario::RunResult r = session::runScenario(def, opt);
   std::printf("%s\n", scenario::verdictLine(r).c_str());
   std::printf("sticky demo: wrote %s (%d frames). Next: `sticky run --help`, docs/cli.md, docs/scenarios.md\n",
               opt.video_path.c_str(), r.video_frames);

@@ -12,7 +12,7 @@ namespace sticky::live {
 
 struct KeyEvent {
   double t_s = 0;      // seconds from the session's start
-  std::string action;  // LiveScene action name
+  std::string action;  // Session action name (session/session.h)
   bool down = true;
 };
 

@@ -104,7 +104,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
   std::unique_ptr<render::OffscreenContext> gl;
   std::unique_ptr<render::SceneRenderer> renderer;
   std::unique_ptr<render::VideoWriter> video;
-  mjModel* drawn_model = nullptr;
+  const mjModel* drawn_model = nullptr;
   std::vector<std::uint8_t> rgb;
   if (draw) {
     gl = std::make_unique<render::OffscreenContext>(64, 64);

@@ -11,12 +11,12 @@
 
 namespace sticky::live {
 
-ReplayVideoResult replayScene(LiveScene& scene, const touch::tuio::ReplayResult& rec,
+ReplayVideoResult replayScene(session::Session& scene, const touch::tuio::ReplayResult& rec,
                               const std::vector<KeyEvent>& keys, const ReplayVideoSettings& s) {
   std::unique_ptr<render::OffscreenContext> gl;
   std::unique_ptr<render::SceneRenderer> renderer;
   std::unique_ptr<render::VideoWriter> video;
-  mjModel* drawn_model = nullptr;
+  const mjModel* drawn_model = nullptr;
   std::vector<std::uint8_t> rgb;
   render::RendererSettings rs;
   rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;

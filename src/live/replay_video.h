@@ -1,4 +1,4 @@
-// Replays a recorded session headless through a live scene at its fixed rate:
+// Replays a recorded session headless through a session (session/session.h) at its fixed rate:
 // before the step at time t, every hot-key and touch frame up to t (keys first on a
 // tie), and a video frame whenever one is due. Deterministic: no clock, no threads.
 #pragma once
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "live/key_log.h"
-#include "live/live_scene.h"
+#include "session/session.h"
 #include "touch/tuio/replay.h"
 
 namespace sticky::live {
@@ -26,7 +26,7 @@ struct ReplayVideoResult {
 };
 
 // Runs until the recording's end. Throws std::runtime_error if the video cannot start.
-ReplayVideoResult replayScene(LiveScene& scene, const touch::tuio::ReplayResult& rec,
+ReplayVideoResult replayScene(session::Session& scene, const touch::tuio::ReplayResult& rec,
                               const std::vector<KeyEvent>& keys, const ReplayVideoSettings& s);
 
 }  // namespace sticky::live

@@ -1,20 +1,18 @@
-# Scenarios: files, the scripted operator, running a task and judging it.
+# Scenarios: files, the scripted and watching operators, the towel, judging a task
+# (the runner that drives a scenario is session/run.h).
 add_library(sticky_scenario STATIC
   app_setup.cpp
   cloth_measures.cpp
-  cloth_run.cpp
   criteria_eval.cpp
   expression.cpp
   measure_registry.cpp
   observer.cpp
   render_scene.cpp
   results.cpp
-  run.cpp
   scenario_file.cpp
   scene_export.cpp
   scene_overlay.cpp
   scripted_operator.cpp
-  teleop_run.cpp
   text_output.cpp
   trace_header.cpp
   towel.cpp

@@ -19,7 +19,7 @@ render::VideoSettings videoSettings(const RunOptions& opt) {
 }
 }  // namespace
 
-VideoOut::VideoOut(mjModel* m, const RunOptions& opt, const render::CameraDef& camera)
+VideoOut::VideoOut(const mjModel* m, const RunOptions& opt, const render::CameraDef& camera)
     : gl_(64, 64),
       renderer_(m, rendererSettings(opt)),
       writer_(opt.video_path, videoSettings(opt)),

@@ -1,6 +1,6 @@
 // A run's offscreen video: an OSMesa context, MuJoCo's renderer over the run's model,
 // an FFmpeg writer, and the video clock (one frame every 1/fps simulated seconds,
-// the first at t = 0). Shared by the cloth and teleop runners.
+// the first at t = 0). Used by the scenario runner (session/run.h).
 #pragma once
 
 #include <cstdint>
@@ -18,10 +18,9 @@ namespace sticky::scenario {
 
 class VideoOut {
  public:
-  // Starts the video opt.video_path of `m` seen from `camera`. The renderer raises
-  // m's offscreen buffer size (a visual field no physics reads). Throws
-  // std::runtime_error if the GL context or FFmpeg cannot start.
-  VideoOut(mjModel* m, const RunOptions& opt, const render::CameraDef& camera);
+  // Starts the video opt.video_path of `m` (never written; must outlive this) seen
+  // from `camera`. Throws std::runtime_error if the GL context or FFmpeg cannot start.
+  VideoOut(const mjModel* m, const RunOptions& opt, const render::CameraDef& camera);
   // True when a frame is due at simulated time t_s.
   bool due(double t_s) const { return t_s >= next_t_s_ - 1e-9; }
   // Renders state d with the overlay, encodes it and advances the clock.

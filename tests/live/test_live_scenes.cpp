@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <fstream>
 
-#include "live/cloth_scene.h"
 #include "live/key_log.h"
 #include "live/replay_video.h"
-#include "live/teleop_scene.h"
 #include "scenario/scenario_file.h"
+#include "session/cloth_session.h"
+#include "session/teleop_session.h"
 #include "touch/tuio/oscdump_format.h"
 
 using namespace sticky;
@@ -33,7 +33,7 @@ touch::TouchFrame oneTouch(double t, double u, double v, std::int64_t uid = 1) {
 }  // namespace
 
 TEST_CASE("cloth scene: mode, lift, stick-to-top, finger size, region, tear threshold and reset keys", "[live]") {
-  live::ClothScene s(clothDef());
+  session::ClothSession s(clothDef());
   for (const char* a : {"mode_create", "mode_manipulate", "mode_pin", "mode_delete_pin", "lift", "stick_to_top",
                         "finger_up", "finger_down", "region_left", "region_right", "region_up", "region_down",
                         "region_grow", "region_shrink", "tear_up", "tear_down", "reset"}) {
@@ -98,7 +98,7 @@ TEST_CASE("cloth scene: mode, lift, stick-to-top, finger size, region, tear thre
 }
 
 TEST_CASE("cloth scene: v puts the touch plane on the camera's view plane; camera keys turn it; arrows pan", "[live][touch_plane]") {
-  live::ClothScene s(clothDef());  // translate.yaml: camera az 90, el -60, lookat (0.05, 0, 0)
+  session::ClothSession s(clothDef());  // translate.yaml: camera az 90, el -60, lookat (0.05, 0, 0)
   const auto line = [&](const char* name) {
     for (const auto& l : s.status())
       if (l.first == name) return l.second;
@@ -170,7 +170,7 @@ TEST_CASE("cloth scene: v puts the touch plane on the camera's view plane; camer
 }
 
 TEST_CASE("cloth scene of the slope scenario starts on the camera plane, in the ramp's surface", "[live][touch_plane]") {
-  live::ClothScene s(scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/cloth/slope.yaml"));
+  session::ClothSession s(scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/cloth/slope.yaml"));
   CHECK(s.cameraPlane());
   const touch::Axis3 n = touch::regionNormal(s.app().region());
   CHECK(n[0] == Approx(-0.5).margin(1e-12));
@@ -179,7 +179,7 @@ TEST_CASE("cloth scene of the slope scenario starts on the camera plane, in the 
 }
 
 TEST_CASE("teleop scene: pause stops time, region height keys move it within limits, re-register, reset", "[live]") {
-  live::TeleopScene s(teleopDef());
+  session::TeleopSession s(teleopDef());
   CHECK(s.dt() == Approx(0.02));
   s.step();
   const double t1 = s.time();
@@ -211,7 +211,7 @@ TEST_CASE("teleop scene: pause stops time, region height keys move it within lim
 }
 
 TEST_CASE("teleop scene of a towel scenario: the towel is drawn, settles under gravity, and reset lays it afresh", "[live]") {
-  live::TeleopScene s(scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/teleop/fold_towel.yaml"));
+  session::TeleopSession s(scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/teleop/fold_towel.yaml"));
   REQUIRE(s.towel() != nullptr);
   const std::vector<float> x0 = s.towel()->world().state.x;
   CHECK(s.overlay().meshes.size() == 1);  // the towel, as in `sticky run` videos
@@ -261,11 +261,11 @@ TEST_CASE("headless replay of frames and hot-keys is deterministic", "[live]") {
   rec.end_s = 1.5;
   std::vector<live::KeyEvent> keys;
   keys.push_back({0.1, "stick_to_top", true});
-  live::ClothScene a(clothDef()), b(clothDef());
+  session::ClothSession a(clothDef()), b(clothDef());
   const auto ra = live::replayScene(a, rec, keys, {});
   const auto rb = live::replayScene(b, rec, keys, {});
   CHECK(ra.steps == rb.steps);
   CHECK(ra.steps == 90);
   CHECK(a.app().positions() == b.app().positions());
-  CHECK(a.app().positions() != live::ClothScene(clothDef()).app().positions());
+  CHECK(a.app().positions() != session::ClothSession(clothDef()).app().positions());
 }

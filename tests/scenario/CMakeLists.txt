@@ -1,6 +1,6 @@
 sticky_add_test(test_scenario
   SOURCES test_scenario_files.cpp test_operator.cpp test_watching.cpp test_scenario_runs.cpp test_hostile_scenarios.cpp test_measure_registry.cpp
-  LIBS sticky_scenario sticky_teleop sticky_touch_io nlohmann_json::nlohmann_json mujoco::mujoco)
+  LIBS sticky_session sticky_scenario sticky_teleop sticky_touch_io nlohmann_json::nlohmann_json mujoco::mujoco)
 # The towel's two-way frictional contact with MuJoCo (issue 13), on small MJCF scenes.
 sticky_add_test(test_towel
   SOURCES test_towel_contact.cpp

@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "scenario/measure_registry.h"
-#include "scenario/run.h"
+#include "session/run.h"
 #include "scenario/scenario_file.h"
 #include "test_files.h"
 
 using namespace sticky::scenario;
+using sticky::session::runScenario;
 
 namespace {
 

@@ -15,13 +15,14 @@
 #include <nlohmann/json.hpp>
 #include <mujoco/mujoco.h>
 
-#include "scenario/run.h"
+#include "session/run.h"
 #include "scenario/trace_header.h"
 #include "scenario/verdict_overlay.h"
 #include "scenario/scenario_file.h"
 #include "test_files.h"
 
 using namespace sticky::scenario;
+using sticky::session::runScenario;
 
 namespace {
 const std::string kDir = std::string(STICKY_SOURCE_DIR) + "/scenarios/";
@@ -215,10 +216,10 @@ TEST_CASE("runs: a cloth video draws the scripted operator's touches as dots, as
   CHECK(n14 >= 8);
   CHECK(n14 < 100);       // dots, not a changed picture
   CHECK(x14 < x8 - 30);   // travelling +y (to the left, seen from -x) with the touches
-  // The status block is the live window's and replay's (clothStatus), under the
-  // scenario's name: 13 lines of white names at the top left (scenario, t, mode, lift /
+  // The status block is the live window's and replay's (the cloth session's), under the
+  // scenario's name: 14 lines of white names at the top left (scenario, t, mode, lift /
   // top only, finger radius, tear threshold, create, contact, tearing, repulsion,
-  // touch plane, touches / fingers, cloths / pins). Counted as bands of rows with text pixels in the names'
+  // touch plane, touches / fingers, cloths / pins, camera). Counted as bands of rows with text pixels in the names'
   // column (light gray, every channel about 180; the translucent box over the floor is
   // at most about 157), gaps of up to 3 rows (an i's dot) bridged. The run's old block
   // had 3.
@@ -234,7 +235,7 @@ TEST_CASE("runs: a cloth video draws the scripted operator's touches as dots, as
       if (bright && gap > 3) ++bands;
       gap = bright ? 0 : gap + 1;
     }
-    CHECK(bands == 13);
+    CHECK(bands == 14);
   }
   std::remove(yaml.c_str());
   std::remove(o.video_path.c_str());

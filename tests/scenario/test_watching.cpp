@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenario/app_setup.h"
-#include "scenario/run.h"
+#include "session/run.h"
 #include "scenario/observer.h"
 #include "scenario/scenario_file.h"
 #include "scenario/watching_operator.h"
@@ -22,6 +22,7 @@
 
 using namespace sticky;
 using namespace sticky::scenario;
+using sticky::session::runScenario;
 
 namespace {
 // Writes text to this process's file `stem` and returns its path.

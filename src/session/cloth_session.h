@@ -1,5 +1,5 @@
-// The cloth application as a live scene: a ClothApp built from a scenario's scene,
-// drawn over the floor-and-shapes MJCF of the scenario videos, with the hot-keys of
+// The cloth application as a session: a ClothApp built from a scenario's scene,
+// drawn over the floor-and-shapes MJCF (scenario/render_scene.h), with the hot-keys of
 // thesis chapter 2 (modes, lift, stick to top, finger size, capture region, tear
 // threshold, reset), those of its ch. 4 features, and camera keys: with the touch
 // plane that follows the camera on (key v, or the scene's touch_plane: camera) the
@@ -10,15 +10,16 @@
 #include <memory>
 
 #include "cloth/cloth_app.h"
-#include "live/live_scene.h"
-#include "scenario/scenario_def.h"
 #include "mj/mj.h"
+#include "scenario/cloth_measures.h"
+#include "scenario/scenario_def.h"
+#include "session/session.h"
 
-namespace sticky::live {
+namespace sticky::session {
 
-class ClothScene : public LiveScene {
+class ClothSession : public Session {
  public:
-  explicit ClothScene(const scenario::ScenarioDef& def);
+  explicit ClothSession(const scenario::ScenarioDef& def);
 
   double dt() const override { return app_->settings().step.frame_dt_s; }
   double time() const override { return app_->time(); }
@@ -26,12 +27,17 @@ class ClothScene : public LiveScene {
   void step() override;
   bool apply(const std::string& action, bool down) override;
   const std::vector<KeyBinding>& keys() const override { return keys_; }
-  mjModel* model() override { return model_.get(); }
+  bool command(const std::string& command, bool on) override;
+  const mjModel* model() override { return model_.get(); }
   const mjData* data() override { return data_.get(); }
   render::Overlay overlay() override;
-  std::vector<std::pair<std::string, std::string>> status() const override;
+  scenario::StatusLines status() const override;
   touch::Region region() const override { return app_->region(); }
   render::CameraDef camera() const override { return camera_; }
+  double measure(const scenario::Criterion& c) override;
+  std::string traceHeader() const override;
+  std::string traceBeforeStep(double t) override;
+  void saveScene(const std::string& path) const override;  // the backdrop: the cloth is not MuJoCo's
   bool cameraPlane() const { return camera_plane_; }
 
   const cloth::ClothApp& app() const { return *app_; }
@@ -42,6 +48,7 @@ class ClothScene : public LiveScene {
   // plane it had before (off).
   void syncPlane();
   void restoreLevelRegion();  // level_region_, at the current half sizes
+  void countCreation();       // counters_.creations_rejected: a refused creation since the last call
 
   scenario::ScenarioDef def_;
   std::unique_ptr<cloth::ClothApp> app_;
@@ -55,6 +62,9 @@ class ClothScene : public LiveScene {
   render::CameraDef camera_;    // as the camera keys left it (the scenario's at the start)
   bool camera_plane_ = false;   // the touch plane follows the camera
   touch::Region level_region_;  // the region before the plane followed the camera
+  scenario::ClothBaseline base_;      // the scene at the start (reset: the new start)
+  scenario::ClothCounters counters_;  // refused creations and edits so far
+  cloth::StrokeRect last_creation_;   // as countCreation last saw it
 };
 
-}  // namespace sticky::live
+}  // namespace sticky::session

@@ -1,16 +1,22 @@
-#include "live/cloth_scene.h"
+#include "session/cloth_session.h"
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <stdexcept>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 
+#include "cloth/measures.h"
 #include "scenario/app_setup.h"
 #include "scenario/render_scene.h"
+#include "scenario/scene_export.h"
 #include "scenario/scene_overlay.h"
+#include "scenario/trace_header.h"
 
-namespace sticky::live {
+namespace sticky::session {
 
 namespace {
 
@@ -24,8 +30,10 @@ constexpr double kCameraZoom = 1.1;     // Insert / PageUp scale its distance by
 
 }  // namespace
 
-ClothScene::ClothScene(const scenario::ScenarioDef& def)
+ClothSession::ClothSession(const scenario::ScenarioDef& def)
     : def_(def), app_(scenario::makeClothApp(def)), camera_(def.camera), camera_plane_(def.scene.touch_plane == "camera") {
+  base_ = scenario::clothBaseline(app_->world());
+  last_creation_ = app_->lastCreation();
   level_region_ = app_->region();
   level_region_.axis_u = {1, 0, 0};
   level_region_.axis_v = {0, 1, 0};
@@ -33,64 +41,86 @@ ClothScene::ClothScene(const scenario::ScenarioDef& def)
   data_.reset(mj_makeData(model_.get()));
   mj_forward(model_.get(), data_.get());
   finger_radius_ = app_->settings().finger_radius_m;
-  auto add = [&](int key, const char* label, const char* action, const char* help, bool hold = false) {
-    KeyBinding b;
-    b.key = key, b.label = label, b.action = action, b.help = help, b.hold = hold;
-    keys_.push_back(b);
+  keys_ = {
+      {GLFW_KEY_C, "c", "mode_create", "mode: create (draw a closed stroke)"},
+      {GLFW_KEY_M, "m", "mode_manipulate", "mode: manipulate (sticky fingers)"},
+      {GLFW_KEY_P, "p", "mode_pin", "mode: pin (tap to pin)"},
+      {GLFW_KEY_D, "d", "mode_delete_pin", "mode: delete pin (tap a pin)"},
+      {GLFW_KEY_SPACE, "Space", "lift", "hold: lift hot-key (pad y lifts)", true},
+      {GLFW_KEY_T, "t", "stick_to_top", "toggle stick to top only"},
+      {GLFW_KEY_K, "k", "mode_cut", "mode: cut (swipe across the cloth)"},
+      {GLFW_KEY_J, "j", "mode_stitch", "mode: stitch (swipe along two edges)"},
+      {GLFW_KEY_N, "n", "mode_smooth", "mode: smooth (non-sticky fingers)"},
+      {GLFW_KEY_O, "o", "create_outline", "toggle creation: rectangle / any closed outline (CGAL mesh)"},
+      {GLFW_KEY_E, "e", "contact_ellipse", "toggle sticking by the touch's contact ellipse (2Dblb)"},
+      {GLFW_KEY_Y, "y", "repulsion", "toggle particle-particle repulsion (cloths rest on each other, ch. 4)"},
+      {GLFW_KEY_A, "a", "tear_split", "toggle tearing: remove constraints / split particles (keeps area)"},
+      {GLFW_KEY_EQUAL, "=", "finger_up", "finger size up"},
+      {GLFW_KEY_MINUS, "-", "finger_down", "finger size down"},
+      {GLFW_KEY_LEFT, "Left", "region_left", "capture region left"},
+      {GLFW_KEY_RIGHT, "Right", "region_right", "capture region right"},
+      {GLFW_KEY_UP, "Up", "region_up", "capture region away"},
+      {GLFW_KEY_DOWN, "Down", "region_down", "capture region nearer"},
+      {GLFW_KEY_RIGHT_BRACKET, "]", "region_grow", "capture region larger"},
+      {GLFW_KEY_LEFT_BRACKET, "[", "region_shrink", "capture region smaller"},
+      {GLFW_KEY_V, "v", "touch_plane", "toggle the touch plane: floor / the camera's view plane (ch. 4)"},
+      {GLFW_KEY_DELETE, "Delete", "camera_left", "camera azimuth -5 deg (turns a camera touch plane)"},
+      {GLFW_KEY_PAGE_DOWN, "PageDown", "camera_right", "camera azimuth +5 deg"},
+      {GLFW_KEY_HOME, "Home", "camera_up", "camera elevation -5 deg (look down more)"},
+      {GLFW_KEY_END, "End", "camera_down", "camera elevation +5 deg"},
+      {GLFW_KEY_INSERT, "Insert", "camera_in", "camera nearer"},
+      {GLFW_KEY_PAGE_UP, "PageUp", "camera_out", "camera farther"},
+      {GLFW_KEY_PERIOD, ".", "tear_up", "tear threshold up"},
+      {GLFW_KEY_COMMA, ",", "tear_down", "tear threshold down"},
+      {GLFW_KEY_R, "r", "reset", "reset the scene"},
   };
-  add(GLFW_KEY_C, "c", "mode_create", "mode: create (draw a closed stroke)");
-  add(GLFW_KEY_M, "m", "mode_manipulate", "mode: manipulate (sticky fingers)");
-  add(GLFW_KEY_P, "p", "mode_pin", "mode: pin (tap to pin)");
-  add(GLFW_KEY_D, "d", "mode_delete_pin", "mode: delete pin (tap a pin)");
-  add(GLFW_KEY_SPACE, "Space", "lift", "hold: lift hot-key (pad y lifts)", true);
-  add(GLFW_KEY_T, "t", "stick_to_top", "toggle stick to top only");
-  add(GLFW_KEY_K, "k", "mode_cut", "mode: cut (swipe across the cloth)");
-  add(GLFW_KEY_J, "j", "mode_stitch", "mode: stitch (swipe along two edges)");
-  add(GLFW_KEY_N, "n", "mode_smooth", "mode: smooth (non-sticky fingers)");
-  add(GLFW_KEY_O, "o", "create_outline", "toggle creation: rectangle / any closed outline (CGAL mesh)");
-  add(GLFW_KEY_E, "e", "contact_ellipse", "toggle sticking by the touch's contact ellipse (2Dblb)");
-  add(GLFW_KEY_Y, "y", "repulsion", "toggle particle-particle repulsion (cloths rest on each other, ch. 4)");
-  add(GLFW_KEY_A, "a", "tear_split", "toggle tearing: remove constraints / split particles (keeps area)");
-  add(GLFW_KEY_EQUAL, "=", "finger_up", "finger size up");
-  add(GLFW_KEY_MINUS, "-", "finger_down", "finger size down");
-  add(GLFW_KEY_LEFT, "Left", "region_left", "capture region left");
-  add(GLFW_KEY_RIGHT, "Right", "region_right", "capture region right");
-  add(GLFW_KEY_UP, "Up", "region_up", "capture region away");
-  add(GLFW_KEY_DOWN, "Down", "region_down", "capture region nearer");
-  add(GLFW_KEY_RIGHT_BRACKET, "]", "region_grow", "capture region larger");
-  add(GLFW_KEY_LEFT_BRACKET, "[", "region_shrink", "capture region smaller");
-  add(GLFW_KEY_V, "v", "touch_plane", "toggle the touch plane: floor / the camera's view plane (ch. 4)");
-  add(GLFW_KEY_DELETE, "Delete", "camera_left", "camera azimuth -5 deg (turns a camera touch plane)");
-  add(GLFW_KEY_PAGE_DOWN, "PageDown", "camera_right", "camera azimuth +5 deg");
-  add(GLFW_KEY_HOME, "Home", "camera_up", "camera elevation -5 deg (look down more)");
-  add(GLFW_KEY_END, "End", "camera_down", "camera elevation +5 deg");
-  add(GLFW_KEY_INSERT, "Insert", "camera_in", "camera nearer");
-  add(GLFW_KEY_PAGE_UP, "PageUp", "camera_out", "camera farther");
-  add(GLFW_KEY_PERIOD, ".", "tear_up", "tear threshold up");
-  add(GLFW_KEY_COMMA, ",", "tear_down", "tear threshold down");
-  add(GLFW_KEY_R, "r", "reset", "reset the scene");
 }
 
-void ClothScene::syncPlane() {
+void ClothSession::syncPlane() {
   if (camera_plane_) app_->setRegion(scenario::cameraTouchRegion(app_->region(), camera_));
   else if (!touch::isLevel(app_->region())) restoreLevelRegion();
 }
 
-void ClothScene::restoreLevelRegion() {
+void ClothSession::restoreLevelRegion() {
   touch::Region r = level_region_;
   r.half_x = app_->region().half_x;  // keeps a resize made meanwhile
   r.half_y = app_->region().half_y;
   app_->setRegion(r);
 }
 
-void ClothScene::ingest(const touch::TouchFrame& f) {
-  app_->ingest(f);
-  latest_ = f;
+void ClothSession::countCreation() {
+  const cloth::StrokeRect& lc = app_->lastCreation();
+  if (lc.reason != last_creation_.reason || lc.u_min != last_creation_.u_min || lc.ok != last_creation_.ok) {
+    if (!lc.ok && !lc.reason.empty()) ++counters_.creations_rejected;
+    last_creation_ = lc;
+  }
+  counters_.edits_refused = app_->editsRefused();
 }
 
-void ClothScene::step() { app_->step(); }
+void ClothSession::ingest(const touch::TouchFrame& f) {
+  app_->ingest(f);
+  latest_ = f;
+  countCreation();
+}
 
-bool ClothScene::apply(const std::string& a, bool down) {
+void ClothSession::step() {
+  app_->step();
+  countCreation();
+}
+
+bool ClothSession::command(const std::string& c, bool on) {
+  if (c.rfind("mode:", 0) == 0) {
+    const auto mode = cloth::clothModeFromName(c.substr(5));
+    if (mode) app_->setMode(*mode);
+    return mode.has_value();
+  }
+  if (c == "hotkey:lift") app_->setLiftHotkey(lift_ = on);
+  else if (c == "hotkey:stick_to_top") app_->setStickToTopOnly(top_only_ = on);
+  else return false;
+  return true;
+}
+
+bool ClothSession::apply(const std::string& a, bool down) {
   if (a == "lift") {
     lift_ = down;
     app_->setLiftHotkey(down);
@@ -163,18 +193,21 @@ bool ClothScene::apply(const std::string& a, bool down) {
     app_->setCreateOutline(outline);
     syncPlane();  // the scenario's region, put on the camera's plane if that is on
     app_->scaleTearRatios(tear_scale);  // the new app's constraints take the scale too
+    base_ = scenario::clothBaseline(app_->world());
+    counters_ = {};
+    last_creation_ = app_->lastCreation();
   } else {
     return false;
   }
   return true;
 }
 
-render::Overlay ClothScene::overlay() {
+render::Overlay ClothSession::overlay() {
   scenario::visibleTrianglesByCloth(*app_, tris_);
   return scenario::clothOverlay(*app_, tris_, latest_);
 }
 
-std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
+scenario::StatusLines ClothSession::status() const {
   auto s = scenario::clothStatus(*app_, latest_);
   for (auto& [name, value] : s)
     if (name == "touch plane" && camera_plane_) value = "camera (" + value + ")";
@@ -185,4 +218,32 @@ std::vector<std::pair<std::string, std::string>> ClothScene::status() const {
   return s;
 }
 
-}  // namespace sticky::live
+double ClothSession::measure(const scenario::Criterion& c) {
+  if (c.measure == "finite") return cloth::allFinite(app_->world().state) ? 1.0 : 0.0;
+  return scenario::clothMeasure(c, app_->world(), base_, counters_);
+}
+
+std::string ClothSession::traceHeader() const { return scenario::traceHeader(def_, nullptr); }
+
+std::string ClothSession::traceBeforeStep(double t) {
+  nlohmann::ordered_json j;
+  j["t"] = t;
+  for (const scenario::Criterion& c : def_.criteria) {
+    const double v = measure(c);
+    j[c.name] = v == v ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  }
+  j["fingers"] = app_->fingers().size();
+  return j.dump();
+}
+
+void ClothSession::saveScene(const std::string& path) const {
+  std::ofstream out(path);
+  out << "<!-- sticky: the backdrop of cloth scenario " << def_.name
+      << " (floor, shapes, lights). The cloth is sticky's own Verlet cloth, not a MuJoCo body: it is not"
+         " in this file. -->\n"
+      << scenario::withCamera(scenario::clothRenderXml(def_.scene), def_.camera);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  std::fprintf(stderr, "sticky: %s holds the backdrop only: the cloth is sticky's own, not MuJoCo's\n", path.c_str());
+}
+
+}  // namespace sticky::session
