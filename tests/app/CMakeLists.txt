@@ -23,3 +23,9 @@ set_tests_properties("cli: a moved install runs on its own data" PROPERTIES LABE
 # bench --json (one array), --jsonl, --csv at full precision, '-' for stdout.
 add_test(NAME "cli: bench output formats" COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_formats.sh $<TARGET_FILE:sticky>)
 set_tests_properties("cli: bench output formats" PROPERTIES LABELS cli TIMEOUT 300)
+
+# The layering of docs/architecture.md ("What may include what") holds for every
+# #include "folder/..." in src/ and bench/.
+add_test(NAME "docs: the layers in architecture.md hold"
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers ${PROJECT_SOURCE_DIR})
+set_tests_properties("docs: the layers in architecture.md hold" PROPERTIES LABELS docs TIMEOUT 60)
