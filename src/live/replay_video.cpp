@@ -3,37 +3,23 @@
 #include <cmath>
 #include <memory>
 
-#include "live/live_loop.h"
-#include "render/offscreen_context.h"
-#include "render/scene_renderer.h"
-#include "render/video_writer.h"
+#include "render/offscreen_video.h"
 #include "scenario/scene_overlay.h"
 
 namespace sticky::live {
 
 ReplayVideoResult replayScene(session::Session& scene, const touch::tuio::ReplayResult& rec,
                               const std::vector<KeyEvent>& keys, const ReplayVideoSettings& s) {
-  std::unique_ptr<render::OffscreenContext> gl;
-  std::unique_ptr<render::SceneRenderer> renderer;
-  std::unique_ptr<render::VideoWriter> video;
-  const mjModel* drawn_model = nullptr;
-  std::vector<std::uint8_t> rgb;
-  render::RendererSettings rs;
-  rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;
+  std::unique_ptr<render::OffscreenVideo> video;
   if (!s.video_path.empty()) {
-    gl = std::make_unique<render::OffscreenContext>(64, 64);
-    drawn_model = scene.model();
-    renderer = std::make_unique<render::SceneRenderer>(drawn_model, rs);
-    renderer->setCamera(scene.camera());
-    render::VideoSettings vs;
-    vs.width = s.width, vs.height = s.height, vs.fps = s.fps;
-    video = std::make_unique<render::VideoWriter>(s.video_path, vs);
+    render::RendererSettings rs;
+    rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;
+    video = std::make_unique<render::OffscreenVideo>(s.video_path, scene.model(), rs, s.fps, scene.camera());
   }
   ReplayVideoResult out;
   const double dt = scene.dt();
   const long n = static_cast<long>(std::ceil(rec.end_s / dt - 1e-9));
   size_t next_frame = 0, next_key = 0;
-  double next_video = 0;
   for (long k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) * dt;
     for (;;) {
@@ -48,30 +34,19 @@ ReplayVideoResult replayScene(session::Session& scene, const touch::tuio::Replay
         break;
       }
     }
-    if (video && t >= next_video - 1e-9) {
-      if (scene.model() != drawn_model) {
-        drawn_model = scene.model();
-        renderer.reset();
-        renderer = std::make_unique<render::SceneRenderer>(drawn_model, rs);
-        renderer->setCamera(scene.camera());
-      }
+    if (video && video->due(t)) {
+      video->setModel(scene.model());  // a reset may have made a new one
+      video->setCamera(scene.camera());  // camera keys may have moved it
       render::Overlay ov = scene.overlay();
       scenario::setOverlayText(ov, scene.status());
-      renderer->setCamera(scene.camera());  // camera keys may have moved it
-      renderer->render(scene.data(), ov);
-      renderer->readRgb(rgb);
-      video->write(rgb.data());
-      next_video += 1.0 / s.fps;
+      video->frame(scene.data(), ov);
     }
     if (k == n) break;
     scene.step();
     ++out.steps;
   }
   out.sim_s = scene.time();
-  if (video) {
-    video->close();
-    out.video_frames = video->frames();
-  }
+  if (video) out.video_frames = video->close();
   return out;
 }
 

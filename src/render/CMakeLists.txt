@@ -2,6 +2,7 @@
 # (touches, regions, targets, two-sided meshes, text), and an FFmpeg video writer.
 add_library(sticky_render STATIC
   offscreen_context.cpp
+  offscreen_video.cpp
   scene_renderer.cpp
   video_writer.cpp
 )

@@ -18,7 +18,6 @@ add_library(sticky_scenario STATIC
   towel.cpp
   towel_contact.cpp
   verdict_overlay.cpp
-  video_out.cpp
   watching_operator.cpp
 )
 target_include_directories(sticky_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src)

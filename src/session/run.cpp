@@ -10,8 +10,8 @@
 #include "scenario/scripted_operator.h"
 #include "scenario/text_output.h"
 #include "scenario/verdict_overlay.h"
-#include "scenario/video_out.h"
 #include "scenario/watching_operator.h"
+#include "render/offscreen_video.h"
 #include "session/cloth_session.h"
 #include "session/teleop_session.h"
 #include "touch/io/output_file.h"
@@ -92,8 +92,12 @@ RunResult runScenario(const ScenarioDef& def, const RunOptions& opt, Session& se
 
   CriteriaEval eval(def.criteria);
   const MeasureFn measure = [&](const Criterion& c) { return session.measure(c); };
-  std::unique_ptr<VideoOut> video;
-  if (!opt.video_path.empty()) video = std::make_unique<VideoOut>(session.model(), opt, session.camera());
+  std::unique_ptr<render::OffscreenVideo> video;
+  if (!opt.video_path.empty()) {
+    render::RendererSettings rs;
+    rs.width = opt.width, rs.height = opt.height, rs.shadows = opt.shadows;
+    video = std::make_unique<render::OffscreenVideo>(opt.video_path, session.model(), rs, opt.fps, session.camera());
+  }
   const auto overlayNow = [&] {  // what the video shows: the session's overlay and status, the name
     render::Overlay ov = session.overlay();
     setOverlayText(ov, session.status());
