@@ -29,3 +29,8 @@ set_tests_properties("cli: bench output formats" PROPERTIES LABELS cli TIMEOUT 3
 add_test(NAME "docs: the layers in architecture.md hold"
          COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers ${PROJECT_SOURCE_DIR})
 set_tests_properties("docs: the layers in architecture.md hold" PROPERTIES LABELS docs TIMEOUT 60)
+
+# sticky --version names the source tree's commit (the stamp is refreshed per build).
+add_test(NAME "cli: --version names the source tree's commit"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_version.sh $<TARGET_FILE:sticky> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: --version names the source tree's commit" PROPERTIES LABELS cli TIMEOUT 30)
