@@ -1,6 +1,7 @@
 # Rendering: an OSMesa offscreen GL context, MuJoCo's renderer with our overlay
 # (touches, regions, targets, two-sided meshes, text), and an FFmpeg video writer.
 add_library(sticky_render STATIC
+  mkv_frames.cpp
   offscreen_context.cpp
   scene_renderer.cpp
   video_writer.cpp

@@ -19,6 +19,10 @@ struct VideoSettings {
   int fps = 30;
   int crf = 20;                       // x264 quality (lower is better, 18..28 sensible)
   std::string preset = "veryfast";    // x264 speed/size trade-off
+  // Frames carry their own times (writeAt): a variable-frame-rate video whose frames
+  // show at those times (piped to ffmpeg as Matroska, mkv_frames.h; `fps` unused).
+  // Otherwise frame k shows at k / fps (write).
+  bool timestamped = false;
 };
 
 // Checks before anything runs that a video can be written at `path` (its folder
@@ -37,6 +41,9 @@ class VideoWriter {
   // One frame, top row first, width·height·3 bytes. Throws std::runtime_error
   // (with ffmpeg's exit status) if ffmpeg has stopped reading.
   void write(const std::uint8_t* rgb);
+  // One frame shown from t_s (seconds from the video's start, rounded to 1 ms; a
+  // time not after the previous frame's is moved 1 ms after it). Timestamped only.
+  void writeAt(const std::uint8_t* rgb, double t_s);
   // Finishes the file; throws std::runtime_error if ffmpeg failed.
   void close();
   int frames() const { return frames_; }
@@ -44,12 +51,14 @@ class VideoWriter {
  private:
   // Waits for ffmpeg; returns its status as text ("" when it exited 0).
   std::string reap();
+  void writeBytes(const std::uint8_t* p, size_t n);
 
   int fd_ = -1;     // the write end of ffmpeg's stdin
   pid_t pid_ = -1;  // ffmpeg
   std::string path_;
   VideoSettings settings_;
   int frames_ = 0;
+  long long last_ms_ = -1;  // writeAt: the previous frame's time
 };
 
 }  // namespace sticky::render
