@@ -39,6 +39,8 @@ struct LiveOptions {
   touch::tuio::ReceiverSettings receiver;
   std::string allow_csv;
   double duration_s = 0;  // 0 = until interrupted
+  double min_fps = 20;    // the window steps its quality down below this drawing rate
+  std::string screenshot_dir = ".";
 };
 
 int runApp(LiveOptions& o);
@@ -135,6 +137,8 @@ int runApp(LiveOptions& o) {
   ls.stats_path = o.stats_path;
   ls.info_path = o.info_path;
   ls.tilt = o.input.tuio.tilt;
+  ls.min_fps = o.min_fps;
+  ls.screenshot_dir = o.screenshot_dir;
   const live::LoopStats st = live::runLiveLoop(
       *scene, rx, ls, [&](const touch::TouchFrame& f) { monitor.onFrame(f); monitor.flush(); }, g_interrupted);
   rx.stop();
@@ -155,6 +159,14 @@ Runner addLive(CLI::App& app) {
       ->check(outputFileCheck(false));
   app.add_option("--info", o->info_path, "write the window size and the pad corners' pixels to FILE.json")
       ->check(outputFileCheck(false));
+  app.add_option("--min-fps", o->min_fps,
+                 "step the window's quality down (shadows off, then half size) while it draws slower than this; "
+                 "0: never")
+      ->check(CLI::Range(0.0, 10000.0))
+      ->capture_default_str();
+  app.add_option("--screenshot-dir", o->screenshot_dir, "folder for the window's Ctrl+P screenshots (PNG)")
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
   app.add_option("--bind", o->receiver.bind_address,
                  "IPv4 address to listen on (0.0.0.0: every interface; then use --allow)")
       ->capture_default_str();

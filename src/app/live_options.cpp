@@ -14,7 +14,7 @@ void addSceneOptions(CLI::App& app, SceneOptions& o) {
                  "or scenarios/teleop/gather_push_book.yaml)")
       ->check(CLI::ExistingFile);
   app.add_option("--size", o.size, "window and video size WxH")->check(frameSizeCheck())->capture_default_str();
-  app.add_option("--fps", o.fps, "video frames per second")->check(CLI::Range(1, 240))->capture_default_str();
+  app.add_option("--fps", o.fps, "video frames per second (live: the highest rate; frames are written as shown, each at its time)")->check(CLI::Range(1, 240))->capture_default_str();
   app.add_flag("--no-shadows", o.no_shadows, "draw without shadows (faster on a software renderer)");
   addBudgetOptions(app, o.budgets);
 }

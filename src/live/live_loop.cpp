@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <thread>
@@ -12,9 +13,14 @@
 #include <GLFW/glfw3.h>
 #include <nlohmann/json.hpp>
 
+#include "live/draw_state.h"
 #include "live/loopback_sender.h"
 #include "live/mouse_touches.h"
 #include "live/pad_view.h"
+#include "live/png_file.h"
+#include "live/quality.h"
+#include "live/sim_thread.h"
+#include "live/view_camera.h"
 #include "live/window.h"
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
@@ -26,7 +32,7 @@ namespace sticky::live {
 
 namespace {
 
-constexpr double kTiltStepRad = 0.05;    // one wheel step or w / s
+constexpr double kTiltStepRad = 0.05;    // one Ctrl + wheel step or w / s
 constexpr double kTiltMaxRad = 0.6;
 constexpr double kTiltSendHz = 30;       // the stand-in accelerometer's rate while tilted
 constexpr double kKeepaliveS = 0.25;     // re-send held mouse touches this often (touch timeout)
@@ -50,37 +56,61 @@ void writeInfo(const std::string& path, const LoopSettings& s, const PadView& pa
   std::rename(tmp.c_str(), path.c_str());
 }
 
+// Each pixel of a (w/d x h/d) RGB picture repeated d x d times into a w x h one.
+void scaleUp(const std::vector<std::uint8_t>& src, int w, int h, int d, std::vector<std::uint8_t>& dst) {
+  const int sw = w / d;
+  dst.resize(3 * static_cast<size_t>(w) * static_cast<size_t>(h));
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* row = src.data() + 3 * static_cast<size_t>(y / d) * static_cast<size_t>(sw);
+    std::uint8_t* out = dst.data() + 3 * static_cast<size_t>(y) * static_cast<size_t>(w);
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* p = row + 3 * static_cast<size_t>(x / d);
+      out[3 * x] = p[0], out[3 * x + 1] = p[1], out[3 * x + 2] = p[2];
+    }
+  }
+}
+
+// The renderer for the state's model at a quality: made again when either changes.
+struct Drawer {
+  std::shared_ptr<mjModel> model;  // kept alive while the renderer draws it
+  std::unique_ptr<render::SceneRenderer> renderer;
+  Quality quality;
+  void ensure(const DrawState& st, const Quality& q, int width, int height) {
+    if (renderer && model == st.model && q.shadows == quality.shadows && q.divisor == quality.divisor) return;
+    renderer.reset();
+    model = st.model;
+    quality = q;
+    render::RendererSettings rs;
+    rs.width = width / q.divisor, rs.height = height / q.divisor, rs.shadows = q.shadows;
+    renderer = std::make_unique<render::SceneRenderer>(model.get(), rs);
+  }
+};
+
+// screenshot_dir/sticky-YYYYmmdd-HHMMSS-N.png
+std::string screenshotPath(const std::string& dir, int n) {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char name[64];
+  std::strftime(name, sizeof name, "sticky-%Y%m%d-%H%M%S", &tm);
+  return (dir.empty() ? std::string(".") : dir) + "/" + name + "-" + std::to_string(n) + ".png";
+}
+
 }  // namespace
 
-double LoopStats::latencyQuantile(double q) const {
-  if (latency_ms.empty()) return std::nan("");
-  std::vector<double> v = latency_ms;
-  std::sort(v.begin(), v.end());
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
-  return v[k];
-}
-
-std::string LoopStats::summary() const {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%s %.1f s wall, %.1f s simulated, %llu steps (%llu dropped), %llu frames rendered (%.1f ms), "
-                "%llu presented (%.1f fps, %.1f ms), %llu video frames, latency p50 %.1f ms p95 %.1f ms (%zu)",
-                windowed ? "window" : "headless", wall_s, sim_s, static_cast<unsigned long long>(steps),
-                static_cast<unsigned long long>(steps_dropped), static_cast<unsigned long long>(frames_rendered),
-                render_ms_mean, static_cast<unsigned long long>(frames_presented), presentFps(), present_ms_mean,
-                static_cast<unsigned long long>(video_frames), latencyQuantile(0.5), latencyQuantile(0.95),
-                latency_ms.size());
-  return buf;
-}
-
-std::vector<std::pair<std::string, std::string>> helpLines(const LiveScene& scene) {
+std::vector<std::pair<std::string, std::string>> helpLines(const std::vector<KeyBinding>& scene_keys) {
   std::vector<std::pair<std::string, std::string>> l;
   l.emplace_back("left drag", "one finger");
   l.emplace_back("Ctrl + click", "leave a finger down (drag it later)");
   l.emplace_back("right click", "lift a held finger");
   l.emplace_back("x", "lift all mouse fingers");
-  l.emplace_back("wheel / w s / 0", "tilt up / down / level");
-  for (const KeyBinding& k : scene.keys()) l.emplace_back(k.label, k.help);
+  l.emplace_back("right drag", "orbit the view");
+  l.emplace_back("Shift + right / middle drag", "pan the view");
+  l.emplace_back("wheel", "zoom the view");
+  l.emplace_back("Ctrl + R", "reset the view to the scene's camera");
+  l.emplace_back("Ctrl + P", "screenshot (PNG)");
+  l.emplace_back("Ctrl + wheel / w s / 0", "tilt up / down / level");
+  for (const KeyBinding& k : scene_keys) l.emplace_back(k.label, k.help);
   l.emplace_back("h", "help on / off");
   l.emplace_back("q / Esc", "quit");
   return l;
@@ -90,6 +120,7 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
                       const std::function<void(const touch::TouchFrame&)>& on_frame,
                       const std::atomic<bool>& stop) {
   LoopStats st;
+  st.dt_s = scene.dt();
   std::unique_ptr<Window> window;
   if (s.window) {
     std::string why;
@@ -99,89 +130,134 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
     if (!window) std::fprintf(stderr, "sticky live: no window (%s): running headless\n", why.c_str());
   }
   st.windowed = window != nullptr;
+  st.shared_memory = window && window->sharedMemory();
   const bool draw = window || !s.video_path.empty();
+  const std::vector<KeyBinding> keys = scene.keys();  // read here only: the scene is the physics thread's
+
+  SimThread sim(scene, rx, s.max_lag_s, on_frame);
+  DrawState front;
+  sim.captureNow(front);
+  QualitySettings qs;
+  qs.min_fps = window ? s.min_fps : 0;  // headless, the video is all there is: never lower it
+  qs.shadows = s.shadows;
+  QualityGovernor governor(qs);
 
   std::unique_ptr<render::OffscreenContext> gl;
-  std::unique_ptr<render::SceneRenderer> renderer;
+  Drawer drawer;
   std::unique_ptr<render::VideoWriter> video;
-  mjModel* drawn_model = nullptr;
-  std::vector<std::uint8_t> rgb;
+  std::vector<std::uint8_t> rgb, frame;  // as rendered; at the window's size
   if (draw) {
     gl = std::make_unique<render::OffscreenContext>(64, 64);
-    render::RendererSettings rs;
-    rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;
-    drawn_model = scene.model();
-    renderer = std::make_unique<render::SceneRenderer>(drawn_model, rs);
-    renderer->setCamera(scene.camera());
+    drawer.ensure(front, governor.quality(), s.width, s.height);
   }
   if (!s.video_path.empty()) {
     render::VideoSettings vs;
-    vs.width = s.width, vs.height = s.height, vs.fps = s.video_fps;
+    vs.width = s.width, vs.height = s.height, vs.timestamped = true;
     video = std::make_unique<render::VideoWriter>(s.video_path, vs);
   }
   std::unique_ptr<LoopbackSender> sender;
   if (window) sender = std::make_unique<LoopbackSender>(rx.port());
 
-  if (renderer) {  // warm up (shader compilation, shadow map) before the clock starts
-    renderer->render(scene.data(), scene.overlay());
-    renderer->readRgb(rgb);
-    if (window) window->present(rgb.data(), s.width, s.height);  // not black until the first pass
-  }
+  ViewOffset view;
+  ViewDrag drag(front.model ? front.model->vis.global.fovy : 45);
   MouseTouches mouse;
   PadView pad;
-  std::uint64_t sent_version = 0;
-  double last_send = -1e9, tilt = 0, last_tilt_send = -1e9;
-  bool tilt_used = false, help = false, quit = false;
-  const double dt = scene.dt();
-  const double t0 = rx.now();
-  double next_step = t0;          // wall time (receiver clock) of the next fixed step
-  double next_video = t0;         // wall time of the next video frame
-  double next_render = t0;
-  double pending_input = -1;      // arrival time of the oldest frame not yet shown (-1 none)
-  bool stepped_since_input = false, dirty = true;
-  double render_ms = 0, present_ms = 0;
   std::array<std::array<double, 2>, 4> info_corners{};
-
-  // Hot-keys go into the recording as markers of the session (never over the
-  // network: the receiver drops /sticky/ messages from packets).
-  auto recordKey = [&](const std::string& action, bool down) {
-    touch::tuio::OscMessage m;
-    m.path = "/sticky/key";
-    m.args = {touch::tuio::OscArg::str(action), touch::tuio::OscArg::i32(down ? 1 : 0)};
-    rx.recordMarker(m);
+  bool help = false, quit = false, redraw = true;
+  // Renders `front` with the view and the text block into `rgb` (at the window's size
+  // over the quality's divisor).
+  // drawer.ensure(front, governor.quality(), ...) must have run.
+  auto renderFront = [&] {
+    const Quality q = drawer.quality;
+    render::Overlay ov = front.overlay;
+    std::vector<std::pair<std::string, std::string>> lines;
+    if (help) {
+      lines = helpLines(keys);
+    } else {
+      lines = front.status;
+      const double fps = governor.meanCycleS() > 0 ? std::min(s.max_display_fps, 1 / governor.meanCycleS()) : 0;
+      lines.emplace_back("display", text::number("%.1f fps", st.wall_s > 0 ? st.presentFps() : 0.0) +
+                                        text::number(" (can %.0f)", fps));
+      lines.emplace_back("latency", st.latency_ms.empty() ? std::string("-") : text::number("%.1f ms", st.latency_ms.back()));
+      lines.emplace_back("quality", QualityGovernor::levelName(q.level));
+      lines.emplace_back("h", "help");
+    }
+    scenario::setOverlayText(ov, lines);
+    drawer.renderer->setCamera(applyView(front.camera, view));
+    drawer.renderer->render(front.data.get(), ov);
+    drawer.renderer->readRgb(rgb);
+    if (pad.update(*drawer.renderer, front.region, q.divisor) && !s.info_path.empty() && pad.corners() != info_corners) {
+      info_corners = pad.corners();
+      writeInfo(s.info_path, s, pad);
+    }
   };
-  while (!stop && !quit) {
+  // The last picture at the window's size (scaled up when drawn smaller).
+  auto fullSize = [&]() -> const std::vector<std::uint8_t>& {
+    if (drawer.quality.divisor == 1) return rgb;
+    scaleUp(rgb, s.width, s.height, drawer.quality.divisor, frame);
+    return frame;
+  };
+  if (draw) {  // warm up (shader compilation, shadow map) before the clock starts
+    drawer.ensure(front, governor.quality(), s.width, s.height);
+    renderFront();
+    if (window) window->present(rgb.data(), drawer.renderer->width(), drawer.renderer->height());  // not black
+  }
+
+  double tilt = 0, last_tilt_send = -1e9, last_send = -1e9;
+  bool tilt_used = false;
+  std::uint64_t sent_version = 0;
+  double pending_input = -1;  // arrival of the oldest input in a state not yet shown (-1 none)
+  double next_render = 0, last_video_t = -1e9;
+  double render_ms = 0, present_ms = 0;
+  int shots = 0;
+  sim.start();
+  const double t0 = rx.now();
+  while (!stop && !quit && !sim.failed()) {
     double now = rx.now();
     if (s.duration_s > 0 && now - t0 >= s.duration_s) break;
-    // 1. window events -> mouse touches, tilt, hot-keys
+    // 1. window events -> mouse touches, the view, tilt, hot-keys (to the physics thread)
     if (window) {
       if (window->closeRequested()) break;
       for (const InputEvent& e : window->poll()) {
         const auto uv = pad.valid() ? pad.toPad(e.x, e.y) : std::array<double, 2>{0.5, 0.5};
+        const bool ctrl = (e.mods & GLFW_MOD_CONTROL) != 0;
         switch (e.kind) {
           case InputEvent::Kind::Button:
-            if (e.button == GLFW_MOUSE_BUTTON_LEFT && e.down) mouse.press(uv[0], uv[1], (e.mods & GLFW_MOD_CONTROL) != 0, now);
+            if (e.button == GLFW_MOUSE_BUTTON_LEFT && e.down) mouse.press(uv[0], uv[1], ctrl, now);
             else if (e.button == GLFW_MOUSE_BUTTON_LEFT) mouse.release(now);
-            else if (e.button == GLFW_MOUSE_BUTTON_RIGHT && e.down) mouse.lift(uv[0], uv[1]);
+            else if (e.down) drag.press(e.button, (e.mods & GLFW_MOD_SHIFT) != 0, e.x, e.y);
+            else if (drag.release(e.button, e.x, e.y) && e.button == GLFW_MOUSE_BUTTON_RIGHT) mouse.lift(uv[0], uv[1]);
             break;
-          case InputEvent::Kind::Move: mouse.move(uv[0], uv[1], now); break;
+          case InputEvent::Kind::Move:
+            if (drag.mode() != ViewDrag::Mode::None) redraw |= drag.move(e.x, e.y, s.height, front.camera, view);
+            else mouse.move(uv[0], uv[1], now);
+            break;
           case InputEvent::Kind::Scroll:
-            tilt = std::clamp(tilt + kTiltStepRad * e.scroll, -kTiltMaxRad, kTiltMaxRad), tilt_used = true;
+            if (ctrl) tilt = std::clamp(tilt + kTiltStepRad * e.scroll, -kTiltMaxRad, kTiltMaxRad), tilt_used = true;
+            else zoomView(view, e.scroll), redraw = true;
             break;
           case InputEvent::Kind::Key: {
-            if (e.key == GLFW_KEY_H && e.down) help = !help, dirty = true;
+            if (ctrl) {  // the window's own keys; none reaches the scene
+              if (e.key == GLFW_KEY_R && e.down) view = ViewOffset{}, redraw = true;
+              if (e.key == GLFW_KEY_P && e.down && !rgb.empty()) {
+                const std::string path = screenshotPath(s.screenshot_dir, ++shots);
+                try {
+                  writePng(path, fullSize().data(), s.width, s.height);
+                  st.screenshots.push_back(path);
+                  std::fprintf(stderr, "sticky live: screenshot %s\n", path.c_str());
+                } catch (const std::exception& ex) {
+                  std::fprintf(stderr, "sticky live: %s\n", ex.what());
+                }
+              }
+            } else if (e.key == GLFW_KEY_H && e.down) help = !help, redraw = true;
             else if ((e.key == GLFW_KEY_Q || e.key == GLFW_KEY_ESCAPE) && e.down) quit = true;
             else if (e.key == GLFW_KEY_X && e.down) mouse.clear();
             else if (e.key == GLFW_KEY_W && e.down) tilt = std::min(kTiltMaxRad, tilt + kTiltStepRad), tilt_used = true;
             else if (e.key == GLFW_KEY_S && e.down) tilt = std::max(-kTiltMaxRad, tilt - kTiltStepRad), tilt_used = true;
             else if (e.key == GLFW_KEY_0 && e.down) tilt = 0, tilt_used = true;
             else
-              for (const KeyBinding& b : scene.keys())
-                if (b.key == e.key && (e.down || b.hold)) {
-                  scene.apply(b.action, e.down);
-                  recordKey(b.action, e.down);
-                  dirty = true;
-                }
+              for (const KeyBinding& b : keys)
+                if (b.key == e.key && (e.down || b.hold)) sim.post(b.action, e.down);
             break;
           }
         }
@@ -196,117 +272,71 @@ LoopStats runLiveLoop(LiveScene& scene, touch::tuio::TuioReceiver& rx, const Loo
         last_tilt_send = now;
       }
     }
-    // 2. touch frames: every one, in order, before the next step
-    for (const touch::TouchFrame& f : rx.take(now)) {
-      on_frame(f);
-      scene.ingest(f);
-      ++st.touch_frames;
-      if (pending_input < 0) pending_input = f.t_s, stepped_since_input = false;
-      dirty = true;
-    }
-    // 3. fixed steps up to now; a backlog beyond max_lag_s is dropped
+    // 2. the newest state from the physics thread
+    double arrival = -1;
+    if (sim.takeNewest(front, arrival)) redraw = true;
+    if (arrival >= 0 && pending_input < 0) pending_input = arrival;
+    // 3. draw it (never faster than max_display_fps; headless, than the video's rate)
     now = rx.now();
-    if (now - next_step > s.max_lag_s) {
-      const auto skip = static_cast<std::uint64_t>((now - next_step - s.max_lag_s) / dt) + 1;
-      st.steps_dropped += skip;
-      next_step += static_cast<double>(skip) * dt;
+    const double min_gap = window ? 1.0 / s.max_display_fps : 1.0 / s.video_fps;
+    if (!draw || !redraw || now < next_render) {
+      sim.waitNewest(window ? 0.002 : std::clamp(next_render - now, 0.0005, 0.005));
+      continue;
     }
-    const int max_steps = static_cast<int>(std::ceil(s.max_lag_s / dt)) + 1;
-    for (int n = 0; next_step <= now && n < max_steps; ++n) {
-      scene.step();
-      ++st.steps;
-      next_step += dt;
-      stepped_since_input = true;
-      dirty = true;
+    // A new renderer (a new model, a quality step) is made outside the timed cycle:
+    // the governor judges drawing, not set-up.
+    drawer.ensure(front, governor.quality(), s.width, s.height);
+    const auto r0 = std::chrono::steady_clock::now();
+    const double cycle_start = rx.now();
+    renderFront();
+    render_ms += msSince(r0);
+    ++st.frames_rendered;
+    if (window) {
+      const auto p0 = std::chrono::steady_clock::now();
+      window->present(rgb.data(), drawer.renderer->width(), drawer.renderer->height());
+      present_ms += msSince(p0);
+      ++st.frames_presented;
     }
-    // 4. draw the newest state: for the window when something changed, for the video
-    // whenever a video frame is due (repeating the last frame if rendering is slow)
-    now = rx.now();
-    const bool video_due = video && now >= next_video;
-    if (draw && ((window && dirty && now >= next_render) || video_due)) {
-      if (scene.model() != drawn_model) {  // a reset that made a new model
-        drawn_model = scene.model();
-        renderer.reset();
-        render::RendererSettings rs;
-        rs.width = s.width, rs.height = s.height, rs.shadows = s.shadows;
-        renderer = std::make_unique<render::SceneRenderer>(drawn_model, rs);
-        renderer->setCamera(scene.camera());
-      }
-      const auto r0 = std::chrono::steady_clock::now();
-      render::Overlay ov = scene.overlay();
-      std::vector<std::pair<std::string, std::string>> lines;
-      if (help) {
-        lines = helpLines(scene);
-      } else {
-        lines = scene.status();
-        lines.emplace_back("display", text::number("%.1f fps", st.wall_s > 0 ? st.presentFps() : 0.0));
-        lines.emplace_back("latency", st.latency_ms.empty() ? std::string("-") : text::number("%.1f ms", st.latency_ms.back()));
-        lines.emplace_back("h", "help");
-      }
-      scenario::setOverlayText(ov, lines);
-      renderer->setCamera(scene.camera());  // camera keys may have moved it
-      renderer->render(scene.data(), ov);
-      renderer->readRgb(rgb);
-      render_ms += msSince(r0);
-      ++st.frames_rendered;
-      if (pad.update(*renderer, scene.region()) && !s.info_path.empty() && pad.corners() != info_corners) {
-        info_corners = pad.corners();
-        writeInfo(s.info_path, s, pad);
-      }
-      if (window) {
-        const auto p0 = std::chrono::steady_clock::now();
-        window->present(rgb.data(), s.width, s.height);
-        present_ms += msSince(p0);
-        ++st.frames_presented;
-        if (pending_input >= 0 && stepped_since_input) {
-          st.latency_ms.push_back((rx.now() - pending_input) * 1000.0);
-          pending_input = -1;
-        }
-      }
-      while (video && now >= next_video) {
-        video->write(rgb.data());
-        ++st.video_frames;
-        next_video += 1.0 / s.video_fps;
-      }
-      dirty = false;
-      next_render = now + 1.0 / s.max_display_fps;
-      st.wall_s = rx.now() - t0;
-    } else {
-      // Nothing to do until the next step (or event): sleep a little, never long.
-      const double idle = std::min({next_step, next_render, video ? next_video : 1e300}) - rx.now();
-      if (idle > 0) std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(std::min(idle, 0.002) * 1e6)));
+    const double shown = rx.now();
+    if (window && pending_input >= 0) {
+      st.latency_ms.push_back((shown - pending_input) * 1000.0);
+      st.latency_wait_ms.push_back((cycle_start - pending_input) * 1000.0);
+      pending_input = -1;
     }
+    // Headless, drawing is already paced at --fps; beside the window, frames closer
+    // than 1/fps to the last one written are left out of the video.
+    if (video && (!window || shown - last_video_t >= 1.0 / s.video_fps - 1e-4)) {
+      video->writeAt(fullSize().data(), shown - t0);
+      ++st.video_frames;
+      last_video_t = shown;
+    }
+    const double fps_before = governor.meanCycleS() > 0 ? 1 / governor.meanCycleS() : 0;
+    if (window && governor.onFrame(shown - t0, shown - cycle_start)) {
+      st.quality_changes.push_back({shown - t0, governor.level(), fps_before});
+      std::fprintf(stderr, "sticky live: drawing at %.1f fps: quality now %s\n", fps_before,
+                   QualityGovernor::levelName(governor.level()).c_str());
+    }
+    redraw = false;
+    next_render = cycle_start + min_gap;
+    st.wall_s = rx.now() - t0;
   }
+  sim.stop();  // rethrows what the physics thread failed with
+  const SimStats& ss = sim.stats();
   st.wall_s = rx.now() - t0;
-  st.sim_s = scene.time();
+  st.sim_s = ss.sim_s;
+  st.steps = ss.steps;
+  st.steps_dropped = ss.steps_dropped;
+  st.touch_frames = ss.touch_frames;
+  st.actions = ss.actions;
+  st.lateness_ms = ss.lateness_ms;
+  st.capture_ms_mean = ss.capture_ms_mean;
+  st.quality_level = governor.level();
   if (st.frames_rendered) render_ms /= static_cast<double>(st.frames_rendered);
   if (st.frames_presented) present_ms /= static_cast<double>(st.frames_presented);
   st.render_ms_mean = render_ms;
   st.present_ms_mean = present_ms;
   if (video) video->close();
-  if (!s.stats_path.empty()) {
-    nlohmann::ordered_json j;
-    j["windowed"] = st.windowed;
-    j["width"] = s.width;
-    j["height"] = s.height;
-    j["wall_s"] = st.wall_s;
-    j["sim_s"] = st.sim_s;
-    j["steps"] = st.steps;
-    j["steps_dropped"] = st.steps_dropped;
-    j["frames_rendered"] = st.frames_rendered;
-    j["frames_presented"] = st.frames_presented;
-    j["present_fps"] = st.presentFps();
-    j["render_ms_mean"] = st.render_ms_mean;
-    j["present_ms_mean"] = st.present_ms_mean;
-    j["video_frames"] = st.video_frames;
-    j["touch_frames"] = st.touch_frames;
-    j["latency_ms"] = st.latency_ms;
-    const double p50 = st.latencyQuantile(0.5), p95 = st.latencyQuantile(0.95);
-    j["latency_p50_ms"] = p50 == p50 ? nlohmann::ordered_json(p50) : nlohmann::ordered_json(nullptr);
-    j["latency_p95_ms"] = p95 == p95 ? nlohmann::ordered_json(p95) : nlohmann::ordered_json(nullptr);
-    std::ofstream out(s.stats_path);
-    out << j.dump() << '\n';
-  }
+  if (!s.stats_path.empty()) st.writeJson(s.stats_path, s);
   return st;
 }
 

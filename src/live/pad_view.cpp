@@ -14,11 +14,12 @@ std::array<double, 2> apply(const std::array<double, 9>& h, double a, double b) 
 }
 }  // namespace
 
-bool PadView::update(const render::SceneRenderer& r, const touch::Region& region) {
+bool PadView::update(const render::SceneRenderer& r, const touch::Region& region, double px_scale) {
   std::array<std::array<double, 2>, 4> px{};
   for (int i = 0; i < 4; ++i) {
     const auto p = touch::padToWorld(region, kPad[i][0], kPad[i][1]);
     if (!r.project({p[0], p[1], p[2]}, px[static_cast<size_t>(i)][0], px[static_cast<size_t>(i)][1])) return false;
+    px[static_cast<size_t>(i)][0] *= px_scale, px[static_cast<size_t>(i)][1] *= px_scale;
   }
   return fromCorners(px);
 }

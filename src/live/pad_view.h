@@ -14,8 +14,9 @@ class PadView {
  public:
   // From the projections of the region's four pad corners with the camera of the
   // renderer's last render. False (and the view unchanged) if a corner is behind
-  // the camera or the corners are degenerate.
-  bool update(const render::SceneRenderer& r, const touch::Region& region);
+  // the camera or the corners are degenerate. px_scale: window pixels per rendered
+  // pixel (2 when the picture is drawn at half size and scaled up).
+  bool update(const render::SceneRenderer& r, const touch::Region& region, double px_scale = 1);
   // From the pixels of pad corners (0,0), (1,0), (1,1), (0,1) (as corners() gives).
   bool fromCorners(const std::array<std::array<double, 2>, 4>& px);
   bool valid() const { return valid_; }

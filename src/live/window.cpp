@@ -9,6 +9,11 @@
 #include <GLFW/glfw3native.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
+#include <X11/extensions/XShm.h>
+#include <sys/ipc.h>
+#include <sys/shm.h>
+
+#include <algorithm>
 
 namespace sticky::live {
 
@@ -18,13 +23,55 @@ struct Window::Impl {
   ::Window xwin = 0;
   GC gc = nullptr;
   XImage* image = nullptr;
-  std::vector<std::uint32_t> pixels;  // (w·h) 0x00RRGGBB, the XImage's data
+  std::vector<std::uint32_t> pixels;  // (w·h) 0x00RRGGBB, the XImage's data (without shared memory)
+  XShmSegmentInfo shm{};              // MIT-SHM: the image's data is shared with the server
+  bool use_shm = false;
   int width = 0, height = 0;
   std::vector<InputEvent> events;
   double cx = 0, cy = 0;  // last cursor position, px
 };
 
 namespace {
+
+bool g_x_error = false;
+int onXError(Display*, XErrorEvent*) {
+  g_x_error = true;
+  return 0;
+}
+
+// An XImage in shared memory (MIT-SHM), so a present copies the frame once into
+// memory the X server reads, instead of through the socket. False (nothing left
+// allocated) when the server has no MIT-SHM or cannot attach (a remote display).
+bool makeShmImage(Window::Impl& im, Visual* visual, int depth) {
+  if (!XShmQueryExtension(im.display)) return false;
+  im.image = XShmCreateImage(im.display, visual, static_cast<unsigned>(depth), ZPixmap, nullptr, &im.shm,
+                             static_cast<unsigned>(im.width), static_cast<unsigned>(im.height));
+  if (!im.image) return false;
+  im.shm.shmid = shmget(IPC_PRIVATE, static_cast<size_t>(im.image->bytes_per_line) * static_cast<size_t>(im.height),
+                        IPC_CREAT | 0600);
+  if (im.shm.shmid >= 0) im.shm.shmaddr = static_cast<char*>(shmat(im.shm.shmid, nullptr, 0));
+  bool ok = im.shm.shmid >= 0 && im.shm.shmaddr != reinterpret_cast<char*>(-1);
+  if (ok) {
+    im.image->data = im.shm.shmaddr;
+    im.shm.readOnly = False;
+    g_x_error = false;
+    XErrorHandler old = XSetErrorHandler(onXError);
+    ok = XShmAttach(im.display, &im.shm) != 0;
+    XSync(im.display, False);
+    XSetErrorHandler(old);
+    ok = ok && !g_x_error && im.image->bits_per_pixel == 32;
+    if (!ok && !g_x_error) XShmDetach(im.display, &im.shm);
+  }
+  if (im.shm.shmid >= 0) shmctl(im.shm.shmid, IPC_RMID, nullptr);  // freed once both sides detach
+  if (!ok) {
+    if (im.shm.shmaddr && im.shm.shmaddr != reinterpret_cast<char*>(-1)) shmdt(im.shm.shmaddr);
+    im.image->data = nullptr;
+    XDestroyImage(im.image);
+    im.image = nullptr;
+    im.shm = XShmSegmentInfo{};
+  }
+  return ok;
+}
 
 Window::Impl* implOf(GLFWwindow* w) { return static_cast<Window::Impl*>(glfwGetWindowUserPointer(w)); }
 
@@ -95,12 +142,15 @@ std::unique_ptr<Window> Window::open(const WindowSettings& s, std::string& why) 
   im->xwin = glfwGetX11Window(im->win);
   im->gc = XCreateGC(im->display, im->xwin, 0, nullptr);
   im->width = s.width, im->height = s.height;
-  im->pixels.assign(static_cast<size_t>(s.width) * static_cast<size_t>(s.height), 0);
   XWindowAttributes attr;
   XGetWindowAttributes(im->display, im->xwin, &attr);
-  im->image = XCreateImage(im->display, attr.visual, static_cast<unsigned>(attr.depth), ZPixmap, 0,
-                           reinterpret_cast<char*>(im->pixels.data()), static_cast<unsigned>(s.width),
-                           static_cast<unsigned>(s.height), 32, 0);
+  im->use_shm = attr.depth >= 24 && makeShmImage(*im, attr.visual, attr.depth);
+  if (!im->use_shm) {
+    im->pixels.assign(static_cast<size_t>(s.width) * static_cast<size_t>(s.height), 0);
+    im->image = XCreateImage(im->display, attr.visual, static_cast<unsigned>(attr.depth), ZPixmap, 0,
+                             reinterpret_cast<char*>(im->pixels.data()), static_cast<unsigned>(s.width),
+                             static_cast<unsigned>(s.height), 32, 0);
+  }
   if (!im->image || attr.depth < 24) {
     glfwDestroyWindow(im->win);
     glfwTerminate();
@@ -118,8 +168,13 @@ std::unique_ptr<Window> Window::open(const WindowSettings& s, std::string& why) 
 Window::Window(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 Window::~Window() {
+  if (impl_->use_shm) {
+    XShmDetach(impl_->display, &impl_->shm);
+    XSync(impl_->display, False);
+    shmdt(impl_->shm.shmaddr);
+  }
   if (impl_->image) {
-    impl_->image->data = nullptr;  // the pixels are ours, not Xlib's
+    impl_->image->data = nullptr;  // the pixels are ours (or shared memory), not Xlib's
     XDestroyImage(impl_->image);
   }
   if (impl_->gc) XFreeGC(impl_->display, impl_->gc);
@@ -137,15 +192,30 @@ bool Window::closeRequested() const { return glfwWindowShouldClose(impl_->win) !
 
 void Window::present(const std::uint8_t* rgb, int width, int height) {
   Impl& im = *impl_;
-  const int w = std::min(width, im.width), h = std::min(height, im.height);
+  // An integer factor k scales a smaller frame up (each pixel k x k) to the window.
+  const int k = std::max(1, std::min(im.width / std::max(1, width), im.height / std::max(1, height)));
+  const int w = std::min(width * k, im.width), h = std::min(height * k, im.height);
+  const size_t stride = static_cast<size_t>(im.image->bytes_per_line) / 4;
+  auto* base = reinterpret_cast<std::uint32_t*>(im.image->data);
   for (int y = 0; y < h; ++y) {
-    const std::uint8_t* src = rgb + static_cast<size_t>(y) * static_cast<size_t>(width) * 3;
-    std::uint32_t* dst = im.pixels.data() + static_cast<size_t>(y) * static_cast<size_t>(im.width);
-    for (int x = 0; x < w; ++x, src += 3)
-      dst[x] = (std::uint32_t{src[0]} << 16) | (std::uint32_t{src[1]} << 8) | std::uint32_t{src[2]};
+    std::uint32_t* dst = base + static_cast<size_t>(y) * stride;
+    if (k > 1 && y % k != 0) {  // a repeated row
+      std::copy(dst - stride, dst - stride + w, dst);
+      continue;
+    }
+    const std::uint8_t* src = rgb + static_cast<size_t>(y / k) * static_cast<size_t>(width) * 3;
+    for (int x = 0; x < w; x += k, src += 3) {
+      const std::uint32_t v = (std::uint32_t{src[0]} << 16) | (std::uint32_t{src[1]} << 8) | std::uint32_t{src[2]};
+      for (int j = 0; j < k && x + j < w; ++j) dst[x + j] = v;
+    }
   }
-  XPutImage(im.display, im.xwin, im.gc, im.image, 0, 0, 0, 0, static_cast<unsigned>(w), static_cast<unsigned>(h));
+  if (im.use_shm)
+    XShmPutImage(im.display, im.xwin, im.gc, im.image, 0, 0, 0, 0, static_cast<unsigned>(w), static_cast<unsigned>(h), False);
+  else
+    XPutImage(im.display, im.xwin, im.gc, im.image, 0, 0, 0, 0, static_cast<unsigned>(w), static_cast<unsigned>(h));
   XSync(im.display, False);
 }
+
+bool Window::sharedMemory() const { return impl_->use_shm; }
 
 }  // namespace sticky::live

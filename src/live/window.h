@@ -43,8 +43,11 @@ class Window {
   std::vector<InputEvent>& poll();
   bool closeRequested() const;
   // Shows an RGB frame (top row first, width·height·3 bytes) and waits until the X
-  // server has drawn it (XSync): when this returns the frame is on screen.
+  // server has drawn it (XSync): when this returns the frame is on screen. A frame
+  // an integer factor smaller than the window is scaled up by it (nearest pixel).
+  // Through MIT-SHM shared memory when the server offers it, else XPutImage.
   void present(const std::uint8_t* rgb, int width, int height);
+  bool sharedMemory() const;
 
   struct Impl;
 

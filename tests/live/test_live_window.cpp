@@ -260,7 +260,7 @@ TEST_CASE("live teleop window: a TUIO touch shows on the control region and the 
               st["latency_p50_ms"].is_null() ? -1.0 : st["latency_p50_ms"].get<double>());
 }
 
-TEST_CASE("live without a display runs headless and --video records what the window would show", "[live]") {
+TEST_CASE("live without a display runs headless and --video records each rendered frame once, at its time", "[live]") {
   const std::string dir = tempDir();
   const int port = freeUdpPort();
   Child c({STICKY_BINARY, "live", "--app", "cloth", "--port", std::to_string(port), "--duration", "2", "--video",
@@ -271,12 +271,136 @@ TEST_CASE("live without a display runs headless and --video records what the win
   const auto st = nlohmann::json::parse(slurp(dir + "/stats.json"));
   CHECK_FALSE(st["windowed"].get<bool>());
   CHECK(st["frames_presented"].get<int>() == 0);
-  // 30 frames a second of wall time, a frame repeated when rendering is slow.
-  CHECK(st["video_frames"].get<int>() >= 55);
-  CHECK(st["video_frames"].get<int>() <= 62);
-  // Simulated time kept pace with the clock: every step taken or (under load) dropped,
-  // up to the steps due during the last frame's render.
+  CHECK(st["video_timing"] == "vfr");
+  // Headless, every rendered frame goes to the video (at most --fps 30 a second), none twice.
+  const int frames = st["video_frames"].get<int>();
+  CHECK(frames == st["frames_rendered"].get<int>());
+  CHECK(frames >= 2);
+  CHECK(frames <= 61);
+  // Simulated time kept pace with the clock: every step taken or (a stall) dropped.
   CHECK(st["sim_s"].get<double>() + st["steps_dropped"].get<double>() / 60 == Approx(st["wall_s"].get<double>()).margin(0.4));
   CHECK(st["sim_s"].get<double>() > 1.0);
-  CHECK(slurp(dir + "/headless.mp4").size() > 1000);
+  // The file holds exactly those frames, at increasing times within the session.
+  REQUIRE(runCommand({"sh", "-c", "ffprobe -v error -select_streams v -show_entries frame=pts_time -of csv=p=0 " + dir +
+                                      "/headless.mp4 | grep '^[0-9]' > " + dir + "/pts.txt"}) == 0);
+  std::stringstream ss(slurp(dir + "/pts.txt"));
+  std::vector<double> pts;
+  for (std::string l; std::getline(ss, l);) pts.push_back(std::stod(l));
+  CHECK(static_cast<int>(pts.size()) == frames);
+  for (size_t k = 1; k < pts.size(); ++k) CHECK(pts[k] > pts[k - 1]);
+  REQUIRE_FALSE(pts.empty());
+  CHECK(pts.back() <= st["wall_s"].get<double>() + 0.05);
+}
+
+namespace {
+// Pixels (of every 4th in each direction) that differ by more than 60 in RGB sum.
+int changedPixels(const Image& a, const Image& b) {
+  int n = 0;
+  for (int y = 0; y < a.height; y += 4)
+    for (int x = 0; x < a.width; x += 4) {
+      const auto p = a.at(x, y), q = b.at(x, y);
+      n += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 60 ? 1 : 0;
+    }
+  return n;
+}
+std::array<std::array<double, 2>, 4> padCorners(const LiveSession& ls) {
+  const auto j = nlohmann::json::parse(slurp(ls.path("info.json")));
+  std::array<std::array<double, 2>, 4> c{};
+  for (size_t i = 0; i < 4; ++i) c[i] = {j["pad_corners_px"][i][0].get<double>(), j["pad_corners_px"][i][1].get<double>()};
+  return c;
+}
+double cornerShift(const std::array<std::array<double, 2>, 4>& a, const std::array<std::array<double, 2>, 4>& b) {
+  double m = 0;
+  for (size_t i = 0; i < 4; ++i) m = std::max(m, std::hypot(a[i][0] - b[i][0], a[i][1] - b[i][1]));
+  return m;
+}
+}  // namespace
+
+TEST_CASE("live window: right drag orbits the view (no touch), the pad mapping follows it, Ctrl+R resets it, Ctrl+P writes a PNG",
+          "[live][xvfb]") {
+  REQUIRE(Xvfb::available());
+  REQUIRE(onPath("xdotool"));
+  Xvfb x;
+  LiveSession ls(x, "cloth", {"--screenshot-dir", tempDir()});
+  sleepS(0.8);
+  const Image before = ls.capture();
+  const auto corners0 = padCorners(ls);
+  std::string cmd = "xdotool mousemove 640 400 sleep 0.1 mousedown 3";
+  for (int k = 1; k <= 20; ++k) cmd += " mousemove " + std::to_string(640 + 10 * k) + " " + std::to_string(400 + 3 * k) + " sleep 0.02";
+  cmd += " mouseup 3";
+  REQUIRE(runCommand({"sh", "-c", cmd}, {x.env()}) == 0);
+  sleepS(1.0);
+  const Image orbited = ls.capture();
+  const auto corners1 = padCorners(ls);
+  writePpm(before, ls.path("before.ppm"));
+  writePpm(orbited, ls.path("orbited.ppm"));
+  INFO("captures in " << ls.dir);
+  CHECK(changedPixels(before, orbited) > 2000);  // of 57600 samples
+  CHECK(cornerShift(corners0, corners1) > 20);   // the pad is drawn elsewhere: clicks map there
+  // The wheel zooms: the pad's corners spread apart.
+  REQUIRE(runCommand({"xdotool", "click", "4", "click", "4", "click", "4"}, {x.env()}) == 0);
+  sleepS(1.0);
+  const auto corners2 = padCorners(ls);
+  CHECK(std::hypot(corners2[1][0] - corners2[0][0], corners2[1][1] - corners2[0][1]) >
+        1.1 * std::hypot(corners1[1][0] - corners1[0][0], corners1[1][1] - corners1[0][1]));
+  // Ctrl+R: the scene's camera again, the pad where it was.
+  REQUIRE(runCommand({"xdotool", "key", "ctrl+r"}, {x.env()}) == 0);
+  sleepS(1.0);
+  CHECK(cornerShift(corners0, padCorners(ls)) < 1.0);
+  // Ctrl+P: a PNG of the window's picture.
+  REQUIRE(runCommand({"xdotool", "key", "ctrl+p"}, {x.env()}) == 0);
+  sleepS(0.5);
+  const auto st = ls.finish();
+  // Neither the drag nor the keys touched the scene: no touch frame, no hot-key action.
+  CHECK(st["touch_frames"].get<int>() == 0);
+  CHECK(st["actions"].get<int>() == 0);
+  REQUIRE(st["screenshots"].size() == 1);
+  const std::string png = st["screenshots"][0].get<std::string>();
+  REQUIRE(fileExists(png));
+  CHECK(slurp(png).rfind("\x89PNG", 0) == 0);
+  REQUIRE(runCommand({"sh", "-c", "ffprobe -v error -show_entries stream=width,height -of csv=p=0 " + png + " > " +
+                                      ls.path("png_size.txt")}) == 0);
+  CHECK(slurp(ls.path("png_size.txt")).rfind("1280,720", 0) == 0);
+  REQUIRE(runCommand({"sh", "-c", "ffmpeg -loglevel error -y -i " + png + " -f rawvideo -pix_fmt rgb24 " + ls.path("png.rgb")}) == 0);
+  Image shot;
+  shot.width = 1280, shot.height = 720;
+  const std::string raw = slurp(ls.path("png.rgb"));
+  shot.rgb.assign(raw.begin(), raw.end());
+  REQUIRE(shot.rgb.size() == 1280u * 720u * 3u);
+  // It shows the scene as the window did after the reset: the cloth, where it was.
+  const Blob b0 = clothBlob(before), b1 = clothBlob(shot);
+  CHECK(b1.n > 0.8 * static_cast<double>(b0.n));
+  CHECK(std::abs(b1.x - b0.x) < 10);
+}
+
+TEST_CASE("live window: drawing slower than --min-fps steps the quality down to half size - the picture keeps its size and its pad mapping",
+          "[live][xvfb]") {
+  REQUIRE(Xvfb::available());
+  Xvfb x;
+  // No machine draws 1280x720 at 1000 fps: both steps must come (each after 2 s).
+  LiveSession ls(x, "cloth", {"--min-fps", "1000"});
+  sleepS(0.5);
+  const Image before = ls.capture();
+  const auto corners0 = padCorners(ls);
+  sleepS(9);
+  const Image after = ls.capture();
+  const auto corners1 = padCorners(ls);
+  const auto st = ls.finish();
+  writePpm(before, ls.path("before.ppm"));
+  writePpm(after, ls.path("after.ppm"));
+  INFO("captures in " << ls.dir << "; stats " << st.dump());
+  CHECK(st["quality_level"] == 2);
+  CHECK(st["quality"] == "half size");
+  REQUIRE(st["quality_changes"].size() == 2);
+  CHECK(st["quality_changes"][0]["level"] == 1);
+  CHECK(st["quality_changes"][1]["level"] == 2);
+  CHECK(st["quality_changes"][1]["t_s"].get<double>() > st["quality_changes"][0]["t_s"].get<double>());
+  REQUIRE(after.width == 1280);
+  REQUIRE(after.height == 720);
+  // The same cloth in the same place, drawn at half the pixels and scaled up.
+  const Blob b0 = clothBlob(before), b1 = clothBlob(after);
+  CHECK(b1.n > 0.8 * static_cast<double>(b0.n));
+  CHECK(std::abs(b1.x - b0.x) < 6);
+  CHECK(std::abs(b1.y - b0.y) < 6);
+  CHECK(cornerShift(corners0, corners1) < 2.0);
 }
