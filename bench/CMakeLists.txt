@@ -8,6 +8,7 @@ add_library(sticky_bench STATIC
   ik_bench.cpp
   render_bench.cpp
   scenario_bench.cpp
+  live_bench.cpp
 )
 target_include_directories(sticky_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sticky_bench

@@ -9,6 +9,7 @@ std::vector<Row> runClothStabilityBench(const SuiteOptions&);  // cloth_stabilit
 std::vector<Row> runIkBench(const SuiteOptions&);     // ik_bench.cpp
 std::vector<Row> runRenderBench(const SuiteOptions&); // render_bench.cpp
 std::vector<Row> runScenarioBench(const SuiteOptions&);  // scenario_bench.cpp
+std::vector<Row> runLiveBench(const SuiteOptions&);      // live_bench.cpp
 
 const std::vector<Suite>& suites() {
   static const std::vector<Suite> all = {
@@ -18,6 +19,7 @@ const std::vector<Suite>& suites() {
       {"ik", runIkBench},
       {"render", runRenderBench},
       {"scenarios", runScenarioBench},
+      {"live", runLiveBench},
   };
   return all;
 }

@@ -325,7 +325,7 @@ def main():
     md += ["![ik](ik.png)", ""]
     if have_sc:
         md += ["![scenarios](scenarios.png)", ""]
-    for suite in ["cloth", "cloth-stability", "ik", "scenarios", "render", "touch"]:
+    for suite in ["cloth", "cloth-stability", "ik", "scenarios", "render", "touch", "live"]:
         t = table(rows, suite)
         if t:
             md += [f"## {suite}", ""]

@@ -51,7 +51,7 @@ int runBench(const BenchOptions& o) {
 
 Runner addBench(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  app.add_option("SUITE", o->suite, "cloth | cloth-stability | ik | touch | render | scenarios | all")->required();
+  app.add_option("SUITE", o->suite, "cloth | cloth-stability | ik | touch | render | scenarios | live | all")->required();
   app.add_option("--json", o->json_path, "write rows as one JSON array ('-': standard output)")
       ->check(outputFileCheck());
   app.add_option("--jsonl", o->jsonl_path, "write rows as JSON lines, one a line ('-': standard output)")
