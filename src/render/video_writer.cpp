@@ -7,11 +7,13 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
 
+#include "render/mkv_frames.h"
 #include "touch/input_error.h"
 #include "touch/text.h"
 
@@ -56,13 +58,22 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& s) : path
   if (s.fps < 1 || s.fps > 240) throw std::invalid_argument("video fps must be in 1..240");
   // A write to a pipe whose reader died must fail with EPIPE, not kill the process.
   std::signal(SIGPIPE, SIG_IGN);
-  const std::vector<std::string> args = {"ffmpeg", "-nostdin", "-loglevel", "error", "-y",
-                                         "-f", "rawvideo", "-pix_fmt", "rgb24",
-                                         "-s", std::to_string(s.width) + "x" + std::to_string(s.height),
-                                         "-r", std::to_string(s.fps), "-i", "pipe:0",
-                                         "-c:v", "libx264", "-preset", s.preset, "-crf", std::to_string(s.crf),
-                                         "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-                                         "-f", muxerFor(path), "file:" + plainPath(path)};
+  std::vector<std::string> args = {"ffmpeg", "-nostdin", "-loglevel", "error", "-y"};
+  const std::vector<std::string> input =
+      // Timestamped: the encoder keeps the input's 1 ms time base (-enc_time_base -1);
+      // by default it takes one from a guessed frame rate (~1/120 s here), and two
+      // frames closer than that came out with the same time.
+      s.timestamped ? std::vector<std::string>{"-f", "matroska", "-i", "pipe:0", "-fps_mode", "passthrough",
+                                               "-enc_time_base", "-1"}
+                    : std::vector<std::string>{"-f", "rawvideo", "-pix_fmt", "rgb24", "-s",
+                                               std::to_string(s.width) + "x" + std::to_string(s.height), "-r",
+                                               std::to_string(s.fps), "-i", "pipe:0"};
+  args.insert(args.end(), input.begin(), input.end());
+  for (const std::string& a : {std::string("-c:v"), std::string("libx264"), std::string("-preset"), s.preset,
+                               std::string("-crf"), std::to_string(s.crf), std::string("-pix_fmt"),
+                               std::string("yuv420p"), std::string("-movflags"), std::string("+faststart"),
+                               std::string("-f"), muxerFor(path), "file:" + plainPath(path)})
+    args.push_back(a);
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -88,6 +99,10 @@ VideoWriter::VideoWriter(const std::string& path, const VideoSettings& s) : path
     throw std::runtime_error("cannot start ffmpeg for " + path + ": " + std::strerror(rc));
   }
   fd_ = fds[1];
+  if (s.timestamped) {
+    const std::string h = mkv::header(s.width, s.height);
+    writeBytes(reinterpret_cast<const std::uint8_t*>(h.data()), h.size());
+  }
 }
 
 VideoWriter::~VideoWriter() {
@@ -111,8 +126,25 @@ std::string VideoWriter::reap() {
 }
 
 void VideoWriter::write(const std::uint8_t* rgb) {
+  if (settings_.timestamped) throw std::logic_error("VideoWriter::write on a timestamped video (use writeAt)");
+  writeBytes(rgb, static_cast<size_t>(settings_.width) * static_cast<size_t>(settings_.height) * 3);
+  ++frames_;
+}
+
+void VideoWriter::writeAt(const std::uint8_t* rgb, double t_s) {
+  if (!settings_.timestamped) throw std::logic_error("VideoWriter::writeAt on a fixed-rate video (use write)");
+  const size_t n = static_cast<size_t>(settings_.width) * static_cast<size_t>(settings_.height) * 3;
+  long long t_ms = std::isfinite(t_s) ? std::llround(t_s * 1000) : 0;
+  if (t_ms <= last_ms_) t_ms = last_ms_ + 1;
+  last_ms_ = t_ms;
+  const std::string prefix = mkv::framePrefix(t_ms, n);
+  writeBytes(reinterpret_cast<const std::uint8_t*>(prefix.data()), prefix.size());
+  writeBytes(rgb, n);
+  ++frames_;
+}
+
+void VideoWriter::writeBytes(const std::uint8_t* rgb, size_t left) {
   if (fd_ < 0) throw std::runtime_error("video " + path_ + " is closed");
-  size_t left = static_cast<size_t>(settings_.width) * static_cast<size_t>(settings_.height) * 3;
   while (left > 0) {
     const ssize_t n = ::write(fd_, rgb, left);
     if (n < 0 && errno == EINTR) continue;
@@ -126,7 +158,6 @@ void VideoWriter::write(const std::uint8_t* rgb) {
     rgb += n;
     left -= static_cast<size_t>(n);
   }
-  ++frames_;
 }
 
 void VideoWriter::close() {
