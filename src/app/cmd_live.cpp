@@ -39,6 +39,8 @@ struct LiveOptions {
   std::string allow_csv;
   double duration_s = 0;  // 0 = until interrupted
   double min_fps = 20;    // the window steps its quality down below this drawing rate
+  double max_latency_ms = 60;  // and above this predicted touch-to-picture latency
+  bool multisample = false;  // --multisample: the window draws with MuJoCo's 4x multisampling
   std::string screenshot_dir = ".";
 };
 
@@ -135,6 +137,8 @@ int runApp(LiveOptions& o) {
   ls.info_path = o.info_path;
   ls.tilt = o.input.tuio.tilt;
   ls.min_fps = o.min_fps;
+  ls.multisample = o.multisample;
+  ls.max_latency_ms = o.max_latency_ms;
   ls.screenshot_dir = o.screenshot_dir;
   const live::LoopStats st = live::runLiveLoop(
       *scene, rx, ls, [&](const touch::TouchFrame& f) { monitor.onFrame(f); monitor.flush(); }, g_interrupted);
@@ -161,6 +165,14 @@ Runner addLive(CLI::App& app) {
                  "0: never")
       ->check(CLI::Range(0.0, 10000.0))
       ->capture_default_str();
+  app.add_option("--max-latency-ms", o->max_latency_ms,
+                 "also step the quality down while the touch-to-picture latency it allows at worst (2 frames + "
+                 "a physics step) is above this; 0: judge the frame rate only")
+      ->check(CLI::Range(0.0, 10000.0))
+      ->capture_default_str();
+  app.add_flag("--multisample", o->multisample,
+               "draw the window with MuJoCo's 4x multisampling (smoother edges; on a software renderer about 3.6x "
+               "the time of a frame without shadows, so more latency)");
   app.add_option("--screenshot-dir", o->screenshot_dir, "folder for the window's Ctrl+P screenshots (PNG)")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();

@@ -75,13 +75,18 @@ struct Drawer {
   std::shared_ptr<mjModel> model;  // kept alive while the renderer draws it
   std::unique_ptr<render::SceneRenderer> renderer;
   Quality quality;
+  bool multisample = false;           // asked for (LoopSettings::multisample)
+  bool rendered_multisample = false;  // as the renderer was made
   void ensure(const DrawState& st, const Quality& q, int width, int height) {
-    if (renderer && model == st.model && q.shadows == quality.shadows && q.divisor == quality.divisor) return;
+    if (renderer && model == st.model && q.shadows == quality.shadows && q.divisor == quality.divisor &&
+        multisample == rendered_multisample)
+      return;
     renderer.reset();
     model = st.model;
     quality = q;
     render::RendererSettings rs;
     rs.width = width / q.divisor, rs.height = height / q.divisor, rs.shadows = q.shadows;
+    rs.multisample = rendered_multisample = multisample;
     renderer = std::make_unique<render::SceneRenderer>(model.get(), rs);
   }
 };
@@ -140,10 +145,13 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
   QualitySettings qs;
   qs.min_fps = window ? s.min_fps : 0;  // headless, the video is all there is: never lower it
   qs.shadows = s.shadows;
+  qs.max_latency_s = s.max_latency_ms / 1000;
+  qs.step_dt_s = st.dt_s;  // read before the physics thread started
   QualityGovernor governor(qs);
 
   std::unique_ptr<render::OffscreenContext> gl;
   Drawer drawer;
+  drawer.multisample = s.multisample;
   std::unique_ptr<render::VideoWriter> video;
   std::vector<std::uint8_t> rgb, frame;  // as rendered; at the window's size
   if (draw) {
@@ -331,6 +339,7 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
   st.lateness_ms = ss.lateness_ms;
   st.capture_ms_mean = ss.capture_ms_mean;
   st.quality_level = governor.level();
+  st.multisample = s.multisample;
   if (st.frames_rendered) render_ms /= static_cast<double>(st.frames_rendered);
   if (st.frames_presented) present_ms /= static_cast<double>(st.frames_presented);
   st.render_ms_mean = render_ms;

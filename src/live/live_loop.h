@@ -26,6 +26,9 @@ namespace sticky::live {
 struct LoopSettings {
   int width = 1280, height = 720;  // window and video size, px
   bool shadows = true;             // MuJoCo shadow pass (llvmpipe: a large part of a frame)
+  // MuJoCo's 4x multisampling. Off by default in the window: on llvmpipe it costs 3.6x
+  // a frame without shadows, which is latency (videos of `run` and `replay` keep it).
+  bool multisample = false;
   double duration_s = 0;           // stop after this long (0 = until closed or interrupted)
   bool window = true;              // open a window when a display exists
   std::string video_path;          // record what the window shows (also headless)
@@ -33,6 +36,7 @@ struct LoopSettings {
   double max_lag_s = 0.25;         // physics backlog beyond this (a stall) is dropped
   double max_display_fps = 60;     // never render faster than this
   double min_fps = 20;             // quality steps down below this drawing rate (0: never)
+  double max_latency_ms = 60;      // ... and above this predicted touch-to-picture latency (0: not judged)
   std::string stats_path;          // JSON summary at the end (rates, latency, quality)
   std::string info_path;           // JSON: window size and the pad corners' pixels (rewritten on change)
   std::string screenshot_dir = ".";  // where Ctrl+P writes PNG files
@@ -68,6 +72,7 @@ struct LoopStats {
   };
   std::vector<QualityChange> quality_changes;
   int quality_level = 0;               // at the end (quality.h)
+  bool multisample = false;         // drawn with 4x multisampling (--multisample)
   std::vector<std::string> screenshots;  // PNG files written
   double presentFps() const { return wall_s > 0 ? static_cast<double>(frames_presented) / wall_s : 0; }
   // Steps taken x dt over wall time: 1 when physics kept pace with the clock.

@@ -75,6 +75,7 @@ void LoopStats::writeJson(const std::string& path, const LoopSettings& s) const 
   j["latency_wait_p95_ms"] = numberOrNull(quantile(latency_wait_ms, 0.95));
   j["quality_level"] = quality_level;
   j["quality"] = QualityGovernor::levelName(quality_level);
+  j["multisample"] = multisample;
   nlohmann::ordered_json qc = nlohmann::ordered_json::array();
   for (const QualityChange& c : quality_changes)
     qc.push_back({{"t_s", c.t_s}, {"level", c.level}, {"quality", QualityGovernor::levelName(c.level)},

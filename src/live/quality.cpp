@@ -69,7 +69,7 @@ bool QualityGovernor::onFrame(double now_s, double cycle_s) {
   if (up == 1 && !s_.shadows) up = 0;
   if (L > 0 && cost_ratio_[L] == 0 && leaving_cycle_[static_cast<size_t>(up)] > 0)
     cost_ratio_[L] = leaving_cycle_[static_cast<size_t>(up)] / mean_cycle_s_;
-  if (fps < s_.min_fps && down < kLevels) {
+  if ((fps < s_.min_fps || !latencyOk(mean_cycle_s_, 1)) && down < kLevels) {
     if (slow_since_s_ < 0) slow_since_s_ = now_s;
     if (now_s - slow_since_s_ >= s_.hold_down_s) return change(down, now_s);
   } else {
@@ -80,7 +80,7 @@ bool QualityGovernor::onFrame(double now_s, double cycle_s) {
     // until measured: 4 for half size, 2 for shadows, 8 for both).
     const double ratio = cost_ratio_[L] > 0 ? cost_ratio_[L] : (L == 2 && up == 1 ? 4.0 : L == 2 ? 8.0 : 2.0);
     const double predicted_fps = fps / ratio;
-    if (predicted_fps >= s_.min_fps * s_.up_margin) {
+    if (predicted_fps >= s_.min_fps * s_.up_margin && latencyOk(mean_cycle_s_ * ratio, s_.up_margin)) {
       if (headroom_since_s_ < 0) headroom_since_s_ = now_s;
       if (now_s - headroom_since_s_ >= hold_up_s_[static_cast<size_t>(up)]) return change(up, now_s);
     } else {

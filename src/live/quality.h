@@ -6,9 +6,14 @@
 // Judged by the frame rate drawing can reach (past the first frames at a level): 1 / the mean time from the start of a
 // render to the end of its present (an exponential mean over ~1 s), so a scene that
 // has nothing new to draw is not mistaken for a slow one.
-// Down: that rate below min_fps for hold_down_s. Up: the rate predicted for the level
-// above (the rate here divided by that level's cost ratio, measured when it was left)
-// at least min_fps · up_margin for hold_up_s. Hysteresis against flapping: each
+// The touch-to-picture latency this allows is predicted from the same mean: a touch
+// waits for the physics step (at most step_dt_s), for the render under way (half a
+// cycle on average, one at worst) and for its own: at worst (the p95 the latency
+// target is about) kLatencyCycles = 2 cycles + a step.
+// Down: that rate below min_fps, or that latency above max_latency_s, for hold_down_s.
+// Up: the rate predicted for the level above (the rate here divided by that level's
+// cost ratio, measured when it was left) at least min_fps · up_margin, and its latency
+// at most max_latency_s / up_margin, for hold_up_s. Hysteresis against flapping: each
 // time a level is left downwards within flap_s of being entered upwards, the hold
 // before stepping up into it again doubles (up to max_hold_up_s).
 #pragma once
@@ -20,6 +25,8 @@ namespace sticky::live {
 
 struct QualitySettings {
   double min_fps = 20;         // 0: never step down
+  double max_latency_s = 0.06; // predicted touch-to-picture latency above this steps down (0: not judged)
+  double step_dt_s = 0;        // the scene's fixed step (its part of the latency)
   bool shadows = true;         // level 0 draws shadows
   double hold_down_s = 2.0;
   double hold_up_s = 3.0;
@@ -50,6 +57,11 @@ class QualityGovernor {
 
  private:
   bool change(int to, double now_s);
+  double predictedLatencyS(double cycle_s) const { return kLatencyCycles * cycle_s + s_.step_dt_s; }
+  bool latencyOk(double cycle_s, double margin) const {
+    return s_.max_latency_s <= 0 || predictedLatencyS(cycle_s) * margin <= s_.max_latency_s;
+  }
+  static constexpr double kLatencyCycles = 2;
   static constexpr int kLevels = 3;
   static constexpr int kSkipFrames = 2;  // at a new level (and the first), not measured
   QualitySettings s_;

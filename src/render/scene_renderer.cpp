@@ -73,6 +73,7 @@ SceneRenderer::SceneRenderer(const mjModel* m, const RendererSettings& s) : mode
   mjModel sized = *m;
   sized.vis.global.offwidth = std::max(m->vis.global.offwidth, s.width);
   sized.vis.global.offheight = std::max(m->vis.global.offheight, s.height);
+  if (!s.multisample) sized.vis.quality.offsamples = 0;
   mjv_defaultScene(&scene_);
   mjv_defaultCamera(&camera_);
   mjv_defaultOption(&option_);

@@ -26,6 +26,9 @@ struct RendererSettings {
   int max_geoms = 6000;      // mjvScene capacity, including overlay decor
   bool shadows = true;
   bool reflections = false;  // floor reflections cost a second pass on llvmpipe
+  // The model's multisampling (vis.quality.offsamples, MuJoCo's default 4) or none.
+  // On llvmpipe 4x costs 3.6x a 1280x720 frame without shadows (27 vs 7.5 ms).
+  bool multisample = true;
 };
 
 class SceneRenderer {

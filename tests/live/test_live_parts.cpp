@@ -39,6 +39,7 @@ double feed(QualityGovernor& g, double t, double seconds, Cost&& cost) {
 
 TEST_CASE("quality steps down while drawing is slower than min_fps, and back up when it has headroom", "[live]") {
   QualitySettings s;  // min_fps 20
+  s.max_latency_s = 0;  // the frame-rate rule alone (the latency rule: its own test)
   QualityGovernor g(s);
   CHECK(g.quality().shadows);
   CHECK(g.quality().divisor == 1);
@@ -62,6 +63,32 @@ TEST_CASE("quality steps down while drawing is slower than min_fps, and back up 
   // And stays there (33 fps >= 20).
   feed(g, t, 30, quiet);
   CHECK(g.changes() == 4);
+}
+
+TEST_CASE("quality steps down while the latency it allows is above max_latency_s, though the frame rate is enough",
+          "[live]") {
+  // 36 ms full (28 fps: the frame rate rule keeps it), 15 ms without shadows, 5 ms at
+  // half size; a 1/60 s step. Full allows 2 x 36 + 16.7 = 89 ms: above 60.
+  auto cost = [](int level) { return level == 0 ? 0.036 : level == 1 ? 0.015 : 0.005; };
+  QualitySettings s;
+  s.step_dt_s = 1.0 / 60;
+  QualityGovernor g(s);
+  double t = feed(g, 0, 20, cost);
+  CHECK(g.level() == 1);  // 2 x 15 + 16.7 = 47 ms: stays, and full is not tried again
+  t = feed(g, t, 60, cost);
+  CHECK(g.level() == 1);
+  CHECK(g.changes() == 1);
+  // Not judged (0), or a budget full meets: full stays.
+  QualitySettings off = s;
+  off.max_latency_s = 0;
+  QualityGovernor g0(off);
+  feed(g0, 0, 20, cost);
+  CHECK(g0.level() == 0);
+  QualitySettings wide = s;
+  wide.max_latency_s = 0.1;
+  QualityGovernor g80(wide);
+  feed(g80, 0, 20, cost);
+  CHECK(g80.level() == 0);
 }
 
 TEST_CASE("quality: a level that was left right after stepping up into it waits longer before the next try", "[live]") {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -101,6 +102,35 @@ TEST_CASE("render: project() lands on MuJoCo's own drawing of a sphere", "[rende
   // its own buffer and left the model as it was (a stepping simulation may share it).
   CHECK(s.m->vis.global.offwidth == 64);
   CHECK(s.m->vis.global.offheight == 64);
+}
+
+TEST_CASE("render: multisampling off changes only the edges", "[render]") {
+  Scene& s = scene();
+  RendererSettings rs = size(320, 240, false);
+  std::vector<std::uint8_t> with, without;
+  {
+    SceneRenderer r(s.m, rs);
+    r.setCamera(topCamera());
+    r.render(s.d, {});
+    r.readRgb(with);
+  }
+  rs.multisample = false;
+  {
+    SceneRenderer r(s.m, rs);
+    r.setCamera(topCamera());
+    r.render(s.d, {});
+    r.readRgb(without);
+  }
+  REQUIRE(with.size() == without.size());
+  // Pixels that differ: some (the sphere's and the plane's silhouettes lose their
+  // blend), but few (the inside of every surface is the same colour).
+  int differ = 0;
+  for (size_t i = 0; i < with.size(); i += 3)
+    if (std::abs(with[i] - without[i]) + std::abs(with[i + 1] - without[i + 1]) + std::abs(with[i + 2] - without[i + 2]) > 30)
+      ++differ;
+  INFO(differ << " of " << with.size() / 3 << " pixels differ");
+  CHECK(differ > 20);
+  CHECK(differ < static_cast<int>(with.size() / 3 / 20));
 }
 
 TEST_CASE("render: meshes are drawn two-sided in the same camera, depth-tested", "[render]") {
