@@ -116,7 +116,6 @@ std::vector<std::pair<std::string, std::string>> helpLines(const std::vector<ses
   l.emplace_back("Ctrl + P", "screenshot (PNG)");
   l.emplace_back("Ctrl + wheel / w s / 0", "tilt up / down / level");
   for (const session::KeyBinding& k : scene_keys) l.emplace_back(k.label, k.help);
-  l.emplace_back("h", "help on / off");
   l.emplace_back("q / Esc", "quit");
   return l;
 }
@@ -171,7 +170,11 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
   MouseTouches mouse;
   PadView pad;
   std::array<std::array<double, 2>, 4> info_corners{};
-  bool help = false, quit = false, redraw = true;
+  bool quit = false, redraw = true;
+  // The help: off (-1) or the page shown. Pages are as many columns of the help's lines
+  // as fit the picture (SceneRenderer::textPages); h shows the next, after the last none.
+  int help_page = -1;
+  size_t help_pages = 1;  // as the last help drawn was paged
   // Renders `front` with the view and the text block into `rgb` (at the window's size
   // over the quality's divisor).
   // drawer.ensure(front, governor.quality(), ...) must have run.
@@ -179,8 +182,18 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
     const Quality q = drawer.quality;
     render::Overlay ov = front.overlay;
     std::vector<std::pair<std::string, std::string>> lines;
-    if (help) {
-      lines = helpLines(keys);
+    if (help_page >= 0) {
+      const auto all = helpLines(keys);
+      const std::vector<size_t> starts = drawer.renderer->textPages(all, 1);  // a line kept for the footer
+      help_pages = starts.size();
+      help_page = std::min(help_page, static_cast<int>(help_pages) - 1);
+      const size_t from = starts[static_cast<size_t>(help_page)];
+      const size_t to = static_cast<size_t>(help_page) + 1 < starts.size() ? starts[static_cast<size_t>(help_page) + 1] : all.size();
+      lines.assign(all.begin() + static_cast<long>(from), all.begin() + static_cast<long>(to));
+      lines.emplace_back("h", help_pages == 1 ? std::string("help off")
+                              : static_cast<size_t>(help_page) + 1 < help_pages
+                                  ? text::number("help page %.0f", help_page + 1.0) + text::number(" of %.0f: next", static_cast<double>(help_pages))
+                                  : text::number("help page %.0f", help_page + 1.0) + text::number(" of %.0f: off", static_cast<double>(help_pages)));
     } else {
       lines = front.status;
       const double fps = governor.meanCycleS() > 0 ? std::min(s.max_display_fps, 1 / governor.meanCycleS()) : 0;
@@ -257,7 +270,10 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
                   std::fprintf(stderr, "sticky live: %s\n", ex.what());
                 }
               }
-            } else if (e.key == GLFW_KEY_H && e.down) help = !help, redraw = true;
+            } else if (e.key == GLFW_KEY_H && e.down) {
+              help_page = help_page < 0 ? 0 : static_cast<size_t>(help_page) + 1 < help_pages ? help_page + 1 : -1;
+              redraw = true;
+            }
             else if ((e.key == GLFW_KEY_Q || e.key == GLFW_KEY_ESCAPE) && e.down) quit = true;
             else if (e.key == GLFW_KEY_X && e.down) mouse.clear();
             else if (e.key == GLFW_KEY_W && e.down) tilt = std::min(kTiltMaxRad, tilt + kTiltStepRad), tilt_used = true;

@@ -260,9 +260,83 @@ void SceneRenderer::render(const mjData* d, const Overlay& ov) {
   mjr_render(viewport, &scene_, &context_);
   gl_camera_ = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
   drawMeshes(ov);
-  if (!ov.text_left.empty() || !ov.text_right.empty())
+  drawText(ov, viewport);
+}
+
+namespace {
+std::vector<std::string> splitLines(const std::string& s) {
+  std::vector<std::string> out;
+  if (s.empty()) return out;
+  size_t a = 0;
+  for (size_t b; (b = s.find('\n', a)) != std::string::npos; a = b + 1) out.push_back(s.substr(a, b - a));
+  out.push_back(s.substr(a));
+  return out;
+}
+std::string joinLines(const std::vector<std::string>& lines, size_t from, size_t to) {
+  std::string out;
+  for (size_t i = from; i < to; ++i) out += (i > from ? "\n" : "") + (i < lines.size() ? lines[i] : std::string());
+  return out;
+}
+}  // namespace
+
+int SceneRenderer::textWidth(const std::string& s) const {
+  int w = 0;
+  for (unsigned char c : s) w += c < 127 ? context_.charWidth[c] : context_.charWidth[static_cast<int>('?')];
+  return w;
+}
+
+// mjr_overlay puts lines about 1.28 charHeight apart (23 px at 18, measured) in a box
+// with a margin.
+int SceneRenderer::textPitch() const { return std::max(1, (context_.charHeight * 13 + 9) / 10); }
+
+size_t SceneRenderer::textRows() const { return static_cast<size_t>(std::max(1, settings_.height / textPitch() - 1)); }
+
+// A column's box: its widest name and value, the box's margins and the gap to the next.
+int SceneRenderer::columnWidth(const std::vector<std::pair<std::string, std::string>>& lines, size_t from,
+                               size_t to) const {
+  int w_left = 0, w_right = 0;
+  for (size_t i = from; i < to && i < lines.size(); ++i) {
+    w_left = std::max(w_left, textWidth(lines[i].first));
+    w_right = std::max(w_right, textWidth(lines[i].second));
+  }
+  return w_left + w_right + 4 * textWidth(" ") + textPitch();
+}
+
+std::vector<size_t> SceneRenderer::textPages(const std::vector<std::pair<std::string, std::string>>& lines,
+                                             size_t reserve) const {
+  const size_t rows = std::max<size_t>(1, textRows() > reserve ? textRows() - reserve : 1);
+  std::vector<size_t> starts{0};
+  int x = 0;
+  for (size_t from = 0; from < lines.size(); from += rows) {
+    const int w = columnWidth(lines, from, std::min(lines.size(), from + rows));
+    if (x > 0 && x + w > settings_.width) starts.push_back(from), x = 0;  // a new page
+    x += w;
+  }
+  return starts;
+}
+
+void SceneRenderer::drawText(const Overlay& ov, const mjrRect& viewport) {
+  if (ov.text_left.empty() && ov.text_right.empty()) return;
+  const std::vector<std::string> left = splitLines(ov.text_left), right = splitLines(ov.text_right);
+  const size_t n = std::max(left.size(), right.size()), rows = textRows();
+  if (n <= rows) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, ov.text_left.c_str(),
                 ov.text_right.empty() ? nullptr : ov.text_right.c_str(), &context_);
+    return;
+  }
+  // More lines than a column holds: the rest in columns to the right, so a block
+  // longer than the frame is high is never cut off at the bottom (textPages tells a
+  // caller how to page a block wider than the frame).
+  std::vector<std::pair<std::string, std::string>> lines(n);
+  for (size_t i = 0; i < n; ++i) lines[i] = {i < left.size() ? left[i] : "", i < right.size() ? right[i] : ""};
+  int x = viewport.left;
+  for (size_t from = 0; from < n && x < viewport.left + viewport.width; from += rows) {
+    const size_t to = std::min(n, from + rows);
+    const mjrRect column{x, viewport.bottom, viewport.left + viewport.width - x, viewport.height};
+    const std::string l = joinLines(left, from, to), r = joinLines(right, from, to);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, column, l.c_str(), right.empty() ? nullptr : r.c_str(), &context_);
+    x += columnWidth(lines, from, to);
+  }
 }
 
 void SceneRenderer::readRgb(std::vector<std::uint8_t>& rgb) const {

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -49,11 +51,22 @@ class SceneRenderer {
   // Projects a world point to pixel coordinates (x right, y down) with the camera
   // of the last render; false if behind the camera.
   bool project(const Vec3& p, double& x_px, double& y_px) const;
+  // Text: the width of s in the normal font (px); how many lines a column of the text
+  // block holds in this frame; and where pages of (name, value) lines start, each page
+  // as many columns as fit the frame's width, each column textRows() - reserve lines
+  // (starts[0] = 0; page p is lines [starts[p], starts[p + 1] or the end)).
+  int textWidth(const std::string& s) const;
+  size_t textRows() const;
+  std::vector<size_t> textPages(const std::vector<std::pair<std::string, std::string>>& lines, size_t reserve = 0) const;
   int width() const { return settings_.width; }
   int height() const { return settings_.height; }
 
  private:
   void addDecor(const Overlay& overlay);
+  // The overlay's text block at the top left, in as many columns as its lines need.
+  void drawText(const Overlay& overlay, const mjrRect& viewport);
+  int textPitch() const;                      // px between text lines
+  int columnWidth(const std::vector<std::pair<std::string, std::string>>& lines, size_t from, size_t to) const;
   void drawMeshes(const Overlay& overlay);
 
   const mjModel* model_;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
@@ -131,6 +132,50 @@ TEST_CASE("render: multisampling off changes only the edges", "[render]") {
   INFO(differ << " of " << with.size() / 3 << " pixels differ");
   CHECK(differ > 20);
   CHECK(differ < static_cast<int>(with.size() / 3 / 20));
+}
+
+TEST_CASE("render: a text block taller than the frame goes on in columns, and pages when wider", "[render]") {
+  Scene& s = scene();
+  const RendererSettings rs = size(640, 360, false);
+  SceneRenderer r(s.m, rs);
+  r.setCamera(topCamera());
+  std::vector<std::pair<std::string, std::string>> lines;
+  Overlay ov;
+  for (int i = 0; i < 40; ++i) {
+    lines.emplace_back("key " + std::to_string(i), "does thing number " + std::to_string(i));
+    ov.text_left += (i ? "\n" : "") + lines.back().first;
+    ov.text_right += (i ? "\n" : "") + lines.back().second;
+  }
+  std::vector<std::uint8_t> bare, text;
+  r.render(s.d, {});
+  r.readRgb(bare);
+  r.render(s.d, ov);
+  r.readRgb(text);
+  const auto changed = [&](int x0, int x1, int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const size_t i = (static_cast<size_t>(y) * 640 + static_cast<size_t>(x)) * 3;
+        n += std::abs(bare[i] - text[i]) + std::abs(bare[i + 1] - text[i + 1]) + std::abs(bare[i + 2] - text[i + 2]) > 30;
+      }
+    return n;
+  };
+  const size_t rows = r.textRows();
+  CHECK(rows >= 8);
+  CHECK(rows < 40);
+  CHECK(changed(0, 640, 352, 360) == 0);    // nothing drawn in the bottom rows: not cut off there
+  CHECK(changed(300, 400, 0, 100) > 200);   // a second column
+  // Pages: the 40 lines need more columns than 640 px hold; 5 lines are one page.
+  const std::vector<size_t> pages = r.textPages(lines, 1);
+  REQUIRE(pages.size() >= 2);
+  CHECK(pages[0] == 0);
+  for (size_t p = 1; p < pages.size(); ++p) {
+    CHECK(pages[p] > pages[p - 1]);
+    CHECK((pages[p] - pages[p - 1]) % (rows - 1) == 0);  // whole columns of rows - 1 lines
+  }
+  CHECK(pages.back() < lines.size());
+  lines.resize(5);
+  CHECK(r.textPages(lines) == std::vector<size_t>{0});
 }
 
 TEST_CASE("render: meshes are drawn two-sided in the same camera, depth-tested", "[render]") {
