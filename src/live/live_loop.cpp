@@ -41,10 +41,10 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void writeInfo(const std::string& path, const LoopSettings& s, const PadView& pad) {
+void writeInfo(const std::string& path, int width, int height, const PadView& pad) {
   nlohmann::ordered_json j;
-  j["width"] = s.width;
-  j["height"] = s.height;
+  j["width"] = width;
+  j["height"] = height;
   nlohmann::ordered_json c = nlohmann::ordered_json::array();
   for (const auto& p : pad.corners()) c.push_back({p[0], p[1]});
   j["pad_corners_px"] = c;  // pad (0,0), (1,0), (1,1), (0,1)
@@ -77,9 +77,10 @@ struct Drawer {
   Quality quality;
   bool multisample = false;           // asked for (LoopSettings::multisample)
   bool rendered_multisample = false;  // as the renderer was made
+  int full_width = 0, full_height = 0;  // the picture's size the renderer was made for (before the divisor)
   void ensure(const DrawState& st, const Quality& q, int width, int height) {
     if (renderer && model == st.model && q.shadows == quality.shadows && q.divisor == quality.divisor &&
-        multisample == rendered_multisample)
+        multisample == rendered_multisample && width == full_width && height == full_height)
       return;
     renderer.reset();
     model = st.model;
@@ -87,6 +88,7 @@ struct Drawer {
     render::RendererSettings rs;
     rs.width = width / q.divisor, rs.height = height / q.divisor, rs.shadows = q.shadows;
     rs.multisample = rendered_multisample = multisample;
+    full_width = width, full_height = height;
     renderer = std::make_unique<render::SceneRenderer>(model.get(), rs);
   }
 };
@@ -130,9 +132,12 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
     std::string why;
     WindowSettings ws;
     ws.width = s.width, ws.height = s.height;
+    ws.resizable = s.video_path.empty();  // a video keeps one size
     window = Window::open(ws, why);
     if (!window) std::fprintf(stderr, "sticky live: no window (%s): running headless\n", why.c_str());
   }
+  // The picture's size: the window's (it follows a resize), else --size.
+  int view_w = s.width, view_h = s.height;
   st.windowed = window != nullptr;
   st.shared_memory = window && window->sharedMemory();
   const bool draw = window || !s.video_path.empty();
@@ -155,7 +160,7 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
   std::vector<std::uint8_t> rgb, frame;  // as rendered; at the window's size
   if (draw) {
     gl = std::make_unique<render::OffscreenContext>(64, 64);
-    drawer.ensure(front, governor.quality(), s.width, s.height);
+    drawer.ensure(front, governor.quality(), view_w, view_h);
   }
   if (!s.video_path.empty()) {
     render::VideoSettings vs;
@@ -209,17 +214,17 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
     drawer.renderer->readRgb(rgb);
     if (pad.update(*drawer.renderer, front.region, q.divisor) && !s.info_path.empty() && pad.corners() != info_corners) {
       info_corners = pad.corners();
-      writeInfo(s.info_path, s, pad);
+      writeInfo(s.info_path, view_w, view_h, pad);
     }
   };
   // The last picture at the window's size (scaled up when drawn smaller).
   auto fullSize = [&]() -> const std::vector<std::uint8_t>& {
     if (drawer.quality.divisor == 1) return rgb;
-    scaleUp(rgb, s.width, s.height, drawer.quality.divisor, frame);
+    scaleUp(rgb, view_w, view_h, drawer.quality.divisor, frame);
     return frame;
   };
   if (draw) {  // warm up (shader compilation, shadow map) before the clock starts
-    drawer.ensure(front, governor.quality(), s.width, s.height);
+    drawer.ensure(front, governor.quality(), view_w, view_h);
     renderFront();
     if (window) window->present(rgb.data(), drawer.renderer->width(), drawer.renderer->height());  // not black
   }
@@ -250,7 +255,7 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
             else if (drag.release(e.button, e.x, e.y) && e.button == GLFW_MOUSE_BUTTON_RIGHT) mouse.lift(uv[0], uv[1]);
             break;
           case InputEvent::Kind::Move:
-            if (drag.mode() != ViewDrag::Mode::None) redraw |= drag.move(e.x, e.y, s.height, front.camera, view);
+            if (drag.mode() != ViewDrag::Mode::None) redraw |= drag.move(e.x, e.y, view_h, front.camera, view);
             else mouse.move(uv[0], uv[1], now);
             break;
           case InputEvent::Kind::Scroll:
@@ -263,7 +268,7 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
               if (e.key == GLFW_KEY_P && e.down && !rgb.empty()) {
                 const std::string path = screenshotPath(s.screenshot_dir, ++shots);
                 try {
-                  writePng(path, fullSize().data(), s.width, s.height);
+                  writePng(path, fullSize().data(), view_w, view_h);
                   st.screenshots.push_back(path);
                   std::fprintf(stderr, "sticky live: screenshot %s\n", path.c_str());
                 } catch (const std::exception& ex) {
@@ -285,6 +290,13 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
             break;
           }
         }
+      }
+      // Resized: the picture follows, at even sizes of 64 px or more (a half-size
+      // picture is then whole pixels, and never below the renderer's 16).
+      const int want_w = std::max(64, window->width() & ~1), want_h = std::max(64, window->height() & ~1);
+      if (want_w != view_w || want_h != view_h) {
+        view_w = want_w, view_h = want_h;
+        redraw = true;
       }
       if (mouse.version() != sent_version || (!mouse.cursors().empty() && now - last_send > kKeepaliveS)) {
         sender->sendFrame(mouse.cursors());
@@ -309,7 +321,7 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
     }
     // A new renderer (a new model, a quality step) is made outside the timed cycle:
     // the governor judges drawing, not set-up.
-    drawer.ensure(front, governor.quality(), s.width, s.height);
+    drawer.ensure(front, governor.quality(), view_w, view_h);
     const auto r0 = std::chrono::steady_clock::now();
     const double cycle_start = rx.now();
     renderFront();

@@ -14,6 +14,7 @@
 #include <sys/shm.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace sticky::live {
 
@@ -26,7 +27,10 @@ struct Window::Impl {
   std::vector<std::uint32_t> pixels;  // (w·h) 0x00RRGGBB, the XImage's data (without shared memory)
   XShmSegmentInfo shm{};              // MIT-SHM: the image's data is shared with the server
   bool use_shm = false;
-  int width = 0, height = 0;
+  Visual* visual = nullptr;
+  int depth = 0;
+  int width = 0, height = 0;          // the image's size (the client area's when it was made)
+  int want_width = 0, want_height = 0;  // the client area now (resizes come as events)
   std::vector<InputEvent> events;
   double cx = 0, cy = 0;  // last cursor position, px
 };
@@ -73,7 +77,40 @@ bool makeShmImage(Window::Impl& im, Visual* visual, int depth) {
   return ok;
 }
 
+// The image the frames go into, at im.width x im.height: in shared memory when the
+// server allows, else our own pixels. False when neither can be made.
+bool makeImage(Window::Impl& im) {
+  im.use_shm = makeShmImage(im, im.visual, im.depth);
+  if (!im.use_shm) {
+    im.pixels.assign(static_cast<size_t>(im.width) * static_cast<size_t>(im.height), 0);
+    im.image = XCreateImage(im.display, im.visual, static_cast<unsigned>(im.depth), ZPixmap, 0,
+                            reinterpret_cast<char*>(im.pixels.data()), static_cast<unsigned>(im.width),
+                            static_cast<unsigned>(im.height), 32, 0);
+  }
+  return im.image != nullptr;
+}
+
+void freeImage(Window::Impl& im) {
+  if (im.use_shm) {
+    XShmDetach(im.display, &im.shm);
+    XSync(im.display, False);
+    shmdt(im.shm.shmaddr);
+    im.shm = XShmSegmentInfo{};
+    im.use_shm = false;
+  }
+  if (im.image) {
+    im.image->data = nullptr;  // the pixels are ours (or shared memory), not Xlib's
+    XDestroyImage(im.image);
+    im.image = nullptr;
+  }
+}
+
 Window::Impl* implOf(GLFWwindow* w) { return static_cast<Window::Impl*>(glfwGetWindowUserPointer(w)); }
+
+void onResize(GLFWwindow* w, int width, int height) {
+  Window::Impl* im = implOf(w);
+  im->want_width = std::max(16, width), im->want_height = std::max(16, height);
+}
 
 void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   Window::Impl* im = implOf(w);
@@ -129,7 +166,7 @@ std::unique_ptr<Window> Window::open(const WindowSettings& s, std::string& why) 
     return nullptr;
   }
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  glfwWindowHint(GLFW_RESIZABLE, s.resizable ? GLFW_TRUE : GLFW_FALSE);
   auto im = std::make_unique<Impl>();
   im->win = glfwCreateWindow(s.width, s.height, s.title.c_str(), nullptr, nullptr);
   if (!im->win) {
@@ -141,17 +178,13 @@ std::unique_ptr<Window> Window::open(const WindowSettings& s, std::string& why) 
   im->display = glfwGetX11Display();
   im->xwin = glfwGetX11Window(im->win);
   im->gc = XCreateGC(im->display, im->xwin, 0, nullptr);
-  im->width = s.width, im->height = s.height;
+  im->width = im->want_width = s.width, im->height = im->want_height = s.height;
   XWindowAttributes attr;
   XGetWindowAttributes(im->display, im->xwin, &attr);
-  im->use_shm = attr.depth >= 24 && makeShmImage(*im, attr.visual, attr.depth);
-  if (!im->use_shm) {
-    im->pixels.assign(static_cast<size_t>(s.width) * static_cast<size_t>(s.height), 0);
-    im->image = XCreateImage(im->display, attr.visual, static_cast<unsigned>(attr.depth), ZPixmap, 0,
-                             reinterpret_cast<char*>(im->pixels.data()), static_cast<unsigned>(s.width),
-                             static_cast<unsigned>(s.height), 32, 0);
-  }
-  if (!im->image || attr.depth < 24) {
+  im->visual = attr.visual, im->depth = attr.depth;
+  if (attr.depth < 24 || !makeImage(*im)) {
+    freeImage(*im);
+    XFreeGC(im->display, im->gc);
     glfwDestroyWindow(im->win);
     glfwTerminate();
     why = "the display is not a 24-bit TrueColor display";
@@ -162,21 +195,14 @@ std::unique_ptr<Window> Window::open(const WindowSettings& s, std::string& why) 
   glfwSetMouseButtonCallback(im->win, onButton);
   glfwSetCursorPosCallback(im->win, onMove);
   glfwSetScrollCallback(im->win, onScroll);
+  glfwSetWindowSizeCallback(im->win, onResize);
   return std::unique_ptr<Window>(new Window(std::move(im)));
 }
 
 Window::Window(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 Window::~Window() {
-  if (impl_->use_shm) {
-    XShmDetach(impl_->display, &impl_->shm);
-    XSync(impl_->display, False);
-    shmdt(impl_->shm.shmaddr);
-  }
-  if (impl_->image) {
-    impl_->image->data = nullptr;  // the pixels are ours (or shared memory), not Xlib's
-    XDestroyImage(impl_->image);
-  }
+  freeImage(*impl_);
   if (impl_->gc) XFreeGC(impl_->display, impl_->gc);
   glfwDestroyWindow(impl_->win);
   glfwTerminate();
@@ -190,8 +216,16 @@ std::vector<InputEvent>& Window::poll() {
 
 bool Window::closeRequested() const { return glfwWindowShouldClose(impl_->win) != 0; }
 
+int Window::width() const { return impl_->want_width; }
+int Window::height() const { return impl_->want_height; }
+
 void Window::present(const std::uint8_t* rgb, int width, int height) {
   Impl& im = *impl_;
+  if (im.width != im.want_width || im.height != im.want_height) {  // resized: an image of the new size
+    freeImage(im);
+    im.width = im.want_width, im.height = im.want_height;
+    if (!makeImage(im)) throw std::runtime_error("live window: cannot make an image of the resized window");
+  }
   // An integer factor k scales a smaller frame up (each pixel k x k) to the window.
   const int k = std::max(1, std::min(im.width / std::max(1, width), im.height / std::max(1, height)));
   const int w = std::min(width * k, im.width), h = std::min(height * k, im.height);

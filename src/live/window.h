@@ -26,7 +26,8 @@ struct InputEvent {
 };
 
 struct WindowSettings {
-  int width = 1280, height = 720;  // client area, px (fixed: not resizable)
+  int width = 1280, height = 720;  // client area at the start, px
+  bool resizable = true;           // the user may resize it (the picture follows)
   std::string title = "sticky live";
 };
 
@@ -48,6 +49,9 @@ class Window {
   // Through MIT-SHM shared memory when the server offers it, else XPutImage.
   void present(const std::uint8_t* rgb, int width, int height);
   bool sharedMemory() const;
+  // The client area now, px (after the user's resizes; at least 16 x 16).
+  int width() const;
+  int height() const;
 
   struct Impl;
 

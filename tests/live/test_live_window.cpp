@@ -404,3 +404,48 @@ TEST_CASE("live window: drawing slower than --min-fps steps the quality down to 
   CHECK(std::abs(b1.y - b0.y) < 6);
   CHECK(cornerShift(corners0, corners1) < 2.0);
 }
+
+TEST_CASE("live window: resized, the picture, its text and the pad mapping follow the new size", "[live][xvfb]") {
+  REQUIRE(Xvfb::available());
+  REQUIRE(onPath("xdotool"));
+  Xvfb x;
+  LiveSession ls(x, "cloth");
+  sleepS(0.8);
+  const Image before = ls.capture();
+  REQUIRE(before.width == 1280);
+  const auto corners0 = padCorners(ls);
+  REQUIRE(runCommand({"sh", "-c", "xdotool search --name 'sticky live' windowsize 800 600"}, {x.env()}) == 0);
+  // Under load a frame can take ~0.7 s: look for up to 5 s.
+  Image after;
+  for (int tries = 0; tries < 10; ++tries) {
+    sleepS(0.5);
+    after = ls.capture();
+    const auto j = nlohmann::json::parse(slurp(ls.path("info.json")));
+    if (after.width == 800 && j["width"].get<int>() == 800) break;
+  }
+  REQUIRE(after.width == 800);
+  REQUIRE(after.height == 600);
+  const auto j = nlohmann::json::parse(slurp(ls.path("info.json")));
+  CHECK(j["width"].get<int>() == 800);
+  CHECK(j["height"].get<int>() == 600);
+  // The whole window is drawn (its bottom-right corner is the floor, not black), the
+  // cloth is in it, and the pad maps to the new picture (its corners moved).
+  int black = 0;
+  for (int y = 500; y < 600; y += 2)
+    for (int xx = 700; xx < 800; xx += 2) {
+      const auto p = after.at(xx, y);
+      black += p[0] + p[1] + p[2] < 10;
+    }
+  CHECK(black < 100);  // of 2500
+  CHECK(clothBlob(after).n > 0);
+  CHECK(cornerShift(corners0, padCorners(ls)) > 20);
+  // The status block is drawn at the top left at the new size (light text in its box).
+  int text = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int xx = 0; xx < 150; ++xx) {
+      const auto p = after.at(xx, y);
+      text += p[0] > 160 && p[1] > 160 && p[2] > 160;
+    }
+  CHECK(text > 100);
+  ls.finish();
+}
