@@ -162,7 +162,7 @@ Runner addLive(CLI::App& app) {
       ->check(outputFileCheck(false));
   app.add_option("--min-fps", o->min_fps,
                  "step the window's quality down (shadows off, then half size) while it draws slower than this; "
-                 "0: never")
+                 "0: never step it down (by either rule)")
       ->check(CLI::Range(0.0, 10000.0))
       ->capture_default_str();
   app.add_option("--max-latency-ms", o->max_latency_ms,

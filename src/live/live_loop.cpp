@@ -32,6 +32,8 @@ namespace sticky::live {
 
 namespace {
 
+constexpr double kResizeSettleS = 0.15;  // a new window size is drawn once it held this long
+
 constexpr double kTiltStepRad = 0.05;    // one Ctrl + wheel step or w / s
 constexpr double kTiltMaxRad = 0.6;
 constexpr double kTiltSendHz = 30;       // the stand-in accelerometer's rate while tilted
@@ -78,10 +80,11 @@ struct Drawer {
   bool multisample = false;           // asked for (LoopSettings::multisample)
   bool rendered_multisample = false;  // as the renderer was made
   int full_width = 0, full_height = 0;  // the picture's size the renderer was made for (before the divisor)
-  void ensure(const DrawState& st, const Quality& q, int width, int height) {
+  // True when it made a new renderer.
+  bool ensure(const DrawState& st, const Quality& q, int width, int height) {
     if (renderer && model == st.model && q.shadows == quality.shadows && q.divisor == quality.divisor &&
         multisample == rendered_multisample && width == full_width && height == full_height)
-      return;
+      return false;
     renderer.reset();
     model = st.model;
     quality = q;
@@ -90,6 +93,7 @@ struct Drawer {
     rs.multisample = rendered_multisample = multisample;
     full_width = width, full_height = height;
     renderer = std::make_unique<render::SceneRenderer>(model.get(), rs);
+    return true;
   }
 };
 
@@ -138,6 +142,8 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
   }
   // The picture's size: the window's (it follows a resize), else --size.
   int view_w = s.width, view_h = s.height;
+  int resize_w = view_w, resize_h = view_h;  // the window's size as last seen, and since when
+  double resize_since = 0;
   st.windowed = window != nullptr;
   st.shared_memory = window && window->sharedMemory();
   const bool draw = window || !s.video_path.empty();
@@ -217,10 +223,11 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
       writeInfo(s.info_path, view_w, view_h, pad);
     }
   };
-  // The last picture at the window's size (scaled up when drawn smaller).
+  // The last picture at the size it was drawn for (drawer.full_*: the window may have
+  // been resized since), scaled up when drawn smaller.
   auto fullSize = [&]() -> const std::vector<std::uint8_t>& {
     if (drawer.quality.divisor == 1) return rgb;
-    scaleUp(rgb, view_w, view_h, drawer.quality.divisor, frame);
+    scaleUp(rgb, drawer.full_width, drawer.full_height, drawer.quality.divisor, frame);
     return frame;
   };
   if (draw) {  // warm up (shader compilation, shadow map) before the clock starts
@@ -263,12 +270,19 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
             else zoomView(view, e.scroll), redraw = true;
             break;
           case InputEvent::Kind::Key: {
+            // A hold key's release always reaches the scene (Ctrl pressed meanwhile must
+            // not leave the lift hot-key on).
+            bool released_hold = false;
+            if (!e.down)
+              for (const session::KeyBinding& b : keys)
+                if (b.key == e.key && b.hold) sim.post(b.action, false), released_hold = true;
+            if (released_hold) break;
             if (ctrl) {  // the window's own keys; none reaches the scene
               if (e.key == GLFW_KEY_R && e.down) view = ViewOffset{}, redraw = true;
               if (e.key == GLFW_KEY_P && e.down && !rgb.empty()) {
                 const std::string path = screenshotPath(s.screenshot_dir, ++shots);
                 try {
-                  writePng(path, fullSize().data(), view_w, view_h);
+                  writePng(path, fullSize().data(), drawer.full_width, drawer.full_height);
                   st.screenshots.push_back(path);
                   std::fprintf(stderr, "sticky live: screenshot %s\n", path.c_str());
                 } catch (const std::exception& ex) {
@@ -291,12 +305,18 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
           }
         }
       }
-      // Resized: the picture follows, at even sizes of 64 px or more (a half-size
-      // picture is then whole pixels, and never below the renderer's 16).
-      const int want_w = std::max(64, window->width() & ~1), want_h = std::max(64, window->height() & ~1);
-      if (want_w != view_w || want_h != view_h) {
-        view_w = want_w, view_h = want_h;
-        redraw = true;
+      // Resized: the picture follows (not while a video records: it keeps one size), at
+      // even sizes of 64..8192 px (a half-size picture is then whole pixels, and within
+      // the renderer's 16..8192), once the size has held still for kResizeSettleS (a
+      // drag-resize would otherwise make a renderer every frame).
+      if (s.video_path.empty()) {
+        const int want_w = std::clamp(window->width() & ~1, 64, 8192);
+        const int want_h = std::clamp(window->height() & ~1, 64, 8192);
+        if (want_w != resize_w || want_h != resize_h) resize_w = want_w, resize_h = want_h, resize_since = now;
+        if ((resize_w != view_w || resize_h != view_h) && now - resize_since >= kResizeSettleS) {
+          view_w = resize_w, view_h = resize_h;
+          redraw = true;
+        }
       }
       if (mouse.version() != sent_version || (!mouse.cursors().empty() && now - last_send > kKeepaliveS)) {
         sender->sendFrame(mouse.cursors());
@@ -319,9 +339,10 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
       sim.waitNewest(window ? 0.002 : std::clamp(next_render - now, 0.0005, 0.005));
       continue;
     }
-    // A new renderer (a new model, a quality step) is made outside the timed cycle:
-    // the governor judges drawing, not set-up.
-    drawer.ensure(front, governor.quality(), view_w, view_h);
+    // A new renderer (a new model, size or quality step) is made outside the timed
+    // cycle, and its first frames (llvmpipe compiles shaders on first use) are not
+    // counted: the governor judges drawing, not set-up.
+    if (drawer.ensure(front, governor.quality(), view_w, view_h)) governor.restartMeasure();
     const auto r0 = std::chrono::steady_clock::now();
     const double cycle_start = rx.now();
     renderFront();

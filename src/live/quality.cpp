@@ -42,6 +42,12 @@ bool QualityGovernor::change(int to, double now_s) {
   return true;
 }
 
+void QualityGovernor::restartMeasure() {
+  frames_at_level_ = 0;
+  mean_cycle_s_ = 0;
+  slow_since_s_ = headroom_since_s_ = -1;
+}
+
 bool QualityGovernor::onFrame(double now_s, double cycle_s) {
   if (!(cycle_s > 0) || !std::isfinite(cycle_s)) return false;
   // The first frames at a new level pay for its set-up (llvmpipe compiles shaders on

@@ -24,7 +24,7 @@
 namespace sticky::live {
 
 struct QualitySettings {
-  double min_fps = 20;         // 0: never step down
+  double min_fps = 20;         // 0: never step down (by either rule)
   double max_latency_s = 0.06; // predicted touch-to-picture latency above this steps down (0: not judged)
   double step_dt_s = 0;        // the scene's fixed step (its part of the latency)
   bool shadows = true;         // level 0 draws shadows
@@ -49,6 +49,9 @@ class QualityGovernor {
   // ended at now_s. Returns true when the level changed (read quality()).
   bool onFrame(double now_s, double cycle_s);
   Quality quality() const;
+  // The frames to come are measured afresh at this level (a new renderer: its first
+  // frames are slow), without changing it.
+  void restartMeasure();
   int level() const { return level_; }
   int changes() const { return changes_; }
   double meanCycleS() const { return mean_cycle_s_; }

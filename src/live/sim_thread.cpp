@@ -25,12 +25,15 @@ void SimThread::start() {
   thread_ = std::thread([this] {
     try {
       run();
-    } catch (const std::exception& e) {
-      error_ = e.what();
-      failed_ = true;
+      stats_.wall_s = rx_.now() - t0_;
+      stats_.sim_s = scene_.time();
+    } catch (...) {  // any exception, kept whole for stop() to rethrow
+      error_ = std::current_exception();
     }
-    stats_.wall_s = rx_.now() - t0_;
-    stats_.sim_s = scene_.time();
+    {
+      std::lock_guard<std::mutex> lk(state_mu_);  // waitNewest must not miss it
+      if (error_) failed_ = true;
+    }
     state_cv_.notify_all();
   });
 }
@@ -44,10 +47,10 @@ void SimThread::stop() {
     sleep_cv_.notify_all();
     thread_.join();
   }
-  if (failed_ && !error_.empty()) {
-    const std::string e = error_;
-    error_.clear();
-    throw std::runtime_error(e);
+  if (error_) {
+    std::exception_ptr e = error_;
+    error_ = nullptr;
+    std::rethrow_exception(e);
   }
 }
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -75,7 +76,7 @@ class SimThread {
   std::function<void(const touch::TouchFrame&)> on_frame_;
   std::thread thread_;
   std::atomic<bool> stop_{false}, failed_{false};
-  std::string error_;
+  std::exception_ptr error_;  // what ended the thread (none: it ran to the end)
 
   std::mutex action_mu_;               // actions_, and the clock read that orders them
   std::vector<Action> actions_;
