@@ -176,6 +176,72 @@ void solveFriction(Contact* c, int nc, double p[3], const double q[3], double h_
   frictionPasses(c, nc, p, q, h_s, passes);  // every contact slides
 }
 
+// Steps 2-4 for a particle whose one contact is with a static geom (the towel lying
+// on the table, most particles in most steps): the general path's operations in its
+// order with the geom's surface at rest (u = 0, so p - q - u h is p - q exactly) and
+// nothing to share or to squeeze, so bit for bit what the general path gives, without
+// its loops over contacts.
+void restOnStatic(const TowelContactModel& tm, TowelContactState& ts, const mjData* d, Contact& k, int i,
+                  double mass, double p[3], double q[3], const double p0[3], float* x, float* xp, double h_s) {
+  const double r = tm.radius_m;
+  const double* n = k.n;
+  // 2. normal (a lone contact's push reaches the convex surface: no second push)
+  for (int a = 0; a < 3; ++a) p[a] += 0.0 + k.dn * n[a];
+  // 2c. inelastic
+  double v0 = 0, v1 = 0;
+  for (int a = 0; a < 3; ++a) {
+    v0 += (p0[a] - q[a]) * n[a];
+    v1 += (p[a] - q[a]) * n[a];
+  }
+  const double take = std::clamp(v1 - std::max(v0, 0.0), 0.0, k.dn);
+  for (int a = 0; a < 3; ++a) q[a] += take * n[a];
+  k.dq = take;
+  // 3. friction: one pass is exact for one contact
+  k.limit = tm.mu[static_cast<size_t>(k.slot)] * std::max(0.0, k.dn - k.dq);
+  double rel[3];
+  for (int a = 0; a < 3; ++a) rel[a] = p[a] - q[a];
+  const double rn = rel[0] * n[0] + rel[1] * n[1] + rel[2] * n[2];
+  double want[3], w2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    want[a] = 0.0 - (rel[a] - rn * n[a]);
+    w2 += want[a] * want[a];
+  }
+  const double wl = std::sqrt(w2);
+  const double scale = wl > k.limit ? k.limit / wl : 1.0;
+  k.stick = wl <= k.limit;
+  double t[3];
+  for (int a = 0; a < 3; ++a) {
+    t[a] = want[a] * scale;
+    p[a] += t[a] - 0.0;
+    t[a] += 0.0;  // the tangential account from step 2b: none
+  }
+  // 4. store and the impulse (the rounding of the store to this, the only contact)
+  double J[3];
+  for (int a = 0; a < 3; ++a) {
+    const float before = x[3 * i + a], before_prev = xp[3 * i + a];
+    x[3 * i + a] = static_cast<float>(p[a]);
+    xp[3 * i + a] = static_cast<float>(q[a]);
+    const double moved = (static_cast<double>(x[3 * i + a]) - before) - (static_cast<double>(xp[3 * i + a]) - before_prev);
+    const double dx = (k.dn - k.dq) * n[a] + t[a];
+    const double sum = 0.0 + dx;
+    J[a] = mass * (dx + (moved - sum)) / h_s;
+    ts.particle_impulse[static_cast<size_t>(a)] += J[a];
+    ts.body_impulse[static_cast<size_t>(a)] -= J[a];
+  }
+  const int b = tm.body[static_cast<size_t>(k.slot)];
+  const double* com = d->xipos + 3 * b;
+  const double arm[3] = {p[0] - r * n[0] - com[0], p[1] - r * n[1] - com[1], p[2] - r * n[2] - com[2]};
+  const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
+  double* w = ts.body_wrench.data() + 6 * b;
+  for (int a = 0; a < 3; ++a) w[a] += F[a];
+  w[3] += arm[1] * F[2] - arm[2] * F[1];
+  w[4] += arm[2] * F[0] - arm[0] * F[2];
+  w[5] += arm[0] * F[1] - arm[1] * F[0];
+  if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
+  ts.contacts += 1;
+  ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
+}
+
 // Whether geom g (its bounding sphere, or for a plane its surface) comes within r of
 // the box [lo, hi] (world).
 bool geomNearBox(const mjModel* m, const mjData* d, int g, double r, const double lo[3], const double hi[3]) {
@@ -343,6 +409,10 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
         k.dn = r - dist;
       }
       if (nc == 0) continue;
+      if (nc == 1 && tm.fixed[static_cast<size_t>(c[0].slot)]) {
+        restOnStatic(tm, ts, d, c[0], i, mass, p, q, p0, x, xp, h_s);
+        continue;
+      }
       // 2a. Normal. A particle lying on a static surface (the table) is pressed by a
       // moving geom along that surface's normal: the towel there is a flat sheet, and
       // the geom's own normal at a particle (tilted where a round fingertip meets a
