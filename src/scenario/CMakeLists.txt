@@ -19,6 +19,7 @@ add_library(sticky_scenario STATIC
   trace_header.cpp
   towel.cpp
   towel_contact.cpp
+  towel_grid.cpp
   verdict_overlay.cpp
   video_out.cpp
   watching_operator.cpp
@@ -28,3 +29,6 @@ target_link_libraries(sticky_scenario
   PUBLIC sticky_touch sticky_render
   PRIVATE sticky_touch_io sticky_cloth sticky_teleop sticky_mj nlohmann_json::nlohmann_json sticky_version)
 sticky_target(sticky_scenario)
+# The towel's 4- and 8-lane projections give the same bits only if no multiply-add is
+# fused (towel_grid.h).
+set_source_files_properties(towel_grid.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -45,6 +45,16 @@ Towel::Towel(const ClothPiece& piece, const mjModel* m, const teleop::RobotView&
     geoms.push_back(gi);
     if (view.geom_is_tip[static_cast<size_t>(gi)]) tips.push_back(gi);
   }
+  // The constraint passes on the grid's own colouring (towel_grid.h), unless the step
+  // asks for more than integration and passes: tethers, strain limiting, repulsion,
+  // or tearing in every frame (the towel has no fingers or pins, so with the default
+  // tear_only_while_fingers_move it never tears, and the grid's stiffnesses stay).
+  const cloth::StepSettings& st = settings_.step;
+  use_grid_ = !st.tethers && !st.anchor_tethers && !(st.stretch_limit > 0) && !(st.repulsion_m > 0) &&
+              (!st.tearing || st.tear_only_while_fingers_move) &&
+              buildTowelGrid(world_.model, world_.state, g.cols, g.rows, grid_);
+  rest_of_step_ = settings_.step;
+  if (use_grid_) rest_of_step_.iterations = 0;
   const double area = piece.size[0] * piece.size[1] / world_.model.particles();
   contact_model_ = makeTowelContactModel(m, geoms, tips, area, settings_.contact);
   contact_ = makeTowelContactState(contact_model_, world_.model.particles());
@@ -55,8 +65,12 @@ void Towel::physicsStep(const mjModel* m, mjData* d) {
   // their total time; its forces stay in xfrc_applied for all of them.
   if (phase_++ % settings_.physics_steps_per_step != 0) return;
   const auto t0 = std::chrono::steady_clock::now();
-  // 1. cloth: integrate and constraints over h (the cloth world has no colliders)
-  cloth::stepWorld(world_, settings_.step, h_s_);
+  // 1. cloth: integrate and constraints over h (the cloth world has no colliders);
+  //    the constraint passes on the grid after the rest of the cloth's step
+  cloth::stepWorld(world_, rest_of_step_, h_s_);
+  if (use_grid_)
+    solveTowelGrid(grid_, world_.state, std::clamp(settings_.step.iterations, 0, 1000),
+                   std::clamp(settings_.step.relaxation, 0.0f, 1.99f));
   // 2. contact with the MuJoCo geoms as posed at the step's start
   collideTowel(contact_model_, contact_, m, d, world_.model, world_.state, h_s_);
   // 3. their forces onto the bodies for this step

@@ -18,6 +18,7 @@
 #include "cloth/step_settings.h"
 #include "scenario/scenario_def.h"
 #include "scenario/towel_contact.h"
+#include "scenario/towel_grid.h"
 #include "teleop/robot.h"
 #include "teleop/teleop_app.h"
 
@@ -60,6 +61,12 @@ class Towel : public teleop::PhysicsHook {
   double h_s_ = 0;       // the towel's step, s
   long phase_ = 0;       // physics steps seen
   cloth::ClothWorld world_;
+  // The constraint solve of the cloth step, on the grid's regular colouring
+  // (towel_grid.h); use_grid_ false (a step setting the grid does not do: tethers,
+  // strain limiting, repulsion) leaves it to the cloth's own solver.
+  TowelGrid grid_;
+  bool use_grid_ = false;
+  cloth::StepSettings rest_of_step_;  // settings_.step without its constraint passes
   TowelContactModel contact_model_;
   TowelContactState contact_;
   double wall_s_ = 0;

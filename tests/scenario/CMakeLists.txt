@@ -3,7 +3,7 @@ sticky_add_test(test_scenario
   LIBS sticky_scenario sticky_teleop sticky_touch_io nlohmann_json::nlohmann_json mujoco::mujoco)
 # The towel's two-way frictional contact with MuJoCo (issue 13), on small MJCF scenes.
 sticky_add_test(test_towel
-  SOURCES test_towel_contact.cpp
+  SOURCES test_towel_contact.cpp test_towel_grid.cpp
   LIBS sticky_scenario sticky_cloth sticky_teleop mujoco::mujoco)
 # The 10-simulated-minute teleop run: its own program with the ctest label "long"
 # (`ctest -L long` runs it, `ctest -LE long` leaves it out).
