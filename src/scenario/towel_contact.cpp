@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <immintrin.h>
+
 namespace sticky::scenario {
 
 namespace {
@@ -242,6 +244,141 @@ void restOnStatic(const TowelContactModel& tm, TowelContactState& ts, const mjDa
   ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
 }
 
+// Four particles against one static, unrotated box (the table): the vector path.
+// Lanes outside the bounding spheres of the chunk's other candidates (`others`, none a
+// plane) and whose one contact is the box's top face (the particle above the face or sunk
+// into it, within its x and y extent) get steps 1c-4 of restOnStatic, operation by
+// operation in double lanes (AVX: correctly rounded like the scalar ones; no fused
+// multiply-add, this file is built without), so the same bits; the caller stores
+// them and adds their impulses in particle order. Other lanes: -1 no contact (the
+// general path would find none), 0 for the general path.
+struct Box4 {
+  int lane[4];
+  float x[3][4], xp[3][4];        // positions to store
+  double J[3][4], F[3][4], tq[3][4];  // impulse on the particle, force and torque on the body
+};
+
+__attribute__((target("avx"))) inline __m256d stdMax(__m256d a, __m256d b) {  // std::max: a < b ? b : a
+  return _mm256_blendv_pd(a, b, _mm256_cmp_pd(a, b, _CMP_LT_OQ));
+}
+
+__attribute__((target("avx"))) void restOnBox4(const TowelContactModel& tm, const mjModel* m, const mjData* d,
+                                               int slot, const std::vector<int>& others,
+                                               const cloth::ClothModel& cm, const cloth::ClothState& cs, int i,
+                                               double h_s, Box4& out) {
+  const int g = tm.geom[static_cast<size_t>(slot)];
+  const double r = tm.radius_m;
+  const double* gc = d->geom_xpos + 3 * g;
+  const double* size = m->geom_size + 3 * g;
+  const double rb = m->geom_rbound[g] + r;
+  alignas(32) double P[3][4], Q[3][4], inv[4];
+  int general = 0;  // lanes the general path takes whatever the geometry
+  for (int l = 0; l < 4; ++l) {
+    const float inv_m = cm.inv_mass[static_cast<size_t>(i + l)];
+    if (!(inv_m > 0) || cs.n_stuck[static_cast<size_t>(i + l)] > 0) general |= 1 << l;
+    inv[l] = inv_m;
+    for (int a = 0; a < 3; ++a) {
+      P[a][l] = cs.x[3 * static_cast<size_t>(i + l) + a];
+      Q[a][l] = cs.x_prev[3 * static_cast<size_t>(i + l) + a];
+    }
+    for (int o : others) {  // the general path's bounding-sphere test for the other candidates
+      if (o == slot) continue;
+      const int go = tm.geom[static_cast<size_t>(o)];
+      const double* oc = d->geom_xpos + 3 * go;
+      const double dx = P[0][l] - oc[0], dy = P[1][l] - oc[1], dz = P[2][l] - oc[2];
+      const double rbo = m->geom_rbound[go] + r;
+      if (!(dx * dx + dy * dy + dz * dz >= rbo * rbo)) general |= 1 << l;
+    }
+  }
+  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vr = _mm256_set1_pd(r);
+  const __m256d hs = _mm256_set1_pd(h_s);
+  __m256d p[3], q[3], p0[3];
+  for (int a = 0; a < 3; ++a) p[a] = _mm256_load_pd(P[a]), q[a] = _mm256_load_pd(Q[a]), p0[a] = p[a];
+  // 1c. the bounding sphere, then the box's distance (localDistance)
+  __m256d rel[3];
+  for (int a = 0; a < 3; ++a) rel[a] = _mm256_sub_pd(p[a], _mm256_set1_pd(gc[a]));
+  const __m256d d2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rel[0], rel[0]), _mm256_mul_pd(rel[1], rel[1])),
+                                   _mm256_mul_pd(rel[2], rel[2]));
+  const __m256d in_sphere = _mm256_cmp_pd(d2, _mm256_set1_pd(rb * rb), _CMP_LT_OQ);
+  const __m256d absmask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7FFFFFFFFFFFFFFFLL));
+  __m256d dk[3];
+  for (int a = 0; a < 3; ++a) dk[a] = _mm256_sub_pd(_mm256_and_pd(rel[a], absmask), _mm256_set1_pd(size[a]));
+  const __m256d xy_in = _mm256_and_pd(_mm256_cmp_pd(dk[0], zero, _CMP_LE_OQ), _mm256_cmp_pd(dk[1], zero, _CMP_LE_OQ));
+  const __m256d top = _mm256_cmp_pd(rel[2], zero, _CMP_GE_OQ);
+  const __m256d above = _mm256_cmp_pd(dk[2], zero, _CMP_GT_OQ);  // outside, over the face: v = (0, 0, dz)
+  const __m256d sunk = _mm256_and_pd(_mm256_cmp_pd(dk[2], dk[0], _CMP_GT_OQ),
+                                     _mm256_cmp_pd(dk[2], dk[1], _CMP_GT_OQ));  // inside, the top face nearest
+  const __m256d face = _mm256_and_pd(_mm256_and_pd(in_sphere, xy_in), _mm256_and_pd(top, _mm256_or_pd(above, sunk)));
+  // above: ball(0, 0, dz): l = sqrt((0·0 + 0·0) + dz·dz), n = (0/l, 0/l, dz/l) or (0, 0, 1); dist = l - 0
+  const __m256d l = _mm256_sqrt_pd(_mm256_add_pd(zero, _mm256_mul_pd(dk[2], dk[2])));
+  const __m256d l_ok = _mm256_cmp_pd(l, _mm256_set1_pd(1e-12), _CMP_GT_OQ);
+  const __m256d nz_above = _mm256_blendv_pd(one, _mm256_div_pd(dk[2], l), l_ok);
+  const __m256d nx_above = _mm256_blendv_pd(zero, _mm256_div_pd(zero, l), l_ok);
+  const __m256d dist = _mm256_blendv_pd(dk[2], _mm256_sub_pd(l, zero), above);
+  __m256d n[3];
+  n[0] = n[1] = _mm256_blendv_pd(zero, nx_above, above);  // inside: n = e_z (+0 elsewhere)
+  n[2] = _mm256_blendv_pd(one, nz_above, above);
+  const __m256d touching = _mm256_cmp_pd(dist, vr, _CMP_LT_OQ);
+  const int face_mask = _mm256_movemask_pd(face), touch_mask = _mm256_movemask_pd(touching);
+  const __m256d dn = _mm256_sub_pd(vr, dist);
+  // 2. normal; 2c. inelastic
+  for (int a = 0; a < 3; ++a) p[a] = _mm256_add_pd(p[a], _mm256_add_pd(zero, _mm256_mul_pd(dn, n[a])));
+  __m256d v0 = zero, v1 = zero;
+  for (int a = 0; a < 3; ++a) {
+    v0 = _mm256_add_pd(v0, _mm256_mul_pd(_mm256_sub_pd(p0[a], q[a]), n[a]));
+    v1 = _mm256_add_pd(v1, _mm256_mul_pd(_mm256_sub_pd(p[a], q[a]), n[a]));
+  }
+  __m256d take = _mm256_sub_pd(v1, stdMax(v0, zero));  // std::clamp(take, 0, dn)
+  take = _mm256_blendv_pd(_mm256_blendv_pd(take, dn, _mm256_cmp_pd(dn, take, _CMP_LT_OQ)), zero,
+                          _mm256_cmp_pd(take, zero, _CMP_LT_OQ));
+  for (int a = 0; a < 3; ++a) q[a] = _mm256_add_pd(q[a], _mm256_mul_pd(take, n[a]));
+  const __m256d dq = take;
+  // 3. friction, one pass
+  const __m256d limit = _mm256_mul_pd(_mm256_set1_pd(tm.mu[static_cast<size_t>(slot)]), stdMax(zero, _mm256_sub_pd(dn, dq)));
+  __m256d rl[3];
+  for (int a = 0; a < 3; ++a) rl[a] = _mm256_sub_pd(p[a], q[a]);
+  const __m256d rn = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(rl[0], n[0]), _mm256_mul_pd(rl[1], n[1])),
+                                   _mm256_mul_pd(rl[2], n[2]));
+  __m256d want[3], w2 = zero;
+  for (int a = 0; a < 3; ++a) {
+    want[a] = _mm256_sub_pd(zero, _mm256_sub_pd(rl[a], _mm256_mul_pd(rn, n[a])));
+    w2 = _mm256_add_pd(w2, _mm256_mul_pd(want[a], want[a]));
+  }
+  const __m256d wl = _mm256_sqrt_pd(w2);
+  const __m256d scale = _mm256_blendv_pd(one, _mm256_div_pd(limit, wl), _mm256_cmp_pd(wl, limit, _CMP_GT_OQ));
+  __m256d t[3];
+  for (int a = 0; a < 3; ++a) {
+    t[a] = _mm256_mul_pd(want[a], scale);
+    p[a] = _mm256_add_pd(p[a], _mm256_sub_pd(t[a], zero));
+    t[a] = _mm256_add_pd(t[a], zero);
+  }
+  // 4. store (as floats) and the impulses
+  const __m256d mass = _mm256_div_pd(one, _mm256_load_pd(inv));
+  const __m256d dnq = _mm256_sub_pd(dn, dq);
+  const double* com = d->xipos + 3 * tm.body[static_cast<size_t>(slot)];
+  __m256d J[3], F[3], arm[3];
+  for (int a = 0; a < 3; ++a) {
+    const __m128 xf = _mm256_cvtpd_ps(p[a]), xpf = _mm256_cvtpd_ps(q[a]);
+    _mm_storeu_ps(out.x[a], xf), _mm_storeu_ps(out.xp[a], xpf);
+    const __m256d moved = _mm256_sub_pd(_mm256_sub_pd(_mm256_cvtps_pd(xf), _mm256_load_pd(P[a])),
+                                        _mm256_sub_pd(_mm256_cvtps_pd(xpf), _mm256_load_pd(Q[a])));
+    const __m256d dx = _mm256_add_pd(_mm256_mul_pd(dnq, n[a]), t[a]);
+    const __m256d sum = _mm256_add_pd(zero, dx);
+    J[a] = _mm256_div_pd(_mm256_mul_pd(mass, _mm256_add_pd(dx, _mm256_sub_pd(moved, sum))), hs);
+    _mm256_storeu_pd(out.J[a], J[a]);
+    arm[a] = _mm256_sub_pd(_mm256_sub_pd(p[a], _mm256_mul_pd(vr, n[a])), _mm256_set1_pd(com[a]));
+    F[a] = _mm256_div_pd(_mm256_xor_pd(J[a], _mm256_set1_pd(-0.0)), hs);
+    _mm256_storeu_pd(out.F[a], F[a]);
+  }
+  _mm256_storeu_pd(out.tq[0], _mm256_sub_pd(_mm256_mul_pd(arm[1], F[2]), _mm256_mul_pd(arm[2], F[1])));
+  _mm256_storeu_pd(out.tq[1], _mm256_sub_pd(_mm256_mul_pd(arm[2], F[0]), _mm256_mul_pd(arm[0], F[2])));
+  _mm256_storeu_pd(out.tq[2], _mm256_sub_pd(_mm256_mul_pd(arm[0], F[1]), _mm256_mul_pd(arm[1], F[0])));
+  for (int k = 0; k < 4; ++k) {
+    const bool gen = (general >> k & 1) || !(face_mask >> k & 1);
+    out.lane[k] = gen ? 0 : (touch_mask >> k & 1) ? 1 : -1;
+  }
+}
+
 // Whether geom g (its bounding sphere, or for a plane its surface) comes within r of
 // the box [lo, hi] (world).
 bool geomNearBox(const mjModel* m, const mjData* d, int g, double r, const double lo[3], const double hi[3]) {
@@ -320,6 +457,7 @@ TowelContactState makeTowelContactState(const TowelContactModel& tm, int particl
   ts.candidates.reserve(tm.geom.size());
   ts.chunk_candidates.reserve(tm.geom.size());
   ts.geom_vel.assign(tm.geom.size(), {0, 0, 0, 0, 0, 0});
+  ts.plain_box.assign(tm.geom.size(), 0);
   ts.chunk_box.assign(6 * static_cast<size_t>((std::max(0, particles) + kChunk - 1) / kChunk), 0.0);
   return ts;
 }
@@ -341,6 +479,7 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
   // pass over the particles); the geoms whose bounding sphere reaches into it (planes
   // always); their surface velocities, once per step.
   const int chunks = (n + kChunk - 1) / kChunk;
+  if (ts.plain_box.size() < tm.geom.size()) ts.plain_box.resize(tm.geom.size(), 0);
   if (ts.chunk_box.size() < 6 * static_cast<size_t>(chunks))  // a state made for fewer particles
     ts.chunk_box.resize(6 * static_cast<size_t>(chunks));
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
@@ -360,6 +499,9 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
     const bool near = geomNearBox(m, d, g, r, lo, hi);
     if (!near) continue;
     ts.candidates.push_back(static_cast<int>(s));
+    const mjtNum* R = d->geom_xmat + 9 * g;
+    ts.plain_box[s] = tm.fixed[s] && !tm.tip[s] && m->geom_type[g] == mjGEOM_BOX && R[0] == 1 && R[4] == 1 &&
+                      R[8] == 1 && R[1] == 0 && R[2] == 0 && R[3] == 0 && R[5] == 0 && R[6] == 0 && R[7] == 0;
     std::array<double, 6>& v = ts.geom_vel[s];
     if (tm.fixed[s]) {
       v = {0, 0, 0, 0, 0, 0};
@@ -372,7 +514,190 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
   if (ts.candidates.empty()) return;
 
   Contact c[kMaxContacts];
+  // One particle against the chunk's candidates: steps 1c-4 (the general path).
+  const auto particle = [&](int i) {
+    const float inv_m = cm.inv_mass[i];
+    if (!(inv_m > 0) || cs.n_stuck[i] > 0) return;
+    const double mass = 1.0 / inv_m;
+    double p[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+    double q[3] = {xp[3 * i], xp[3 * i + 1], xp[3 * i + 2]};
+    const double p0[3] = {p[0], p[1], p[2]};
+    // 1c. Detect (at the position the cloth step left).
+    int nc = 0;
+    double shift[3] = {0, 0, 0};
+    for (int s : ts.chunk_candidates) {
+      const int g = tm.geom[static_cast<size_t>(s)];
+      if (m->geom_type[g] != mjGEOM_PLANE) {
+        const double* gc = d->geom_xpos + 3 * g;
+        const double dx = p[0] - gc[0], dy = p[1] - gc[1], dz = p[2] - gc[2];
+        const double rb = m->geom_rbound[g] + r;
+        if (dx * dx + dy * dy + dz * dz >= rb * rb) continue;
+      }
+      double nn[3];
+      const double dist = geomDistance(m, d, g, p, nn);
+      if (!(dist < r) || nc == kMaxContacts) continue;
+      Contact& k = c[nc++];
+      k = Contact{};
+      k.slot = s;
+      for (int a = 0; a < 3; ++a) k.n[a] = nn[a];
+      k.dn = r - dist;
+    }
+    if (nc == 0) return;
+    if (nc == 1 && tm.fixed[static_cast<size_t>(c[0].slot)]) {
+      restOnStatic(tm, ts, d, c[0], i, mass, p, q, p0, x, xp, h_s);
+      return;
+    }
+    // 2a. Normal. A particle lying on a static surface (the table) is pressed by a
+    // moving geom along that surface's normal: the towel there is a flat sheet, and
+    // the geom's own normal at a particle (tilted where a round fingertip meets a
+    // particle beside it) would plough the towel ahead of a sliding fingertip, a
+    // grip of the particle spacing's bumps, not friction. The static contacts come last.
+    const int last = nc - 1;
+    if (tm.fixed[static_cast<size_t>(c[last].slot)])
+      for (int j = 0; j < last; ++j) {
+        if (tm.fixed[static_cast<size_t>(c[j].slot)]) break;
+        const double* ns = c[last].n;
+        if (c[j].n[0] * ns[0] + c[j].n[1] * ns[1] + c[j].n[2] * ns[2] < 0)
+          for (int a = 0; a < 3; ++a) c[j].n[a] = -ns[a];
+      }
+    // A particle squeezed between two movable geoms (a pinch) is pressed along the
+    // squeeze axis, n_a - n_b, for the same reason: the geoms' tilted normals would
+    // pop a sheet's particle out of the nip like a pip.
+    if (nc == 2 && !tm.fixed[static_cast<size_t>(c[last].slot)] &&
+        c[0].n[0] * c[1].n[0] + c[0].n[1] * c[1].n[1] + c[0].n[2] * c[1].n[2] < -0.5) {
+      double axis[3] = {c[0].n[0] - c[1].n[0], c[0].n[1] - c[1].n[1], c[0].n[2] - c[1].n[2]};
+      const double l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+      for (int a = 0; a < 3; ++a) c[0].n[a] = axis[a] / l, c[1].n[a] = -axis[a] / l;
+    }
+    // The surface velocity at each contact (world, m/s).
+    for (int j = 0; j < nc; ++j) {
+      Contact& k = c[j];
+      const std::array<double, 6>& v = ts.geom_vel[static_cast<size_t>(k.slot)];
+      const double* gc = d->geom_xpos + 3 * tm.geom[static_cast<size_t>(k.slot)];
+      const double arm[3] = {p0[0] - r * k.n[0] - gc[0], p0[1] - r * k.n[1] - gc[1], p0[2] - r * k.n[2] - gc[2]};
+      k.u[0] = v[3] + v[1] * arm[2] - v[2] * arm[1];
+      k.u[1] = v[4] + v[2] * arm[0] - v[0] * arm[2];
+      k.u[2] = v[5] + v[0] * arm[1] - v[1] * arm[0];
+    }
+    // A squeezed particle (between two geoms whose normals oppose) is a spring of
+    // m/h^2 between them; damping: a moving geom's normal correction grows by
+    // `damping` times its approach to the other geom over the step (shrinks while they
+    // part, never below 0). The particle's own velocity is left out: damping that
+    // would throw a light particle from one fingertip to the other.
+    if (nc > 1)
+      for (int j = 0; j < nc; ++j) {
+        Contact& k = c[j];
+        if (tm.fixed[static_cast<size_t>(k.slot)]) continue;
+        int partner = -1;
+        double most = -0.5;  // at least 120 degrees apart
+        for (int o = 0; o < nc; ++o) {
+          const double cosang = k.n[0] * c[o].n[0] + k.n[1] * c[o].n[1] + k.n[2] * c[o].n[2];
+          if (o != j && cosang < most) most = cosang, partner = o;
+        }
+        if (partner < 0) continue;
+        double w = 0;  // approach of the geom towards its partner over the step, m
+        for (int a = 0; a < 3; ++a) w += (k.u[a] - c[partner].u[a]) * h_s * k.n[a];
+        // Pressed against a static surface, the towel's own compression stiffness
+        // (k = stiffness · particle area) where it is stiffer than the m/h^2 of the
+        // projection: the correction that gives the impulse k·overlap·h.
+        // Capped per geom (k_cap, see the model) so the body's summed stiffness stays
+        // within the explicit coupling's stable range.
+        double stiffen = 1.0;
+        if (tm.fixed[static_cast<size_t>(c[partner].slot)]) {
+          const double kc = std::min(tm.compression_k, tm.k_cap[static_cast<size_t>(k.slot)] / (h_s * h_s));
+          stiffen = std::max(1.0, kc * h_s * h_s * inv_m);
+        }
+        k.dn = std::max(0.0, stiffen * (k.dn + tm.damping * w));
+      }
+    // Summed over the particle's contacts (all from the same position). Squeezed
+    // between movable geoms only (a pinch), the particle goes to the middle of the
+    // nip: each correction is averaged (Jacobi with mass splitting), where the plain
+    // sum would reflect it about the middle every step, from one tip to the other.
+    if (nc > 1 && !tm.fixed[static_cast<size_t>(c[last].slot)])
+      for (int j = 0; j < nc; ++j) c[j].dn /= nc;
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) shift[a] += c[j].dn * c[j].n[a];
+    for (int a = 0; a < 3; ++a) p[a] += shift[a];
+    // 2b. Static geoms (last in the list) push out once more, along their normal
+    // (a lone contact's push already reached its convex surface).
+    for (int j = 0; j < nc && nc > 1; ++j) {
+      if (!tm.fixed[static_cast<size_t>(c[j].slot)]) continue;
+      double nn[3];
+      const double dist = geomDistance(m, d, tm.geom[static_cast<size_t>(c[j].slot)], p, nn);
+      if (!(dist < r)) continue;
+      const double e = r - dist;
+      for (int a = 0; a < 3; ++a) p[a] += e * nn[a];
+      // Credited to this contact: along its normal (the same face, as a rule) to its
+      // normal correction, the rest (if the face changed) to its tangential account.
+      const double en = e * (nn[0] * c[j].n[0] + nn[1] * c[j].n[1] + nn[2] * c[j].n[2]);
+      c[j].dn += en;
+      for (int a = 0; a < 3; ++a) c[j].t[a] += e * nn[a] - en * c[j].n[a];
+    }
+    // 2c. Inelastic: the push-out leaves the particle no faster away from the geom than
+    // it was before (relative normal velocity max(v0, 0), v0 its value before step 2);
+    // the particle's velocity is x - x_prev, so x_prev moves along n. Without this a
+    // particle found inside a geom pops out at depth/h and bounces between two
+    // squeezing fingertips. The normal impulse is then m (dn - dq) / h.
+    for (int j = 0; j < nc; ++j) {
+      Contact& k = c[j];
+      double v0 = 0, v1 = 0;  // relative normal motion over the step, before and after, m
+      for (int a = 0; a < 3; ++a) {
+        v0 += (p0[a] - q[a] - k.u[a] * h_s) * k.n[a];
+        v1 += (p[a] - q[a] - k.u[a] * h_s) * k.n[a];
+      }
+      const double take = std::clamp(v1 - std::max(v0, 0.0), 0.0, k.dn);
+      for (int a = 0; a < 3; ++a) q[a] += take * k.n[a];
+      k.dq = take;
+    }
+    // 3. Friction: limits from the normal impulses, then passes with clamps.
+    for (int j = 0; j < nc; ++j)
+      c[j].limit = tm.mu[static_cast<size_t>(c[j].slot)] * std::max(0.0, c[j].dn - c[j].dq);
+    // Tangential accounts start from what 2b put there (kept, not clamped).
+    double t0[kMaxContacts][3];
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) t0[j][a] = c[j].t[a], c[j].t[a] = 0;
+    solveFriction(c, nc, p, q, h_s, tm.passes);
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) c[j].t[a] += t0[j][a];
+    // 4. Store, and the impulses: what was stored (float) is what the particle got;
+    // the rounding goes to its last contact, so particles and bodies balance exactly.
+    double moved[3];  // the change of x - x_prev as stored, m
+    for (int a = 0; a < 3; ++a) {
+      const float before = x[3 * i + a], before_prev = xp[3 * i + a];
+      x[3 * i + a] = static_cast<float>(p[a]);
+      xp[3 * i + a] = static_cast<float>(q[a]);
+      moved[a] = (static_cast<double>(x[3 * i + a]) - before) - (static_cast<double>(xp[3 * i + a]) - before_prev);
+    }
+    double sum[3] = {0, 0, 0};
+    for (int j = 0; j < nc; ++j)
+      for (int a = 0; a < 3; ++a) sum[a] += (c[j].dn - c[j].dq) * c[j].n[a] + c[j].t[a];
+    for (int j = 0; j < nc; ++j) {
+      Contact& k = c[j];
+      double J[3];  // impulse on the particle, N·s
+      for (int a = 0; a < 3; ++a) {
+        double dx = (k.dn - k.dq) * k.n[a] + k.t[a];
+        if (j == nc - 1) dx += moved[a] - sum[a];
+        J[a] = mass * dx / h_s;
+        ts.particle_impulse[static_cast<size_t>(a)] += J[a];
+        ts.body_impulse[static_cast<size_t>(a)] -= J[a];
+      }
+      const int b = tm.body[static_cast<size_t>(k.slot)];
+      const double* com = d->xipos + 3 * b;
+      const double arm[3] = {p[0] - r * k.n[0] - com[0], p[1] - r * k.n[1] - com[1], p[2] - r * k.n[2] - com[2]};
+      const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
+      double* w = ts.body_wrench.data() + 6 * b;
+      for (int a = 0; a < 3; ++a) w[a] += F[a];
+      w[3] += arm[1] * F[2] - arm[2] * F[1];
+      w[4] += arm[2] * F[0] - arm[0] * F[2];
+      w[5] += arm[0] * F[1] - arm[1] * F[0];
+      if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
+    }
+    ts.contacts += nc;
+    ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
+  };
   // 1b. Particles by chunks, each with the candidates near its own box.
+  static const bool vector_ok = __builtin_cpu_supports("avx");
+  Box4 box4;
   for (int i0 = 0; i0 < n; i0 += kChunk) {
     const int i1 = std::min(n, i0 + kChunk);
     const double* clo = ts.chunk_box.data() + 6 * (i0 / kChunk);
@@ -381,185 +706,43 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
     for (int sl : ts.candidates)
       if (geomNearBox(m, d, tm.geom[static_cast<size_t>(sl)], r, clo, chi)) ts.chunk_candidates.push_back(sl);
     if (ts.chunk_candidates.empty()) continue;
-    for (int i = i0; i < i1; ++i) {
-      const float inv_m = cm.inv_mass[i];
-      if (!(inv_m > 0) || cs.n_stuck[i] > 0) continue;
-      const double mass = 1.0 / inv_m;
-      double p[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-      double q[3] = {xp[3 * i], xp[3 * i + 1], xp[3 * i + 2]};
-      const double p0[3] = {p[0], p[1], p[2]};
-      // 1c. Detect (at the position the cloth step left).
-      int nc = 0;
-      double shift[3] = {0, 0, 0};
-      for (int s : ts.chunk_candidates) {
-        const int g = tm.geom[static_cast<size_t>(s)];
-        if (m->geom_type[g] != mjGEOM_PLANE) {
-          const double* gc = d->geom_xpos + 3 * g;
-          const double dx = p[0] - gc[0], dy = p[1] - gc[1], dz = p[2] - gc[2];
-          const double rb = m->geom_rbound[g] + r;
-          if (dx * dx + dy * dy + dz * dz >= rb * rb) continue;
+    // The vector path where the chunk meets one static, unrotated box (the table) and
+    // otherwise only geoms with a bounding sphere (no plane): a lane inside any of
+    // those spheres goes the general path.
+    int box_slot = -1;
+    bool on_box = true;
+    for (int sl : ts.chunk_candidates) {
+      if (ts.plain_box[static_cast<size_t>(sl)] && box_slot < 0)
+        box_slot = sl;
+      else if (m->geom_type[tm.geom[static_cast<size_t>(sl)]] == mjGEOM_PLANE)
+        on_box = false;
+    }
+    on_box = on_box && box_slot >= 0;
+    for (int i = i0; i < i1;) {
+      // Four at once where the chunk meets only a static, unrotated box (the table).
+      if (on_box && vector_ok && i + 4 <= i1) {
+        const int sl = box_slot;
+        restOnBox4(tm, m, d, sl, ts.chunk_candidates, cm, cs, i, h_s, box4);
+        for (int l = 0; l < 4; ++l, ++i) {  // in particle order, as the general path would go
+          if (box4.lane[l] < 0) continue;  // no contact
+          if (box4.lane[l] == 0) {
+            particle(i);
+            continue;
+          }
+          for (int a = 0; a < 3; ++a) {
+            x[3 * i + a] = box4.x[a][l], xp[3 * i + a] = box4.xp[a][l];
+            ts.particle_impulse[static_cast<size_t>(a)] += box4.J[a][l];
+            ts.body_impulse[static_cast<size_t>(a)] -= box4.J[a][l];
+          }
+          double* w = ts.body_wrench.data() + 6 * tm.body[static_cast<size_t>(sl)];
+          for (int a = 0; a < 3; ++a) w[a] += box4.F[a][l];
+          for (int a = 0; a < 3; ++a) w[3 + a] += box4.tq[a][l];
+          ts.contacts += 1;
+          ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
         }
-        double nn[3];
-        const double dist = geomDistance(m, d, g, p, nn);
-        if (!(dist < r) || nc == kMaxContacts) continue;
-        Contact& k = c[nc++];
-        k = Contact{};
-        k.slot = s;
-        for (int a = 0; a < 3; ++a) k.n[a] = nn[a];
-        k.dn = r - dist;
-      }
-      if (nc == 0) continue;
-      if (nc == 1 && tm.fixed[static_cast<size_t>(c[0].slot)]) {
-        restOnStatic(tm, ts, d, c[0], i, mass, p, q, p0, x, xp, h_s);
         continue;
       }
-      // 2a. Normal. A particle lying on a static surface (the table) is pressed by a
-      // moving geom along that surface's normal: the towel there is a flat sheet, and
-      // the geom's own normal at a particle (tilted where a round fingertip meets a
-      // particle beside it) would plough the towel ahead of a sliding fingertip, a
-      // grip of the particle spacing's bumps, not friction. The static contacts come last.
-      const int last = nc - 1;
-      if (tm.fixed[static_cast<size_t>(c[last].slot)])
-        for (int j = 0; j < last; ++j) {
-          if (tm.fixed[static_cast<size_t>(c[j].slot)]) break;
-          const double* ns = c[last].n;
-          if (c[j].n[0] * ns[0] + c[j].n[1] * ns[1] + c[j].n[2] * ns[2] < 0)
-            for (int a = 0; a < 3; ++a) c[j].n[a] = -ns[a];
-        }
-      // A particle squeezed between two movable geoms (a pinch) is pressed along the
-      // squeeze axis, n_a - n_b, for the same reason: the geoms' tilted normals would
-      // pop a sheet's particle out of the nip like a pip.
-      if (nc == 2 && !tm.fixed[static_cast<size_t>(c[last].slot)] &&
-          c[0].n[0] * c[1].n[0] + c[0].n[1] * c[1].n[1] + c[0].n[2] * c[1].n[2] < -0.5) {
-        double axis[3] = {c[0].n[0] - c[1].n[0], c[0].n[1] - c[1].n[1], c[0].n[2] - c[1].n[2]};
-        const double l = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-        for (int a = 0; a < 3; ++a) c[0].n[a] = axis[a] / l, c[1].n[a] = -axis[a] / l;
-      }
-      // The surface velocity at each contact (world, m/s).
-      for (int j = 0; j < nc; ++j) {
-        Contact& k = c[j];
-        const std::array<double, 6>& v = ts.geom_vel[static_cast<size_t>(k.slot)];
-        const double* gc = d->geom_xpos + 3 * tm.geom[static_cast<size_t>(k.slot)];
-        const double arm[3] = {p0[0] - r * k.n[0] - gc[0], p0[1] - r * k.n[1] - gc[1], p0[2] - r * k.n[2] - gc[2]};
-        k.u[0] = v[3] + v[1] * arm[2] - v[2] * arm[1];
-        k.u[1] = v[4] + v[2] * arm[0] - v[0] * arm[2];
-        k.u[2] = v[5] + v[0] * arm[1] - v[1] * arm[0];
-      }
-      // A squeezed particle (between two geoms whose normals oppose) is a spring of
-      // m/h^2 between them; damping: a moving geom's normal correction grows by
-      // `damping` times its approach to the other geom over the step (shrinks while they
-      // part, never below 0). The particle's own velocity is left out: damping that
-      // would throw a light particle from one fingertip to the other.
-      if (nc > 1)
-        for (int j = 0; j < nc; ++j) {
-          Contact& k = c[j];
-          if (tm.fixed[static_cast<size_t>(k.slot)]) continue;
-          int partner = -1;
-          double most = -0.5;  // at least 120 degrees apart
-          for (int o = 0; o < nc; ++o) {
-            const double cosang = k.n[0] * c[o].n[0] + k.n[1] * c[o].n[1] + k.n[2] * c[o].n[2];
-            if (o != j && cosang < most) most = cosang, partner = o;
-          }
-          if (partner < 0) continue;
-          double w = 0;  // approach of the geom towards its partner over the step, m
-          for (int a = 0; a < 3; ++a) w += (k.u[a] - c[partner].u[a]) * h_s * k.n[a];
-          // Pressed against a static surface, the towel's own compression stiffness
-          // (k = stiffness · particle area) where it is stiffer than the m/h^2 of the
-          // projection: the correction that gives the impulse k·overlap·h.
-          // Capped per geom (k_cap, see the model) so the body's summed stiffness stays
-          // within the explicit coupling's stable range.
-          double stiffen = 1.0;
-          if (tm.fixed[static_cast<size_t>(c[partner].slot)]) {
-            const double kc = std::min(tm.compression_k, tm.k_cap[static_cast<size_t>(k.slot)] / (h_s * h_s));
-            stiffen = std::max(1.0, kc * h_s * h_s * inv_m);
-          }
-          k.dn = std::max(0.0, stiffen * (k.dn + tm.damping * w));
-        }
-      // Summed over the particle's contacts (all from the same position). Squeezed
-      // between movable geoms only (a pinch), the particle goes to the middle of the
-      // nip: each correction is averaged (Jacobi with mass splitting), where the plain
-      // sum would reflect it about the middle every step, from one tip to the other.
-      if (nc > 1 && !tm.fixed[static_cast<size_t>(c[last].slot)])
-        for (int j = 0; j < nc; ++j) c[j].dn /= nc;
-      for (int j = 0; j < nc; ++j)
-        for (int a = 0; a < 3; ++a) shift[a] += c[j].dn * c[j].n[a];
-      for (int a = 0; a < 3; ++a) p[a] += shift[a];
-      // 2b. Static geoms (last in the list) push out once more, along their normal
-      // (a lone contact's push already reached its convex surface).
-      for (int j = 0; j < nc && nc > 1; ++j) {
-        if (!tm.fixed[static_cast<size_t>(c[j].slot)]) continue;
-        double nn[3];
-        const double dist = geomDistance(m, d, tm.geom[static_cast<size_t>(c[j].slot)], p, nn);
-        if (!(dist < r)) continue;
-        const double e = r - dist;
-        for (int a = 0; a < 3; ++a) p[a] += e * nn[a];
-        // Credited to this contact: along its normal (the same face, as a rule) to its
-        // normal correction, the rest (if the face changed) to its tangential account.
-        const double en = e * (nn[0] * c[j].n[0] + nn[1] * c[j].n[1] + nn[2] * c[j].n[2]);
-        c[j].dn += en;
-        for (int a = 0; a < 3; ++a) c[j].t[a] += e * nn[a] - en * c[j].n[a];
-      }
-      // 2c. Inelastic: the push-out leaves the particle no faster away from the geom than
-      // it was before (relative normal velocity max(v0, 0), v0 its value before step 2);
-      // the particle's velocity is x - x_prev, so x_prev moves along n. Without this a
-      // particle found inside a geom pops out at depth/h and bounces between two
-      // squeezing fingertips. The normal impulse is then m (dn - dq) / h.
-      for (int j = 0; j < nc; ++j) {
-        Contact& k = c[j];
-        double v0 = 0, v1 = 0;  // relative normal motion over the step, before and after, m
-        for (int a = 0; a < 3; ++a) {
-          v0 += (p0[a] - q[a] - k.u[a] * h_s) * k.n[a];
-          v1 += (p[a] - q[a] - k.u[a] * h_s) * k.n[a];
-        }
-        const double take = std::clamp(v1 - std::max(v0, 0.0), 0.0, k.dn);
-        for (int a = 0; a < 3; ++a) q[a] += take * k.n[a];
-        k.dq = take;
-      }
-      // 3. Friction: limits from the normal impulses, then passes with clamps.
-      for (int j = 0; j < nc; ++j)
-        c[j].limit = tm.mu[static_cast<size_t>(c[j].slot)] * std::max(0.0, c[j].dn - c[j].dq);
-      // Tangential accounts start from what 2b put there (kept, not clamped).
-      double t0[kMaxContacts][3];
-      for (int j = 0; j < nc; ++j)
-        for (int a = 0; a < 3; ++a) t0[j][a] = c[j].t[a], c[j].t[a] = 0;
-      solveFriction(c, nc, p, q, h_s, tm.passes);
-      for (int j = 0; j < nc; ++j)
-        for (int a = 0; a < 3; ++a) c[j].t[a] += t0[j][a];
-      // 4. Store, and the impulses: what was stored (float) is what the particle got;
-      // the rounding goes to its last contact, so particles and bodies balance exactly.
-      double moved[3];  // the change of x - x_prev as stored, m
-      for (int a = 0; a < 3; ++a) {
-        const float before = x[3 * i + a], before_prev = xp[3 * i + a];
-        x[3 * i + a] = static_cast<float>(p[a]);
-        xp[3 * i + a] = static_cast<float>(q[a]);
-        moved[a] = (static_cast<double>(x[3 * i + a]) - before) - (static_cast<double>(xp[3 * i + a]) - before_prev);
-      }
-      double sum[3] = {0, 0, 0};
-      for (int j = 0; j < nc; ++j)
-        for (int a = 0; a < 3; ++a) sum[a] += (c[j].dn - c[j].dq) * c[j].n[a] + c[j].t[a];
-      for (int j = 0; j < nc; ++j) {
-        Contact& k = c[j];
-        double J[3];  // impulse on the particle, N·s
-        for (int a = 0; a < 3; ++a) {
-          double dx = (k.dn - k.dq) * k.n[a] + k.t[a];
-          if (j == nc - 1) dx += moved[a] - sum[a];
-          J[a] = mass * dx / h_s;
-          ts.particle_impulse[static_cast<size_t>(a)] += J[a];
-          ts.body_impulse[static_cast<size_t>(a)] -= J[a];
-        }
-        const int b = tm.body[static_cast<size_t>(k.slot)];
-        const double* com = d->xipos + 3 * b;
-        const double arm[3] = {p[0] - r * k.n[0] - com[0], p[1] - r * k.n[1] - com[1], p[2] - r * k.n[2] - com[2]};
-        const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
-        double* w = ts.body_wrench.data() + 6 * b;
-        for (int a = 0; a < 3; ++a) w[a] += F[a];
-        w[3] += arm[1] * F[2] - arm[2] * F[1];
-        w[4] += arm[2] * F[0] - arm[0] * F[2];
-        w[5] += arm[0] * F[1] - arm[1] * F[0];
-        if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
-      }
-      ts.contacts += nc;
-      ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
+      particle(i++);
     }
   }
 }

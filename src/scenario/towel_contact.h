@@ -99,6 +99,7 @@ struct TowelContactState {
   // lo xyz then hi xyz; chunks of consecutive particle indices (towel_contact.cpp).
   std::vector<double> chunk_box;
   std::vector<std::array<double, 6>> geom_vel;  // (g) angular, linear velocity at geom_xpos, world
+  std::vector<std::uint8_t> plain_box;  // (g) 1: a candidate that is a static, unrotated box (the vector path)
   // This step's totals, world frame, N·s: the momentum the contacts gave the particles
   // (from their positions as stored, floats) and the impulse given to the bodies.
   std::array<double, 3> particle_impulse{0, 0, 0};

@@ -5,27 +5,35 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace sticky::scenario {
 
 namespace {
 
-enum Kind { kConsecutive = 0, kPairs = 1, kBendPairs = 2 };
+enum Kind { kConsecutive = 0, kPairs = 1, kBendPairs = 2, kStrided = 3, kScalar = 4 };
 
-// Offset from an op's first slot of lane l's particle i. Consecutive: l. Pairs (row
-// stretch, i = c, j = c + 1): the even slots of a window of 2W as shuffle(A, B, 2020)
-// leaves them in each 128-bit half: a0 a2 b0 b2 | a4 a6 b4 b6. Bend pairs (i = c,
-// j = c + 2): shuffle(A, B, 1010): a0 a1 b0 b1 | a4 a5 b4 b5.
+// Offset from an op's first slot of lane l's particle i. Consecutive: l (j at i + dj).
+// Pairs (along a row, i = c, j = c + 1): the even slots of a window of 2W as
+// shuffle(A, B, 0x88) leaves them in each 128-bit half: a0 a2 b0 b2 | a4 a6 b4 b6;
+// strided (every other column of a row, j at i + dj in another row) the same. Bend
+// pairs (i = c, j = c + 2): shuffle(A, B, 0x44): a0 a1 b0 b1 | a4 a5 b4 b5. Scalar: 0.
 int laneSlot(int kind, int l, int width) {
   if (kind == kConsecutive) return l;
+  if (kind == kScalar) return 0;
   const int h = l / 4, m = l % 4;
-  if (kind == kPairs) return m < 2 ? 4 * h + 2 * m : width + 4 * h + 2 * (m - 2);
+  if (kind == kPairs || kind == kStrided) return m < 2 ? 4 * h + 2 * m : width + 4 * h + 2 * (m - 2);
   return m < 2 ? 4 * h + m : width + 4 * h + (m - 2);
 }
 
-// Slots per window (how far an op's loads reach from its first slot, j included).
-int windowSlots(int kind, int dj_in_row, int width) { return kind == kConsecutive ? width + dj_in_row : 2 * width; }
+// Columns of a row an op's window covers from its first slot (its i; j's window, in
+// another row, the same shifted by the class's column step).
+int windowSlots(int kind, int width) {
+  if (kind == kConsecutive) return width;
+  if (kind == kScalar) return 1;
+  return 2 * width;
+}
 
 // The projection of kernels::projectRange, lane by lane: d = x_j - x_i,
 // s = relaxation k (|d| - r) / (|d| (w_i + w_j)) (0 unless the denominator exceeds
@@ -41,119 +49,104 @@ int windowSlots(int kind, int dj_in_row, int width) { return kind == kConsecutiv
     xj = sub(xj, mul(sj, dx)), yj = sub(yj, mul(sj, dy)), zj = sub(zj, mul(sj, dz));          \
   } while (0)
 
-void solve4(TowelGrid& g, float* P, int iterations, float relaxation) {
-  const int np = g.plane;
-  float* X = P;
-  float* Y = P + np;
-  float* Z = P + 2 * np;
-  const float* Wt = P + 3 * np;
-  const __m128 relax = _mm_set1_ps(relaxation);
-  for (int it = 0; it < iterations; ++it)
-    for (const TowelGrid::Colour& col : g.colours)
-      for (int op = col.first_op; op < col.first_op + col.ops; ++op) {
-        const int i0 = g.op_i0[static_cast<size_t>(op)];
-        const __m128 rr = _mm_loadu_ps(g.rest.data() + 4 * op), kk = _mm_loadu_ps(g.k.data() + 4 * op);
-        __m128 xi, yi, zi, wi, xj, yj, zj, wj;
-        if (col.kind == kConsecutive) {
-          const int j0 = i0 + col.dj;
-          xi = _mm_loadu_ps(X + i0), yi = _mm_loadu_ps(Y + i0), zi = _mm_loadu_ps(Z + i0), wi = _mm_loadu_ps(Wt + i0);
-          xj = _mm_loadu_ps(X + j0), yj = _mm_loadu_ps(Y + j0), zj = _mm_loadu_ps(Z + j0), wj = _mm_loadu_ps(Wt + j0);
-          STICKY_TOWEL_PROJECT(__m128, _mm_add_ps, _mm_sub_ps, _mm_mul_ps, _mm_div_ps, _mm_sqrt_ps, _mm_cmpgt_ps,
-                               _mm_and_ps, _mm_set1_ps);
-          _mm_storeu_ps(X + i0, xi), _mm_storeu_ps(Y + i0, yi), _mm_storeu_ps(Z + i0, zi);
-          _mm_storeu_ps(X + j0, xj), _mm_storeu_ps(Y + j0, yj), _mm_storeu_ps(Z + j0, zj);
-          continue;
-        }
-        // a window of 8 slots: A = slots 0..3, B = 4..7
-        const __m128 ax = _mm_loadu_ps(X + i0), bx = _mm_loadu_ps(X + i0 + 4);
-        const __m128 ay = _mm_loadu_ps(Y + i0), by = _mm_loadu_ps(Y + i0 + 4);
-        const __m128 az = _mm_loadu_ps(Z + i0), bz = _mm_loadu_ps(Z + i0 + 4);
-        const __m128 aw = _mm_loadu_ps(Wt + i0), bw = _mm_loadu_ps(Wt + i0 + 4);
-        if (col.kind == kPairs) {
-          xi = _mm_shuffle_ps(ax, bx, 0x88), xj = _mm_shuffle_ps(ax, bx, 0xDD);
-          yi = _mm_shuffle_ps(ay, by, 0x88), yj = _mm_shuffle_ps(ay, by, 0xDD);
-          zi = _mm_shuffle_ps(az, bz, 0x88), zj = _mm_shuffle_ps(az, bz, 0xDD);
-          wi = _mm_shuffle_ps(aw, bw, 0x88), wj = _mm_shuffle_ps(aw, bw, 0xDD);
-        } else {
-          xi = _mm_shuffle_ps(ax, bx, 0x44), xj = _mm_shuffle_ps(ax, bx, 0xEE);
-          yi = _mm_shuffle_ps(ay, by, 0x44), yj = _mm_shuffle_ps(ay, by, 0xEE);
-          zi = _mm_shuffle_ps(az, bz, 0x44), zj = _mm_shuffle_ps(az, bz, 0xEE);
-          wi = _mm_shuffle_ps(aw, bw, 0x44), wj = _mm_shuffle_ps(aw, bw, 0xEE);
-        }
-        STICKY_TOWEL_PROJECT(__m128, _mm_add_ps, _mm_sub_ps, _mm_mul_ps, _mm_div_ps, _mm_sqrt_ps, _mm_cmpgt_ps,
-                             _mm_and_ps, _mm_set1_ps);
-        if (col.kind == kPairs) {
-          _mm_storeu_ps(X + i0, _mm_unpacklo_ps(xi, xj)), _mm_storeu_ps(X + i0 + 4, _mm_unpackhi_ps(xi, xj));
-          _mm_storeu_ps(Y + i0, _mm_unpacklo_ps(yi, yj)), _mm_storeu_ps(Y + i0 + 4, _mm_unpackhi_ps(yi, yj));
-          _mm_storeu_ps(Z + i0, _mm_unpacklo_ps(zi, zj)), _mm_storeu_ps(Z + i0 + 4, _mm_unpackhi_ps(zi, zj));
-        } else {
-          _mm_storeu_ps(X + i0, _mm_shuffle_ps(xi, xj, 0x44)), _mm_storeu_ps(X + i0 + 4, _mm_shuffle_ps(xi, xj, 0xEE));
-          _mm_storeu_ps(Y + i0, _mm_shuffle_ps(yi, yj, 0x44)), _mm_storeu_ps(Y + i0 + 4, _mm_shuffle_ps(yi, yj, 0xEE));
-          _mm_storeu_ps(Z + i0, _mm_shuffle_ps(zi, zj, 0x44)), _mm_storeu_ps(Z + i0 + 4, _mm_shuffle_ps(zi, zj, 0xEE));
-        }
-      }
+// One constraint on the planes (a part's strays): projectRange's expression.
+inline void projectScalar(float* X, float* Y, float* Z, const float* Wt, int i, int j, float rest, float k,
+                          float relaxation) {
+  const float dx = X[j] - X[i], dy = Y[j] - Y[i], dz = Z[j] - Z[i];
+  const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const float wi = Wt[i], wj = Wt[j];
+  const float denom = len * (wi + wj);
+  const float s = denom > 1e-20f ? relaxation * k * (len - rest) / denom : 0.0f;
+  const float si = s * wi, sj = s * wj;
+  X[i] += si * dx, Y[i] += si * dy, Z[i] += si * dz;
+  X[j] -= sj * dx, Y[j] -= sj * dy, Z[j] -= sj * dz;
 }
 
-__attribute__((target("avx"))) inline __m256 gt(__m256 a, __m256 b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+// The solve at one width: V the vector type, W its lanes, the intrinsics by name.
+#define STICKY_TOWEL_SOLVE(NAME, ATTR, V, W, load, store, shuf, unlo, unhi, add, sub, mul, div, sqrt, gt, and_,   \
+                           set1)                                                                                   \
+  ATTR void NAME(TowelGrid& g, float* P, int iterations, float relaxation) {                                      \
+    const int np = g.plane;                                                                                        \
+    float* X = P;                                                                                                  \
+    float* Y = P + np;                                                                                             \
+    float* Z = P + 2 * np;                                                                                         \
+    const float* Wt = P + 3 * np;                                                                                  \
+    const V relax = set1(relaxation);                                                                              \
+    for (int it = 0; it < iterations; ++it)                                                                        \
+      for (const TowelGrid::Colour& col : g.colours) {                                                             \
+        const int end = col.first_op + col.ops;                                                                    \
+        if (col.kind == kScalar) {                                                                                 \
+          for (int op = col.first_op; op < end; ++op) {                                                            \
+            const int i = g.op_i0[static_cast<size_t>(op)];                                                        \
+            projectScalar(X, Y, Z, Wt, i, i + col.dj, g.rest[static_cast<size_t>(W * op)],                       \
+                          g.k[static_cast<size_t>(W * op)], relaxation);                                           \
+          }                                                                                                        \
+          continue;                                                                                                \
+        }                                                                                                          \
+        for (int op = col.first_op; op < end; ++op) {                                                              \
+          const int i0 = g.op_i0[static_cast<size_t>(op)], j0 = i0 + col.dj;                                       \
+          const V rr = load(g.rest.data() + W * op), kk = load(g.k.data() + W * op);                               \
+          V xi, yi, zi, wi, xj, yj, zj, wj;                                                                        \
+          if (col.kind == kConsecutive) {                                                                          \
+            xi = load(X + i0), yi = load(Y + i0), zi = load(Z + i0), wi = load(Wt + i0);                           \
+            xj = load(X + j0), yj = load(Y + j0), zj = load(Z + j0), wj = load(Wt + j0);                           \
+            STICKY_TOWEL_PROJECT(V, add, sub, mul, div, sqrt, gt, and_, set1);                                     \
+            store(X + i0, xi), store(Y + i0, yi), store(Z + i0, zi);                                               \
+            store(X + j0, xj), store(Y + j0, yj), store(Z + j0, zj);                                               \
+            continue;                                                                                              \
+          }                                                                                                        \
+          /* a window of 2W slots at i0: A = slots 0..W-1, B = W..2W-1 (shuffles act per 128-bit half) */          \
+          const V ax = load(X + i0), bx = load(X + i0 + W), ay = load(Y + i0), by = load(Y + i0 + W);              \
+          const V az = load(Z + i0), bz = load(Z + i0 + W), aw = load(Wt + i0), bw = load(Wt + i0 + W);            \
+          if (col.kind == kStrided) { /* i: the even slots at i0, j: the even slots at j0 */                       \
+            const V cx = load(X + j0), dx_ = load(X + j0 + W), cy = load(Y + j0), dy_ = load(Y + j0 + W);          \
+            const V cz = load(Z + j0), dz_ = load(Z + j0 + W), cw = load(Wt + j0), dw = load(Wt + j0 + W);         \
+            xi = shuf(ax, bx, 0x88), yi = shuf(ay, by, 0x88), zi = shuf(az, bz, 0x88), wi = shuf(aw, bw, 0x88);    \
+            xj = shuf(cx, dx_, 0x88), yj = shuf(cy, dy_, 0x88), zj = shuf(cz, dz_, 0x88);                          \
+            wj = shuf(cw, dw, 0x88);                                                                               \
+            STICKY_TOWEL_PROJECT(V, add, sub, mul, div, sqrt, gt, and_, set1);                                     \
+            const V oxi = shuf(ax, bx, 0xDD), oyi = shuf(ay, by, 0xDD), ozi = shuf(az, bz, 0xDD);                  \
+            const V oxj = shuf(cx, dx_, 0xDD), oyj = shuf(cy, dy_, 0xDD), ozj = shuf(cz, dz_, 0xDD);               \
+            store(X + i0, unlo(xi, oxi)), store(X + i0 + W, unhi(xi, oxi));                                        \
+            store(Y + i0, unlo(yi, oyi)), store(Y + i0 + W, unhi(yi, oyi));                                        \
+            store(Z + i0, unlo(zi, ozi)), store(Z + i0 + W, unhi(zi, ozi));                                        \
+            store(X + j0, unlo(xj, oxj)), store(X + j0 + W, unhi(xj, oxj));                                        \
+            store(Y + j0, unlo(yj, oyj)), store(Y + j0 + W, unhi(yj, oyj));                                        \
+            store(Z + j0, unlo(zj, ozj)), store(Z + j0 + W, unhi(zj, ozj));                                        \
+            continue;                                                                                              \
+          }                                                                                                        \
+          if (col.kind == kPairs) {                                                                                \
+            xi = shuf(ax, bx, 0x88), xj = shuf(ax, bx, 0xDD), yi = shuf(ay, by, 0x88), yj = shuf(ay, by, 0xDD);    \
+            zi = shuf(az, bz, 0x88), zj = shuf(az, bz, 0xDD), wi = shuf(aw, bw, 0x88), wj = shuf(aw, bw, 0xDD);    \
+          } else {                                                                                                 \
+            xi = shuf(ax, bx, 0x44), xj = shuf(ax, bx, 0xEE), yi = shuf(ay, by, 0x44), yj = shuf(ay, by, 0xEE);    \
+            zi = shuf(az, bz, 0x44), zj = shuf(az, bz, 0xEE), wi = shuf(aw, bw, 0x44), wj = shuf(aw, bw, 0xEE);    \
+          }                                                                                                        \
+          STICKY_TOWEL_PROJECT(V, add, sub, mul, div, sqrt, gt, and_, set1);                                       \
+          if (col.kind == kPairs) {                                                                                \
+            store(X + i0, unlo(xi, xj)), store(X + i0 + W, unhi(xi, xj));                                          \
+            store(Y + i0, unlo(yi, yj)), store(Y + i0 + W, unhi(yi, yj));                                          \
+            store(Z + i0, unlo(zi, zj)), store(Z + i0 + W, unhi(zi, zj));                                          \
+          } else {                                                                                                 \
+            store(X + i0, shuf(xi, xj, 0x44)), store(X + i0 + W, shuf(xi, xj, 0xEE));                              \
+            store(Y + i0, shuf(yi, yj, 0x44)), store(Y + i0 + W, shuf(yi, yj, 0xEE));                              \
+            store(Z + i0, shuf(zi, zj, 0x44)), store(Z + i0 + W, shuf(zi, zj, 0xEE));                              \
+          }                                                                                                        \
+        }                                                                                                          \
+      }                                                                                                            \
+  }
 
-__attribute__((target("avx"))) void solve8(TowelGrid& g, float* P, int iterations, float relaxation) {
-  const int np = g.plane;
-  float* X = P;
-  float* Y = P + np;
-  float* Z = P + 2 * np;
-  const float* Wt = P + 3 * np;
-  const __m256 relax = _mm256_set1_ps(relaxation);
-  for (int it = 0; it < iterations; ++it)
-    for (const TowelGrid::Colour& col : g.colours)
-      for (int op = col.first_op; op < col.first_op + col.ops; ++op) {
-        const int i0 = g.op_i0[static_cast<size_t>(op)];
-        const __m256 rr = _mm256_loadu_ps(g.rest.data() + 8 * op), kk = _mm256_loadu_ps(g.k.data() + 8 * op);
-        __m256 xi, yi, zi, wi, xj, yj, zj, wj;
-        if (col.kind == kConsecutive) {
-          const int j0 = i0 + col.dj;
-          xi = _mm256_loadu_ps(X + i0), yi = _mm256_loadu_ps(Y + i0), zi = _mm256_loadu_ps(Z + i0);
-          wi = _mm256_loadu_ps(Wt + i0);
-          xj = _mm256_loadu_ps(X + j0), yj = _mm256_loadu_ps(Y + j0), zj = _mm256_loadu_ps(Z + j0);
-          wj = _mm256_loadu_ps(Wt + j0);
-          STICKY_TOWEL_PROJECT(__m256, _mm256_add_ps, _mm256_sub_ps, _mm256_mul_ps, _mm256_div_ps, _mm256_sqrt_ps,
-                               gt, _mm256_and_ps, _mm256_set1_ps);
-          _mm256_storeu_ps(X + i0, xi), _mm256_storeu_ps(Y + i0, yi), _mm256_storeu_ps(Z + i0, zi);
-          _mm256_storeu_ps(X + j0, xj), _mm256_storeu_ps(Y + j0, yj), _mm256_storeu_ps(Z + j0, zj);
-          continue;
-        }
-        // a window of 16 slots: A = slots 0..7, B = 8..15 (shuffles act per 128-bit half)
-        const __m256 ax = _mm256_loadu_ps(X + i0), bx = _mm256_loadu_ps(X + i0 + 8);
-        const __m256 ay = _mm256_loadu_ps(Y + i0), by = _mm256_loadu_ps(Y + i0 + 8);
-        const __m256 az = _mm256_loadu_ps(Z + i0), bz = _mm256_loadu_ps(Z + i0 + 8);
-        const __m256 aw = _mm256_loadu_ps(Wt + i0), bw = _mm256_loadu_ps(Wt + i0 + 8);
-        if (col.kind == kPairs) {
-          xi = _mm256_shuffle_ps(ax, bx, 0x88), xj = _mm256_shuffle_ps(ax, bx, 0xDD);
-          yi = _mm256_shuffle_ps(ay, by, 0x88), yj = _mm256_shuffle_ps(ay, by, 0xDD);
-          zi = _mm256_shuffle_ps(az, bz, 0x88), zj = _mm256_shuffle_ps(az, bz, 0xDD);
-          wi = _mm256_shuffle_ps(aw, bw, 0x88), wj = _mm256_shuffle_ps(aw, bw, 0xDD);
-        } else {
-          xi = _mm256_shuffle_ps(ax, bx, 0x44), xj = _mm256_shuffle_ps(ax, bx, 0xEE);
-          yi = _mm256_shuffle_ps(ay, by, 0x44), yj = _mm256_shuffle_ps(ay, by, 0xEE);
-          zi = _mm256_shuffle_ps(az, bz, 0x44), zj = _mm256_shuffle_ps(az, bz, 0xEE);
-          wi = _mm256_shuffle_ps(aw, bw, 0x44), wj = _mm256_shuffle_ps(aw, bw, 0xEE);
-        }
-        STICKY_TOWEL_PROJECT(__m256, _mm256_add_ps, _mm256_sub_ps, _mm256_mul_ps, _mm256_div_ps, _mm256_sqrt_ps, gt,
-                             _mm256_and_ps, _mm256_set1_ps);
-        if (col.kind == kPairs) {
-          _mm256_storeu_ps(X + i0, _mm256_unpacklo_ps(xi, xj)), _mm256_storeu_ps(X + i0 + 8, _mm256_unpackhi_ps(xi, xj));
-          _mm256_storeu_ps(Y + i0, _mm256_unpacklo_ps(yi, yj)), _mm256_storeu_ps(Y + i0 + 8, _mm256_unpackhi_ps(yi, yj));
-          _mm256_storeu_ps(Z + i0, _mm256_unpacklo_ps(zi, zj)), _mm256_storeu_ps(Z + i0 + 8, _mm256_unpackhi_ps(zi, zj));
-        } else {
-          _mm256_storeu_ps(X + i0, _mm256_shuffle_ps(xi, xj, 0x44));
-          _mm256_storeu_ps(X + i0 + 8, _mm256_shuffle_ps(xi, xj, 0xEE));
-          _mm256_storeu_ps(Y + i0, _mm256_shuffle_ps(yi, yj, 0x44));
-          _mm256_storeu_ps(Y + i0 + 8, _mm256_shuffle_ps(yi, yj, 0xEE));
-          _mm256_storeu_ps(Z + i0, _mm256_shuffle_ps(zi, zj, 0x44));
-          _mm256_storeu_ps(Z + i0 + 8, _mm256_shuffle_ps(zi, zj, 0xEE));
-        }
-      }
-}
+STICKY_TOWEL_SOLVE(solve4, , __m128, 4, _mm_loadu_ps, _mm_storeu_ps, _mm_shuffle_ps, _mm_unpacklo_ps,
+                   _mm_unpackhi_ps, _mm_add_ps, _mm_sub_ps, _mm_mul_ps, _mm_div_ps, _mm_sqrt_ps, _mm_cmpgt_ps,
+                   _mm_and_ps, _mm_set1_ps)
 
+__attribute__((target("avx"))) inline __m256 gt8(__m256 a, __m256 b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+
+STICKY_TOWEL_SOLVE(solve8, __attribute__((target("avx"))), __m256, 8, _mm256_loadu_ps, _mm256_storeu_ps,
+                   _mm256_shuffle_ps, _mm256_unpacklo_ps, _mm256_unpackhi_ps, _mm256_add_ps, _mm256_sub_ps,
+                   _mm256_mul_ps, _mm256_div_ps, _mm256_sqrt_ps, gt8, _mm256_and_ps, _mm256_set1_ps)
+
+#undef STICKY_TOWEL_SOLVE
 #undef STICKY_TOWEL_PROJECT
 
 float* planesStart(TowelGrid& g) {
@@ -185,11 +178,6 @@ bool buildTowelGrid(const cloth::ClothModel& model, const cloth::ClothState& sta
   constexpr int kClasses = 6;
   const Class classes[kClasses] = {{0, 1, kPairs}, {1, 0, kConsecutive}, {1, 1, kConsecutive},
                                    {1, -1, kConsecutive}, {0, 2, kBendPairs}, {2, 0, kConsecutive}};
-  auto phaseOf = [](int kind, int dc, int c) {
-    if (kind == kPairs) return c % 2;           // windows of pairs (c, c+1) from column 0 or 1
-    if (kind == kBendPairs) return c % 4 / 2 * 2;  // (c, c+2) for c % 4 in {0, 1} from 0, {2, 3} from 2
-    return dc < 0 ? 1 : 0;                      // shear / starts at column 1
-  };
   std::vector<std::int32_t> cls_of(static_cast<size_t>(m)), i_of(static_cast<size_t>(m));
   for (int c = 0; c < m; ++c) {
     int i = model.ci[static_cast<size_t>(c)], j = model.cj[static_cast<size_t>(c)];
@@ -203,41 +191,80 @@ bool buildTowelGrid(const cloth::ClothModel& model, const cloth::ClothState& sta
   }
   // (class, particle i) -> constraint, for the batch being laid out (-1: none there)
   std::vector<std::int32_t> at(static_cast<size_t>(kClasses * n), -1);
+  // One family of windows of a class's constraints in a batch: windows from columns
+  // c_first, c_first + step, ... of every row; their lanes' columns (laneSlot) cover
+  // each column of the family's phases once. An op: its first slot and W constraints.
+  struct Planned {
+    int kind = 0, slot = 0, filled = 0;
+    std::int32_t con[8];
+  };
+  std::vector<Planned> ops_a, ops_b;
+  auto collect = [&](int cl, int kind, std::initializer_list<int> firsts, int step, std::vector<Planned>& out) {
+    const Class& cls = classes[cl];
+    out.clear();
+    // Rows even then odd: an op's stores into row r + 1 are then not loaded again by
+    // the very next op (a load overlapping a store still in flight waits for it).
+    for (int c_first : firsts)
+      for (int rr = 0; rr < rows - cls.dr; ++rr)
+        for (int r = rr < (rows - cls.dr + 1) / 2 ? 2 * rr : 2 * (rr - (rows - cls.dr + 1) / 2) + 1, c0 = c_first;
+             c0 < cols; c0 += step) {
+          Planned op;
+          op.kind = kind, op.slot = (r + 1) * S + c0;  // row 0 of the planes is padding
+          for (int l = 0; l < W; ++l) {
+            const int c = c0 + laneSlot(kind, l, W);
+            op.con[l] = c < cols ? at[static_cast<size_t>(cl * n + r * cols + c)] : -1;
+            op.filled += op.con[l] >= 0 ? 1 : 0;
+          }
+          if (op.filled == 0) continue;  // nothing of this batch here
+          if (c0 + windowSlots(kind, W) + std::max(cls.dc, 0) > S) return false;
+          out.push_back(op);
+        }
+    return true;
+  };
   g.lane_of.assign(static_cast<size_t>(m), -1);
+  // Appends a part: the ops of `ops` with two or more constraints as one colour of
+  // `kind`, or (strays) those with one as a colour of single projections.
+  auto commit = [&](const std::vector<Planned>& ops, int kind, int dj, bool strays) {
+    TowelGrid::Colour col;
+    col.kind = kind, col.dj = dj, col.first_op = static_cast<int>(g.op_i0.size());
+    for (const Planned& op : ops) {
+      if ((op.filled == 1) != strays) continue;
+      const int id = static_cast<int>(g.op_i0.size());
+      int l1 = 0;  // a stray's lane
+      while (strays && op.con[l1] < 0) ++l1;
+      g.op_i0.push_back(strays ? op.slot + laneSlot(op.kind, l1, W) : op.slot);
+      for (int l = 0; l < W; ++l) {
+        const int ci = strays ? (l == 0 ? op.con[l1] : -1) : op.con[l];
+        g.rest.push_back(ci >= 0 ? model.rest[static_cast<size_t>(ci)] : 0.0f);
+        g.k.push_back(ci >= 0 ? state.k_live[static_cast<size_t>(ci)] : 0.0f);
+        if (ci >= 0) g.lane_of[static_cast<size_t>(ci)] = id * W + l;
+      }
+    }
+    col.ops = static_cast<int>(g.op_i0.size()) - col.first_op;
+    if (col.ops > 0) g.colours.push_back(col);
+  };
   for (size_t b = 0; b + 1 < batch.size(); ++b) {
     for (int c = batch[b]; c < batch[b + 1]; ++c)
       at[static_cast<size_t>(cls_of[static_cast<size_t>(c)] * n + i_of[static_cast<size_t>(c)])] = c;
     for (int cl = 0; cl < kClasses; ++cl) {
       const Class& cls = classes[cl];
-      const int per_window = cls.kind == kConsecutive ? W : 2 * W;  // columns a window spans
-      for (int phase = 0; phase < 3; ++phase) {
-        TowelGrid::Colour col;
-        col.kind = cls.kind;
-        col.dj = cls.dr * S + cls.dc;
-        col.first_op = static_cast<int>(g.op_i0.size());
-        for (int r = 0; r + cls.dr < rows; ++r)
-          for (int c0 = phase; c0 < cols; c0 += per_window) {
-            const int op = static_cast<int>(g.op_i0.size());
-            bool any = false;
-            for (int l = 0; l < W; ++l) {
-              const int c = c0 + laneSlot(cls.kind, l, W);
-              int ci = c < cols ? at[static_cast<size_t>(cl * n + r * cols + c)] : -1;
-              if (ci >= 0 && phaseOf(cls.kind, cls.dc, c) != phase) ci = -1;
-              g.rest.push_back(ci >= 0 ? model.rest[static_cast<size_t>(ci)] : 0.0f);
-              g.k.push_back(ci >= 0 ? state.k_live[static_cast<size_t>(ci)] : 0.0f);
-              if (ci >= 0) g.lane_of[static_cast<size_t>(ci)] = op * W + l, any = true;
-            }
-            if (!any) {  // a window without constraints of this batch: dropped
-              g.rest.resize(g.rest.size() - static_cast<size_t>(W));
-              g.k.resize(g.k.size() - static_cast<size_t>(W));
-              continue;
-            }
-            if (c0 + windowSlots(cls.kind, std::max(cls.dc, 0), W) > S) return false;
-            g.op_i0.push_back((r + 1) * S + c0);  // row 0 of the planes is padding
-          }
-        col.ops = static_cast<int>(g.op_i0.size()) - col.first_op;
-        if (col.ops > 0) g.colours.push_back(col);
+      const int dj = cls.dr * S + cls.dc;
+      int kind = cls.kind;
+      bool ok = true;
+      if (kind == kPairs) {
+        ok = collect(cl, kPairs, {0, 1}, 2 * W, ops_a);
+      } else if (kind == kBendPairs) {
+        ok = collect(cl, kBendPairs, {0, 2}, 2 * W, ops_a);
+      } else {
+        // Across rows: every column (dense) or every other column (strided, as the
+        // greedy colouring tends to leave diagonals), whichever takes fewer ops.
+        const int p0 = cls.dc < 0 ? 1 : 0;  // the / shear's i is at column 1 or more
+        ok = collect(cl, kConsecutive, {p0}, W, ops_a) && collect(cl, kStrided, {p0, p0 + 1}, 2 * W, ops_b);
+        if (ok && ops_b.size() < ops_a.size()) std::swap(ops_a, ops_b), kind = kStrided;
       }
+      if (!ok) return false;
+      commit(ops_a, kind, dj, false);
+      commit(ops_a, kScalar, dj, true);  // ops of one constraint: one at a time
     }
     for (int c = batch[b]; c < batch[b + 1]; ++c)
       at[static_cast<size_t>(cls_of[static_cast<size_t>(c)] * n + i_of[static_cast<size_t>(c)])] = -1;
