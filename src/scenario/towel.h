@@ -2,7 +2,8 @@
 // or every other) and coupled to it both ways by frictional contact
 // (towel_contact.h). Each towel step (a TeleopApp PhysicsHook, between mj_step1 and
 // mj_step2):
-//   cloth step (integrate, constraints; h = one or two MuJoCo timesteps, one substep) ->
+//   cloth step (integrate, constraints; h = one or two MuJoCo timesteps, one substep;
+//   the constraint passes on the grid's rows, towel_grid.h, the cloth solver's bits) ->
 //   contact with every collidable geom (robot links, table, objects, floor) ->
 //   the contact forces into xfrc_applied for the step about to run.
 // Nothing attaches a particle to a fingertip: a fingertip holds the towel only as far

@@ -430,6 +430,7 @@ TowelContactModel makeTowelContactModel(const mjModel* m, const std::vector<int>
   tm.passes = std::max(1, s.friction_passes);
   tm.damping = std::max(0.0f, s.squeeze_damping);
   tm.compression_k = std::max(0.0, static_cast<double>(s.compression_stiffness_n_per_m3) * particle_area_m2);
+  tm.vector_path = s.vector_path;
   // Movable bodies' geoms first, static ones last (their push-out is final).
   std::vector<int> order = geoms;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
@@ -696,7 +697,8 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
     ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
   };
   // 1b. Particles by chunks, each with the candidates near its own box.
-  static const bool vector_ok = __builtin_cpu_supports("avx");
+  static const bool avx = __builtin_cpu_supports("avx");
+  const bool vector_ok = avx && tm.vector_path;
   Box4 box4;
   for (int i0 = 0; i0 < n; i0 += kChunk) {
     const int i1 = std::min(n, i0 + kChunk);

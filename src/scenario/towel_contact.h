@@ -64,6 +64,10 @@ struct TowelContactSettings {
   // bounding disc could cover): the force goes to MuJoCo explicitly, stable for
   // k h^2/M well below 1 (and the damping's 4 k h^2/M below 2).
   float body_stiffness_ratio = 0.5f;
+  // Particles lying on a static, unrotated box (the table) and near nothing else go
+  // four at a time (AVX, where the CPU has it); false: every particle by the general
+  // path. The same bits either way (towel_contact.cpp); the switch is for the tests.
+  bool vector_path = true;
 };
 
 // What the towel can touch: geom ids and their constants. Built once per MuJoCo model.
@@ -83,6 +87,7 @@ struct TowelContactModel {
   int passes = 4;                    // friction passes (settings)
   float damping = 4.0f;              // squeeze damping (settings)
   double compression_k = 0;          // compression stiffness of one particle's patch, N/m
+  bool vector_path = true;           // settings
 };
 
 // Everything one contact step computes. Sized once; the step allocates nothing.

@@ -35,7 +35,7 @@ struct Coupled {
   scenario::TowelContactState ts;
   double h = 0;
 
-  Coupled(const std::string& xml, const cloth::GridDef& g) {
+  Coupled(const std::string& xml, const cloth::GridDef& g, const scenario::TowelContactSettings& cs = {}) {
     m = mj::loadModelFromString(xml);
     d.reset(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
@@ -52,7 +52,7 @@ struct Coupled {
       geoms.push_back(i);
       if (std::string(mj_id2name(m.get(), mjOBJ_GEOM, i)).rfind("tip", 0) == 0) tips.push_back(i);
     }
-    tm = scenario::makeTowelContactModel(m.get(), geoms, tips, w.cloths[0].rest_area_m2 / w.model.particles());
+    tm = scenario::makeTowelContactModel(m.get(), geoms, tips, w.cloths[0].rest_area_m2 / w.model.particles(), cs);
     ts = scenario::makeTowelContactState(tm, w.model.particles());
   }
   void step() {
@@ -299,4 +299,23 @@ TEST_CASE("towel contact: at rest on the table the coupled energy does not grow 
   const int box = mj_name2id(c.m.get(), mjOBJ_BODY, "box");
   CHECK(std::fabs(c.d->xpos[3 * box + 2] - 0.014) < 0.002);  // still on the towel
   WarningGuard::checkData(c.d.get());
+}
+
+TEST_CASE("towel contact: the four-at-once path for particles on the table gives the general path's bits", "[towel]") {
+  // A fingertip pressing and dragging (its chunks take the general path, the rest of
+  // the towel the vector path where the CPU has AVX), run with and without it.
+  scenario::TowelContactSettings general;
+  general.vector_path = false;
+  Coupled a(dragScene(0.2), flatTowel()), b(dragScene(0.2), flatTowel(), general);
+  a.d->ctrl[0] = b.d->ctrl[0] = 0.05;
+  for (int k = 0; k < 400; ++k) {
+    a.step(), b.step();
+    REQUIRE(a.w.state.x == b.w.state.x);
+    REQUIRE(a.w.state.x_prev == b.w.state.x_prev);
+    REQUIRE(a.ts.body_wrench == b.ts.body_wrench);
+    REQUIRE(a.ts.contacts == b.ts.contacts);
+  }
+  CHECK(std::equal(a.d->qpos, a.d->qpos + a.m->nq, b.d->qpos));
+  CHECK(a.ts.particle_impulse == b.ts.particle_impulse);
+  CHECK(a.ts.contacts > 100);
 }
