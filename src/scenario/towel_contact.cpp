@@ -281,13 +281,25 @@ __attribute__((target("avx"))) void restOnBox4(const TowelContactModel& tm, cons
       P[a][l] = cs.x[3 * static_cast<size_t>(i + l) + a];
       Q[a][l] = cs.x_prev[3 * static_cast<size_t>(i + l) + a];
     }
-    for (int o : others) {  // the general path's bounding-sphere test for the other candidates
-      if (o == slot) continue;
-      const int go = tm.geom[static_cast<size_t>(o)];
-      const double* oc = d->geom_xpos + 3 * go;
-      const double dx = P[0][l] - oc[0], dy = P[1][l] - oc[1], dz = P[2][l] - oc[2];
-      const double rbo = m->geom_rbound[go] + r;
-      if (!(dx * dx + dy * dy + dz * dz >= rbo * rbo)) general |= 1 << l;
+  }
+  for (int o : others) {  // the general path's bounding-sphere test for the other candidates
+    if (o == slot) continue;
+    const int go = tm.geom[static_cast<size_t>(o)];
+    const double* oc = d->geom_xpos + 3 * go;
+    const double rbo = m->geom_rbound[go] + r;
+    __m256d e2 = _mm256_setzero_pd();
+    for (int a = 0; a < 3; ++a) {
+      const __m256d e = _mm256_sub_pd(_mm256_load_pd(P[a]), _mm256_set1_pd(oc[a]));
+      e2 = a == 0 ? _mm256_mul_pd(e, e) : _mm256_add_pd(e2, _mm256_mul_pd(e, e));
+    }
+    int inside = _mm256_movemask_pd(_mm256_cmp_pd(e2, _mm256_set1_pd(rbo * rbo), _CMP_NGE_UQ)) & ~general;
+    // Inside its bounding sphere: the general path measures the distance too, and a
+    // particle not touching the geom has the box as its one contact all the same.
+    for (int l = 0; inside; ++l, inside >>= 1) {
+      if (!(inside & 1)) continue;
+      const double pl[3] = {P[0][l], P[1][l], P[2][l]};
+      double nn[3];
+      if (!(geomDistance(m, d, go, pl, nn) >= r)) general |= 1 << l;
     }
   }
   const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), vr = _mm256_set1_pd(r);
