@@ -16,7 +16,11 @@
 # Seeds 0..19: 14/20 (issue 13). The failures: in four no particle is in static
 # friction with a fingertip at some sample of lift and carry (held 0: the pinch slips
 # for a moment; three of them still fold, 0.86-0.91), in two the fold falls short
-# (folded 0.69-0.75, the pinch lost part of the ridge).
+# (folded 0.69-0.75, the pinch lost part of the ridge). Seeds 0..99: 48/100 (held
+# fails in 31, folded in 32); seeds 100..199: 60/100 (folded 30, held 21, centroid
+# 12, lifted 3): seeds 0..19 were a lucky fifth. Tried on 0..99 and not kept: closing
+# the pinch to +-10 mm (27/100) or over 0.8 s (39/100), touching down 3 cm in (48/100);
+# on 0..19: closing to +-5 mm (8/20), carrying over 4 s (12/20).
 name: teleop_fold_towel
 app: teleop
 description: Pinch the towel's near edge, lift it with a tilt, carry it across, lower and release.
