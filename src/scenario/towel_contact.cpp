@@ -332,6 +332,13 @@ __attribute__((target("avx"))) void restOnBox4(const TowelContactModel& tm, cons
   n[2] = _mm256_blendv_pd(one, nz_above, above);
   const __m256d touching = _mm256_cmp_pd(dist, vr, _CMP_LT_OQ);
   const int face_mask = _mm256_movemask_pd(face), touch_mask = _mm256_movemask_pd(touching);
+  int work = 0;  // lanes the rest of this function serves: on the face, touching, not general
+  for (int k = 0; k < 4; ++k) {
+    const bool gen = (general >> k & 1) || !(face_mask >> k & 1);
+    out.lane[k] = gen ? 0 : (touch_mask >> k & 1) ? 1 : -1;
+    work |= out.lane[k] == 1 ? 1 << k : 0;
+  }
+  if (work == 0) return;  // lifted off the table, or all for the general path
   const __m256d dn = _mm256_sub_pd(vr, dist);
   // 2. normal; 2c. inelastic
   for (int a = 0; a < 3; ++a) p[a] = _mm256_add_pd(p[a], _mm256_add_pd(zero, _mm256_mul_pd(dn, n[a])));
@@ -385,10 +392,6 @@ __attribute__((target("avx"))) void restOnBox4(const TowelContactModel& tm, cons
   _mm256_storeu_pd(out.tq[0], _mm256_sub_pd(_mm256_mul_pd(arm[1], F[2]), _mm256_mul_pd(arm[2], F[1])));
   _mm256_storeu_pd(out.tq[1], _mm256_sub_pd(_mm256_mul_pd(arm[2], F[0]), _mm256_mul_pd(arm[0], F[2])));
   _mm256_storeu_pd(out.tq[2], _mm256_sub_pd(_mm256_mul_pd(arm[0], F[1]), _mm256_mul_pd(arm[1], F[0])));
-  for (int k = 0; k < 4; ++k) {
-    const bool gen = (general >> k & 1) || !(face_mask >> k & 1);
-    out.lane[k] = gen ? 0 : (touch_mask >> k & 1) ? 1 : -1;
-  }
 }
 
 // Whether geom g (its bounding sphere, or for a plane its surface) comes within r of
