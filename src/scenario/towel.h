@@ -2,7 +2,8 @@
 // or every other) and coupled to it both ways by frictional contact
 // (towel_contact.h). Each towel step (a TeleopApp PhysicsHook, between mj_step1 and
 // mj_step2):
-//   cloth step (integrate, constraints; h = one or two MuJoCo timesteps, one substep) ->
+//   cloth step (integrate, constraints; h = one or two MuJoCo timesteps, one substep;
+//   the constraint passes on the grid's rows, towel_grid.h, the cloth solver's bits) ->
 //   contact with every collidable geom (robot links, table, objects, floor) ->
 //   the contact forces into xfrc_applied for the step about to run.
 // Nothing attaches a particle to a fingertip: a fingertip holds the towel only as far
@@ -18,6 +19,7 @@
 #include "cloth/step_settings.h"
 #include "scenario/scenario_def.h"
 #include "scenario/towel_contact.h"
+#include "scenario/towel_grid.h"
 #include "teleop/robot.h"
 #include "teleop/teleop_app.h"
 
@@ -60,6 +62,12 @@ class Towel : public teleop::PhysicsHook {
   double h_s_ = 0;       // the towel's step, s
   long phase_ = 0;       // physics steps seen
   cloth::ClothWorld world_;
+  // The constraint solve of the cloth step, on the grid's regular colouring
+  // (towel_grid.h); use_grid_ false (a step setting the grid does not do: tethers,
+  // strain limiting, repulsion) leaves it to the cloth's own solver.
+  TowelGrid grid_;
+  bool use_grid_ = false;
+  cloth::StepSettings rest_of_step_;  // settings_.step without its constraint passes
   TowelContactModel contact_model_;
   TowelContactState contact_;
   double wall_s_ = 0;
