@@ -121,7 +121,12 @@ void SimThread::run() {
       t_read = rx_.now();
       actions.swap(actions_);
     }
-    std::vector<touch::TouchFrame> frames = rx_.take(t_read);
+    // The receiver hands over every frame it has, also one that came after t_read: such
+    // a frame waits for the next step, so frames and actions go in time order (an action
+    // posted just after t_read is in the next step's list too).
+    std::vector<touch::TouchFrame> frames;
+    frames.swap(later_frames_);
+    for (touch::TouchFrame& fr : rx_.take(t_read)) (fr.t_s <= t_read ? frames : later_frames_).push_back(std::move(fr));
     size_t a = 0, f = 0;
     while (a < actions.size() || f < frames.size()) {
       if (a < actions.size() && (f == frames.size() || actions[a].t_s <= frames[f].t_s)) {

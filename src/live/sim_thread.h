@@ -76,6 +76,7 @@ class SimThread {
   std::function<void(const touch::TouchFrame&)> on_frame_;
   std::thread thread_;
   std::atomic<bool> stop_{false}, failed_{false};
+  std::vector<touch::TouchFrame> later_frames_;  // taken after the step's clock read: the next step's
   std::exception_ptr error_;  // what ended the thread (none: it ran to the end)
 
   std::mutex action_mu_;               // actions_, and the clock read that orders them
