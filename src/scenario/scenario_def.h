@@ -174,6 +174,11 @@ struct TaskDef {
   // Contact points: finger name -> offset from the object's centre, world xy, in the
   // frame of a push along +x (slides: turned to the push direction; pick_place: as given).
   std::map<std::string, std::array<double, 2>> fingers;
+  // Pinches (pick_place, pinch slides): true = `fingers` are in the object's own frame,
+  // turned by the yaw the operator sees (until the fingers close; from then on by the
+  // yaw seen as they closed, so a turn in the grip does not swing the hand); false =
+  // world axes. Push slides keep the push direction's frame.
+  bool fingers_in_object_frame = false;
   double approach_m = 0.03;    // slide: fingers touch down this far behind their contact points
   double lead_m = 0.012;       // slide: fingers aim this far past the seen contact points
   double speed_m_s = 0.06;     // finger speed over the table (push, carry)

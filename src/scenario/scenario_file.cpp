@@ -515,8 +515,9 @@ void checkNotTold(const Ctx& c, const YAML::Node& n) {
 
 // The watching operator's task (scenario_def.h TaskDef).
 TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "approach", "lead", "speed", "stop", "done", "open",
-                   "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z", "retries", "observe"});
+  checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "fingers_frame", "approach", "lead", "speed", "stop",
+                   "done", "open", "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z", "retries",
+                   "observe"});
   TaskDef t;
   t.kind = string(c / "kind", need(c, n, n["kind"], "kind"));
   if (t.kind != "slide" && t.kind != "pick_place") fail(c / "kind", n["kind"], "must be slide or pick_place");
@@ -542,6 +543,11 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
   for (size_t k = 0; k < t.fingers.size(); ++k)
     if (!t.fingers.count(order[k]))
       fail(c / "fingers", f, "name the first " + std::to_string(t.fingers.size()) + " of thumb, index, middle, ring, little (touches register in that order)");
+  if (n["fingers_frame"]) {
+    const std::string frame = string(c / "fingers_frame", n["fingers_frame"]);
+    if (frame != "world" && frame != "object") fail(c / "fingers_frame", n["fingers_frame"], "must be world or object");
+    t.fingers_in_object_frame = frame == "object";
+  }
   auto len = [&](const char* k, double& v, double lo, double hi) {
     if (n[k]) v = r.numIn(c / k, n[k], lo, hi);
   };

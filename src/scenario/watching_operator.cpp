@@ -88,8 +88,14 @@ std::map<std::string, std::array<double, 2>> WatchingOperator::slidePoints(const
 }
 
 std::map<std::string, std::array<double, 2>> WatchingOperator::pinchPoints(const SeenPose& o, double out_m) const {
+  // In the object's frame: turned by the yaw seen now, or from the close on by the yaw
+  // seen as the fingers closed.
+  const bool closed = phase_ >= Phase::Close && phase_ != Phase::Done;
+  const double a = task_.fingers_in_object_frame ? (closed ? grip_yaw_ : o.yaw) : 0.0;
+  const double c = std::cos(a), s = std::sin(a);
   std::map<std::string, std::array<double, 2>> out;
-  for (const auto& [name, f] : task_.fingers) {
+  for (const auto& [name, given] : task_.fingers) {
+    const std::array<double, 2> f{c * given[0] - s * given[1], s * given[0] + c * given[1]};
     const auto n = unit(f);
     out[name] = {o.x + f[0] + out_m * n[0], o.y + f[1] + out_m * n[1]};
   }
@@ -322,6 +328,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
           enter(Phase::Push, t);
           break;
         }
+        grip_yaw_ = o.yaw;  // the fingers close in the frame they have now
         enter(Phase::Close, t);
         pressAll(pinchPoints(o, -squeeze_m_), region);
         speed_m_s_ = kCloseSpeed;

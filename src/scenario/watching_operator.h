@@ -79,6 +79,7 @@ class WatchingOperator {
   std::int64_t next_uid_ = 1;
   std::int32_t next_id_ = 1;
   double speed_m_s_ = 0;                // the fingers' speed now
+  double grip_yaw_ = 0;                 // the object's seen yaw as the fingers closed (fingers_in_object_frame)
   touch::TiltFilter tilt_filter_;
   double tilt_raw_ = 0;
   std::optional<double> tilt_;

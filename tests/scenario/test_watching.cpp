@@ -233,6 +233,63 @@ TEST_CASE("watching operator: a finger not where its touch puts it is re-registe
   }
 }
 
+TEST_CASE("watching operator: fingers_frame object turns the pinch with the yaw it sees; the reader takes world or object",
+          "[scenario]") {
+  TaskDef task;
+  task.kind = "pick_place";
+  task.object = "thing";
+  task.goal = {0.3, 0};
+  task.fingers = {{"thumb", {0, 0.03}}, {"index", {0, -0.03}}};
+  touch::Region region;
+  region.center = {0, 0, 0.7};
+  region.half_x = 0.0985;
+  region.half_y = 0.074;
+  // The object at the origin turned 90 degrees; the tips where the touches put them.
+  const auto downPoints = [&](bool object_frame) {
+    TaskDef t = task;
+    t.fingers_in_object_frame = object_frame;
+    WatchingOperator op(t, 60, EdgeScrollSettings{});
+    std::vector<std::array<double, 3>> pts;
+    for (int k = 0; k < 100 && pts.empty(); ++k) {
+      Observation o;
+      o.t_s = k * 0.02;
+      o.objects["thing"] = {0, 0, 0.66, M_PI / 2};
+      for (const auto& e : op.advance(k * 0.02, region, o))
+        if (e.frame && e.frame->touches.size() == 2)
+          for (const touch::Touch& tc : e.frame->touches) pts.push_back(touch::padToWorld(region, tc.u, tc.v));
+    }
+    return pts;
+  };
+  const double r = 0.03 + task.open_m;  // touch-down: open_m outside each contact point
+  for (bool object_frame : {false, true}) {
+    const auto pts = downPoints(object_frame);
+    REQUIRE(pts.size() == 2);
+    for (const auto& p : pts) {
+      INFO("object frame " << object_frame << ": a touch at " << p[0] << ", " << p[1]);
+      // World frame: on the y axis, as given; object frame: turned onto the x axis.
+      CHECK(std::abs(object_frame ? p[1] : p[0]) < 1e-6);
+      CHECK(std::abs(std::abs(object_frame ? p[0] : p[1]) - r) < 1e-6);
+    }
+  }
+  // The reader: world or object, nothing else.
+  const std::string dir = std::string(STICKY_SOURCE_DIR) + "/scenarios/teleop/";
+  std::ifstream in(dir + "pick_place_pill_bottle.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const size_t at = text.find("  fingers: {thumb");
+  REQUIRE(at != std::string::npos);
+  const auto withFrame = [&](const std::string& frame) {
+    const std::string path = "test_fingers_frame." + std::to_string(getpid()) + ".yaml";
+    std::ofstream(path) << text.substr(0, at) + "  fingers_frame: " + frame + "\n" + text.substr(at);
+    return path;
+  };
+  CHECK(loadScenario(withFrame("object"), 0).task->fingers_in_object_frame);
+  CHECK_FALSE(loadScenario(withFrame("world"), 0).task->fingers_in_object_frame);
+  CHECK_THROWS_WITH(loadScenario(withFrame("sideways"), 0), Catch::Contains("must be world or object"));
+  std::remove(withFrame("world").c_str());
+}
+
 namespace {
 std::vector<nlohmann::json> traceLines(const std::string& path) {
   std::vector<nlohmann::json> out;
