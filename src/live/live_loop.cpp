@@ -381,6 +381,8 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
   const SimStats& ss = sim.stats();
   st.wall_s = rx.now() - t0;
   st.sim_s = ss.sim_s;
+  st.physics_wall_s = ss.wall_s;
+  st.width = view_w, st.height = view_h;
   st.steps = ss.steps;
   st.steps_dropped = ss.steps_dropped;
   st.touch_frames = ss.touch_frames;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -76,7 +77,14 @@ struct LoopStats {
   std::vector<std::string> screenshots;  // PNG files written
   double presentFps() const { return wall_s > 0 ? static_cast<double>(frames_presented) / wall_s : 0; }
   // Steps taken x dt over wall time: 1 when physics kept pace with the clock.
-  double realTimeFactor() const { return wall_s > 0 ? static_cast<double>(steps) * dt_s / wall_s : 0; }
+  int width = 0, height = 0;           // the picture's size at the end (0: --size)
+  double physics_wall_s = 0;           // the physics thread's run (its clock starts the step grid)
+  // Steps taken over steps due: one at the grid's start and one every dt_s of the
+  // physics thread's run (1 when it kept pace; dropped steps are due, not taken).
+  double realTimeFactor() const {
+    if (!(physics_wall_s > 0) || !(dt_s > 0)) return 0;
+    return static_cast<double>(steps) / (std::floor(physics_wall_s / dt_s + 1e-9) + 1);
+  }
   double latencyQuantile(double q) const;   // NaN when there is none
   double latenessQuantile(double q) const;  // NaN when there is none
   std::string summary() const;              // one line for the end of a session

@@ -46,8 +46,8 @@ std::string LoopStats::summary() const {
 void LoopStats::writeJson(const std::string& path, const LoopSettings& s) const {
   nlohmann::ordered_json j;
   j["windowed"] = windowed;
-  j["width"] = s.width;
-  j["height"] = s.height;
+  j["width"] = width > 0 ? width : s.width;  // the picture's size at the end (after a resize)
+  j["height"] = height > 0 ? height : s.height;
   j["wall_s"] = wall_s;
   j["sim_s"] = sim_s;
   j["dt_s"] = dt_s;

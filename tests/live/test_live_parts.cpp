@@ -12,6 +12,7 @@
 #include <GLFW/glfw3.h>
 
 #include "live/live_fixture.h"
+#include "live/live_loop.h"
 #include "live/png_file.h"
 #include "live/quality.h"
 #include "live/view_camera.h"
@@ -203,4 +204,19 @@ TEST_CASE("a PNG screenshot decodes to the picture written", "[live]") {
   REQUIRE(back.size() == rgb.size());
   CHECK(std::equal(rgb.begin(), rgb.end(), reinterpret_cast<const std::uint8_t*>(back.data())));
   CHECK_THROWS_AS(writePng(dir + "/no/such/dir/a.png", rgb.data(), 32, 16), std::runtime_error);
+}
+
+TEST_CASE("live stats: the real-time factor is steps taken over steps due", "[live]") {
+  LoopStats st;
+  st.dt_s = 0.02;
+  st.physics_wall_s = 1.0;  // due: the step at the start and 50 more
+  st.steps = 51;
+  CHECK(st.realTimeFactor() == Approx(1.0));
+  st.steps = 41;  // 10 dropped or not yet taken
+  CHECK(st.realTimeFactor() == Approx(41.0 / 51));
+  st.physics_wall_s = 0.999;  // 49.95 steps in: the 50th is not due yet
+  st.steps = 50;
+  CHECK(st.realTimeFactor() == Approx(1.0));
+  st.physics_wall_s = 0;
+  CHECK(st.realTimeFactor() == 0);
 }
