@@ -10,6 +10,15 @@ namespace sticky::scenario {
 
 namespace {
 
+// Adds force F (N, world) acting at `arm` (m, world, from the body's centre of mass)
+// to a body's wrench w (force, then torque arm x F; 6 values).
+inline void addWrench(double* w, const double arm[3], const double F[3]) {
+  for (int a = 0; a < 3; ++a) w[a] += F[a];
+  w[3] += arm[1] * F[2] - arm[2] * F[1];
+  w[4] += arm[2] * F[0] - arm[0] * F[2];
+  w[5] += arm[0] * F[1] - arm[1] * F[0];
+}
+
 constexpr int kMaxContacts = 6;  // per particle; more (a particle in a crevice) are ignored
 constexpr int kChunk = 16;       // particles per broad-phase chunk
 
@@ -234,11 +243,7 @@ void restOnStatic(const TowelContactModel& tm, TowelContactState& ts, const mjDa
   const double* com = d->xipos + 3 * b;
   const double arm[3] = {p[0] - r * n[0] - com[0], p[1] - r * n[1] - com[1], p[2] - r * n[2] - com[2]};
   const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
-  double* w = ts.body_wrench.data() + 6 * b;
-  for (int a = 0; a < 3; ++a) w[a] += F[a];
-  w[3] += arm[1] * F[2] - arm[2] * F[1];
-  w[4] += arm[2] * F[0] - arm[0] * F[2];
-  w[5] += arm[0] * F[1] - arm[1] * F[0];
+  addWrench(ts.body_wrench.data() + 6 * b, arm, F);
   if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
   ts.contacts += 1;
   ts.sticking += ts.tip_stick[static_cast<size_t>(i)];
@@ -701,11 +706,7 @@ void collideTowel(const TowelContactModel& tm, TowelContactState& ts, const mjMo
       const double* com = d->xipos + 3 * b;
       const double arm[3] = {p[0] - r * k.n[0] - com[0], p[1] - r * k.n[1] - com[1], p[2] - r * k.n[2] - com[2]};
       const double F[3] = {-J[0] / h_s, -J[1] / h_s, -J[2] / h_s};
-      double* w = ts.body_wrench.data() + 6 * b;
-      for (int a = 0; a < 3; ++a) w[a] += F[a];
-      w[3] += arm[1] * F[2] - arm[2] * F[1];
-      w[4] += arm[2] * F[0] - arm[0] * F[2];
-      w[5] += arm[0] * F[1] - arm[1] * F[0];
+      addWrench(ts.body_wrench.data() + 6 * b, arm, F);
       if (tm.tip[static_cast<size_t>(k.slot)] && k.stick && k.dn > k.dq) ts.tip_stick[static_cast<size_t>(i)] = 1;
     }
     ts.contacts += nc;
