@@ -72,25 +72,24 @@ void scaleUp(const std::vector<std::uint8_t>& src, int w, int h, int d, std::vec
   }
 }
 
-// The renderer for the state's model at a quality: made again when either changes.
+// The renderer for the state's model at a quality and size: made again when any changes.
 struct Drawer {
   std::shared_ptr<mjModel> model;  // kept alive while the renderer draws it
   std::unique_ptr<render::SceneRenderer> renderer;
   Quality quality;
-  bool multisample = false;           // asked for (LoopSettings::multisample)
-  bool rendered_multisample = false;  // as the renderer was made
+  bool multisample = false;  // LoopSettings::multisample (fixed for the session)
   int full_width = 0, full_height = 0;  // the picture's size the renderer was made for (before the divisor)
   // True when it made a new renderer.
   bool ensure(const DrawState& st, const Quality& q, int width, int height) {
     if (renderer && model == st.model && q.shadows == quality.shadows && q.divisor == quality.divisor &&
-        multisample == rendered_multisample && width == full_width && height == full_height)
+        width == full_width && height == full_height)
       return false;
     renderer.reset();
     model = st.model;
     quality = q;
     render::RendererSettings rs;
     rs.width = width / q.divisor, rs.height = height / q.divisor, rs.shadows = q.shadows;
-    rs.multisample = rendered_multisample = multisample;
+    rs.multisample = multisample;
     full_width = width, full_height = height;
     renderer = std::make_unique<render::SceneRenderer>(model.get(), rs);
     return true;

@@ -77,7 +77,6 @@ void TeleopSession::start() {
       goals_.push_back({{c.goal[0], c.goal[1], objects_.at(c.object).pos[2]}, c.max.value_or(0.02),
                         c.max.value_or(0.02), {0.2f, 1.0f, 0.4f, 1.0f}});
   tracker_ = {};
-  steps_ = 0;
 }
 
 void TeleopSession::ingest(const touch::TouchFrame& f) {
@@ -88,10 +87,10 @@ void TeleopSession::ingest(const touch::TouchFrame& f) {
 void TeleopSession::step() {
   if (paused_) return;
   const double dt = app_->settings().ik.dt_s;
-  if (fresh_) latest_.t_s = static_cast<double>(steps_) * dt;  // the control step sees it now
+  // The control step sees the frame now: at the step's time, tracker_.steps steps in.
+  if (fresh_) latest_.t_s = static_cast<double>(tracker_.steps) * dt;
   app_->step(fresh_ ? &latest_ : nullptr);
   fresh_ = false;
-  ++steps_;
   const auto& ik = app_->ik();
   tracker_.stall_run_s = ik.stalled ? tracker_.stall_run_s + dt : 0.0;
   ++tracker_.steps;

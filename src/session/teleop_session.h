@@ -53,7 +53,8 @@ class TeleopSession : public Session {
     std::array<double, 3> pos{};  // world, m
     double yaw = 0;               // about world z, rad
   };
-  // Run-long bookkeeping of the IK measures, over the control steps taken.
+  // Run-long bookkeeping of the IK measures, over the control steps taken since the
+  // start (steps: also the clock that stamps the frames, time = steps dt).
   struct Tracker {
     double stall_run_s = 0, longest_stall_s = 0;
     long steps = 0, stalled_steps = 0;
@@ -74,7 +75,6 @@ class TeleopSession : public Session {
   Tracker tracker_;
   std::vector<KeyBinding> keys_;
   touch::TouchFrame latest_;
-  long steps_ = 0;       // control steps taken since the start (time = steps_ dt)
   bool fresh_ = false;   // a frame came since the last step
   bool paused_ = false;
 };

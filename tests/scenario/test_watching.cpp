@@ -192,21 +192,34 @@ TEST_CASE("observer: poses are seen at the person's rate and after the person's 
   for (size_t i = 1; i < seen_times.size(); ++i) CHECK(seen_times[i] - seen_times[i - 1] == Approx(0.1).margin(0.021));
 }
 
-TEST_CASE("watching operator: a finger not where its touch puts it is re-registered, once it has come down",
-          "[scenario]") {
+namespace {
+// A thumb-index pick-and-place of an object "thing", 3 cm each side of it.
+TaskDef thumbIndexPickPlace() {
   TaskDef task;
   task.kind = "pick_place";
   task.object = "thing";
   task.goal = {0.3, 0};
   task.fingers = {{"thumb", {0, 0.03}}, {"index", {0, -0.03}}};
-  EdgeScrollSettings edge;
-  edge.enabled = true;
-  edge.hold = 0.015;
-  edge.clear = 0.035;
+  return task;
+}
+// The pad-sized region 4 cm above a table at 0.66 m, centred over the origin.
+touch::Region padRegionOverOrigin() {
   touch::Region region;
   region.center = {0, 0, 0.7};
   region.half_x = 0.0985;
   region.half_y = 0.074;
+  return region;
+}
+}  // namespace
+
+TEST_CASE("watching operator: a finger not where its touch puts it is re-registered, once it has come down",
+          "[scenario]") {
+  TaskDef task = thumbIndexPickPlace();
+  EdgeScrollSettings edge;
+  edge.enabled = true;
+  edge.hold = 0.015;
+  edge.clear = 0.035;
+  const touch::Region region = padRegionOverOrigin();
   auto observe = [&](double t, bool swapped) {  // the object at the origin; tips where the touches are (or swapped)
     Observation o;
     o.t_s = t;
@@ -235,15 +248,8 @@ TEST_CASE("watching operator: a finger not where its touch puts it is re-registe
 
 TEST_CASE("watching operator: fingers_frame object turns the pinch with the yaw it sees; the reader takes world or object",
           "[scenario]") {
-  TaskDef task;
-  task.kind = "pick_place";
-  task.object = "thing";
-  task.goal = {0.3, 0};
-  task.fingers = {{"thumb", {0, 0.03}}, {"index", {0, -0.03}}};
-  touch::Region region;
-  region.center = {0, 0, 0.7};
-  region.half_x = 0.0985;
-  region.half_y = 0.074;
+  TaskDef task = thumbIndexPickPlace();
+  const touch::Region region = padRegionOverOrigin();
   // The object at the origin turned 90 degrees; the tips where the touches put them.
   const auto downPoints = [&](bool object_frame) {
     TaskDef t = task;
