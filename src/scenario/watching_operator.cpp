@@ -27,6 +27,8 @@ constexpr double kMisregS = 0.5;        // ...for this long
 constexpr double kSteerRad = 20 * M_PI / 180;  // a push steers at most this far from where it began
 constexpr double kSlipM = 0.02;         // fingertips rose this much more than the object: slipped
 constexpr double kDropM = 0.02;         // carried object below this rise: dropped
+constexpr double kLostM = 0.025;        // carried object this far (xy) from where it sat among
+                                        // the fingertips: it left the grip
 constexpr double kSetDownM = 0.004;     // lowered object this near its resting height: down
 constexpr double kUprightM = 0.009;     // standing: its origin within this of its resting height
 constexpr double kCloseSpeed = 0.03;    // m/s when closing and opening a pinch
@@ -100,6 +102,16 @@ std::map<std::string, std::array<double, 2>> WatchingOperator::pinchPoints(const
     out[name] = {o.x + f[0] + out_m * n[0], o.y + f[1] + out_m * n[1]};
   }
   return out;
+}
+
+std::array<double, 2> WatchingOperator::offsetAmongTips(const SeenPose& o, const Observation& seen) const {
+  double x = 0, y = 0;
+  for (const auto& [name, f] : task_.fingers) {
+    x += seen.tips[static_cast<size_t>(robotFinger(name))][0];
+    y += seen.tips[static_cast<size_t>(robotFinger(name))][1];
+  }
+  const double n = static_cast<double>(task_.fingers.size());
+  return {o.x - x / n, o.y - y / n};
 }
 
 double WatchingOperator::tipHeight(const Observation& seen) const {
@@ -344,6 +356,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       grip_tip_z_ = tipHeight(seen);
       grip_obj_z_ = o.z;
       if (slide) {  // a pinch slide drags along the table: no lift
+        grip_offset_ = offsetAmongTips(o, seen);
         near_since_ = -1;
         speed_m_s_ = task_.speed_m_s;
         phase_retries_ = 0;
@@ -358,6 +371,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       const double rise_o = o.z - grip_obj_z_, rise_t = tipHeight(seen) - grip_tip_z_;
       if (rise_o >= task_.lift_m) {
         tilt_raw_ = 0;
+        grip_offset_ = offsetAmongTips(o, seen);
         near_since_ = -1;
         speed_m_s_ = task_.speed_m_s;
         phase_retries_ = 0;
@@ -379,6 +393,21 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       if (!slide && o.z - rest_z_ < kDropM) {  // dropped: let go and start again where it lies
         enter(Phase::Release, t);
         break;
+      }
+      // A dragged object no longer sits where it sat among the fingertips: it slid or
+      // rolled out of the grip (the carry's targets follow the object seen, so a hand
+      // that carried on would run away from it). Open, withdraw, let go and start
+      // again. (A lifted object that slips falls: the drop check above. Its origin, at
+      // its base, swings as it turns in the pinch, which this check would take for a
+      // slip: on the pill-bottle pick-and-place it cost 7 of its 100 tuning seeds.)
+      if (slide) {
+        const auto now = offsetAmongTips(o, seen);
+        if (std::hypot(now[0] - grip_offset_[0], now[1] - grip_offset_[1]) > kLostM) {
+          tilt_raw_ = 0;
+          openFromHere(region);
+          enter(Phase::Open, t);
+          break;
+        }
       }
       if (remaining <= task_.stop_m) {
         if (near_since_ < 0) near_since_ = t;

@@ -63,6 +63,8 @@ class WatchingOperator {
   // Pick-and-place: contact points pushed out (+) or in (-) along each offset by `out_m`.
   std::map<std::string, std::array<double, 2>> pinchPoints(const SeenPose& o, double out_m) const;
   double tipHeight(const Observation& seen) const;  // mean seen height of the task's fingertips
+  // The seen object's xy offset from the mean seen xy of the task's fingertips, world m.
+  std::array<double, 2> offsetAmongTips(const SeenPose& o, const Observation& seen) const;
   bool misregistered(const touch::Region& region, const Observation& seen, double limit_m) const;
   touch::TouchFrame snapshot(double t) const;
 
@@ -89,6 +91,7 @@ class WatchingOperator {
   double progress_ref_ = 0, progress_t_ = 0;
   double rest_z_ = 0;                   // the object's height when first seen, resting
   double grip_tip_z_ = 0, grip_obj_z_ = 0;
+  std::array<double, 2> grip_offset_{0, 0};  // offsetAmongTips as the carry began
   double squeeze_m_ = 0;
   double pulse_end_s_ = -1;             // Height: the running tilt pulse ends here
   int pulses_ = 0;

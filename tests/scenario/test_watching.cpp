@@ -296,6 +296,59 @@ TEST_CASE("watching operator: fingers_frame object turns the pinch with the yaw 
   std::remove(withFrame("world").c_str());
 }
 
+TEST_CASE("watching operator: a dragged object that leaves the grip is let go and grasped again, not chased",
+          "[scenario]") {
+  // A pinch slide 6 cm along +x. The simulated scene: tips where the touches put them,
+  // at the grasp height; the object sits midway between them while the drag holds it,
+  // and stays where it is once it slips (at slip_at_m of drag), or never slips.
+  TaskDef task = thumbIndexPickPlace();
+  task.kind = "slide";
+  task.grip = "pinch";
+  task.goal = {0.06, 0};
+  const touch::Region region = padRegionOverOrigin();
+  const auto run = [&](double slip_at_m, double* open_at_remaining, double* tips_past_m) {
+    WatchingOperator op(task, 60, EdgeScrollSettings{});
+    std::array<double, 2> obj{0, 0};
+    std::vector<std::array<double, 3>> tips;  // thumb, index: world
+    bool slipped = false, carried = false;
+    *open_at_remaining = -1;
+    *tips_past_m = 0;
+    for (int k = 0; k < 400 && !op.done(); ++k) {  // 8 s
+      const double t = k * 0.02;
+      const std::string phase = op.phaseName();
+      if (phase == "carry") carried = true;
+      if (carried && tips.size() == 2 && !slipped) {
+        obj = {0.5 * (tips[0][0] + tips[1][0]), 0.5 * (tips[0][1] + tips[1][1])};
+        slipped = obj[0] >= slip_at_m;
+      }
+      if (carried && phase == "open" && *open_at_remaining < 0) *open_at_remaining = task.goal[0] - obj[0];
+      for (const auto& p : tips) *tips_past_m = std::max(*tips_past_m, p[0] - obj[0]);
+      Observation o;
+      o.t_s = t;
+      o.objects["thing"] = {obj[0], obj[1], 0.66, 0};
+      for (size_t i = 0; i < tips.size(); ++i) o.tips[i] = tips[i];
+      if (tips.size() < 2) o.tips[0] = o.tips[1] = {0, 0, 0.7};
+      for (const auto& e : op.advance(t, region, o)) {
+        if (!e.frame) continue;
+        tips.clear();
+        for (const touch::Touch& tc : e.frame->touches) {
+          const auto w = touch::padToWorld(region, tc.u, tc.v);
+          tips.push_back({w[0], w[1], task.table_z_m + task.grasp_z_m});
+        }
+      }
+    }
+  };
+  double open_at = 0, past = 0;
+  run(1e9, &open_at, &past);  // held all the way: opens at the goal
+  INFO("held: opened " << open_at << " m short of the goal; tips at most " << past << " m past the object");
+  CHECK(open_at >= 0);
+  CHECK(open_at <= task.stop_m + 1e-9);
+  run(0.02, &open_at, &past);  // slips after 2 cm: opens far from the goal, does not chase on
+  INFO("slipped: opened " << open_at << " m short of the goal; tips at most " << past << " m past the object");
+  CHECK(open_at > 0.03);
+  CHECK(past < 0.04);  // the 2.5 cm the grip may lose before the operator lets go, and its delay
+}
+
 namespace {
 std::vector<nlohmann::json> traceLines(const std::string& path) {
   std::vector<nlohmann::json> out;
