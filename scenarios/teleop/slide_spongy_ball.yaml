@@ -1,57 +1,51 @@
-# Sliding a spongy ball 0.2 m (thesis §3.6, the slide task; start and goal random).
-# A three-finger pinch (ring at rest) let the ball ride up under the thumb (lifted
-# 3.5 cm, whole hand stalled 6.7 s on seed 0); a light four-finger cage at the equator
-# (region z 0.695) keeps it on the table: the thumb on the +y side, index and middle on the -y side (targets 5-6 mm
-# inside the 35 mm radius), the ring beside the middle, just off the ball, so it is
-# not left under the hand. The cage slides 0.2 m over 3 s in a heading drawn from the
-# seed (200-225 degrees from +x, from a start at x 1.03-1.07, y -0.33..-0.27), the
-# thumb lifts, then the three fingers.
-# Criteria: at_goal = ball's xy distance from start + 0.2 m (cos a, sin a) <= 0.03 m;
-# on_table = ball height gain, worst over the run, <= 1 cm (slid, not lifted);
-# not_squashed = height gain >= -1 cm; finite state.
-# No stall criterion: the IK reports a stall for ~4 s, the whole slide (seed 0: 4.1 s);
-# the ring finger cannot reach its target beside the ball (IK error ~35 mm) and its
-# middle phalanx meets the index (a non-neighbour pair, forbidden); the re-solve moves
-# the other fingers, so the slide proceeds. Measured: 20/20 seeds 0..19.
-# IK: pre_wave. This script was tuned on the IK before issue 11 (objects in the IK's
-# collision world, stall fallbacks, no avoidance): its squeeze depths and finger poses
-# fit that solver. With the thesis's known world and avoidance (the default) it
-# succeeds on 0/20 of seeds 0..19 (the cage squeezes the ball up off the table, 6 cm)
-# Re-scripting it for the default IK is issue 12's work.
+# Spongy-ball slide 0.2 m (thesis §3.6, the slide task) by the watching operator
+# (issue 12), as slide_pill_bottle_watched.yaml: the ball is dragged along the table in
+# a thumb-index pinch at its equator (grip: pinch). The operator scrolls the region
+# over it, comes down in the air on either side, finds the height by tilt, closes 6 mm
+# inside its 35 mm radius, drags it to the goal at 6 cm/s, opens each finger outward,
+# tilts up and away, lets go and checks; a ball that leaves the grip (it rolls out of a
+# drag along the pinch's axis) is let go and grasped again where it lies.
+# A 12 mm squeeze (the pick-and-place's) left the ball on a finger as the hand rose on
+# 4 of 40 tuning seeds; a three-finger pinch squeezed it up or out of the hand (10/40).
+# The ball's body origin is its centre (models/objects/spongy_ball.xml).
+# Hidden conditions as for every slide (start +-2 cm; a goal 0.2 m away in any
+# direction that keeps it on the reachable table; mass, friction and fingertip friction
+# drawn; an errant touch on one seed in five), never told to the operator.
+# Criteria: at_goal = the ball's xy distance from the goal at the end <= 3 cm;
+# on_table = its centre within -1..+1 cm of its resting height all run (slid, not
+# lifted or squashed); longest_stall_s <= 0.5; finite. Budget: the thesis's 20 s.
+# This replaces a fixed four-finger cage on the pre-wave IK (stalled on 86% of its
+# control steps; on the default IK it squeezed the ball off the table).
+# Tuned on seeds 0..99; reported on seeds 100..199 in docs/scenarios.md.
 name: teleop_slide_spongy_ball
 app: teleop
-description: A four-finger cage slides a spongy ball 0.2 m across the table.
-random:
-  bx: [1.03, 1.07]
-  by: [-0.33, -0.27]
-  a: [200, 225]
-time_limit: 7.5
-ik: {pre_wave: true}
+description: A watching operator drags a spongy ball 0.2 m along the table in a thumb-index pinch.
+time_limit: 20
+hidden:
+  object: spongy_ball
+  start: [0.97, -0.29]
+  goal_distance: 0.2
+  reach: {x: [0.75, 1.10], y: [-0.75, -0.05]}
 scene:
   robot: true
   table: true
   objects:
-    - {name: spongy_ball, pos: [$bx, $by, 0.66]}
-  region: {center: [0.85, -0.35, 0.695], half: [0.4, 0.45],
-           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
-operator:
-  - down: {thumb: [$bx - 0.14, $by + 0.03]}
-  - down: {index: [$bx - 0.075, $by - 0.03]}
-  - down: {middle: [$bx - 0.07, $by - 0.052]}
-  - down: {ring: [$bx - 0.075, $by - 0.074]}
-  - wait: 0.5
-  - move: {to: {thumb: [$bx, $by + 0.05], index: [$bx - 0.02, $by - 0.045], middle: [$bx + 0.02, $by - 0.045], ring: [$bx + 0.045, $by - 0.05]}, duration: 1.0}
-  - move: {to: {thumb: [$bx, $by + 0.029], index: [$bx - 0.015, $by - 0.024], middle: [$bx + 0.015, $by - 0.024], ring: [$bx + 0.042, $by - 0.032]}, duration: 0.5}
-  - move: {to: {thumb: [$bx + 0.2 * cos(deg($a)), $by + 0.2 * sin(deg($a)) + 0.029], index: [$bx + 0.2 * cos(deg($a)) - 0.015, $by + 0.2 * sin(deg($a)) - 0.024],
-                middle: [$bx + 0.2 * cos(deg($a)) + 0.015, $by + 0.2 * sin(deg($a)) - 0.024], ring: [$bx + 0.2 * cos(deg($a)) + 0.042, $by + 0.2 * sin(deg($a)) - 0.032]}, duration: 3.0}
-  - up: thumb
-  - wait: 0.4
-  - up: [index, middle, ring]
-  - wait: 1.0
+    - {name: spongy_ball, pos: [$start_x, $start_y, 0.695], yaw_deg: $start_yaw_deg}
+  region: {center: [0.92, -0.30, 0.78]}
+task:
+  kind: slide
+  grip: pinch
+  object: spongy_ball
+  goal: [$goal_x, $goal_y]
+  fingers: {thumb: [0, 0.035], index: [0, -0.035]}
+  grasp_z: 0.035
+  speed: 0.06
+  squeeze: 0.006
+  open: 0.02
 success:
-  - {name: at_goal, measure: object_goal_distance, object: spongy_ball,
-     goal: [$bx + 0.2 * cos(deg($a)), $by + 0.2 * sin(deg($a))], max: 0.03}
-  - {name: on_table, measure: object_rise, object: spongy_ball, during: [0, 7.5], max: 0.01}
-  - {name: not_squashed, measure: object_rise, object: spongy_ball, during: [0, 7.5], min: -0.01}
+  - {name: at_goal, measure: object_goal_distance, object: spongy_ball, goal: [$goal_x, $goal_y], max: 0.03}
+  - {name: on_table_low, measure: object_rise, object: spongy_ball, during: [0, 20], min: -0.01}
+  - {name: on_table_high, measure: object_rise, object: spongy_ball, during: [0, 20], max: 0.01}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
-camera: {lookat: [0.97, -0.36, 0.7], distance: 0.6, azimuth: 160, elevation: -30}
+camera: {lookat: [0.93, -0.35, 0.70], distance: 0.9, azimuth: 160, elevation: -40}

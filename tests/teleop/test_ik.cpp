@@ -476,7 +476,7 @@ TEST_CASE("the IK's world: table and links known, objects not unless named as fi
   ObjectPlacement ball;
   ball.name = "spongy_ball";
   ball.at_home = false;
-  ball.pos = {centre.x(), centre.y(), centre.z() - 0.035};  // the geom sits 35 mm above pos
+  ball.pos = {centre.x(), centre.y(), centre.z()};  // the ball's origin is its centre
   spec.objects.push_back(ball);
   const mj::ModelPtr m = loadScene(spec);
   mj::DataPtr live(mj_makeData(m.get()));
