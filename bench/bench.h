@@ -31,7 +31,17 @@ std::string machineDescription();
 
 struct SuiteOptions {
   bool quick = false;      // a short run (CI): fewer sizes and repetitions
+  // key=value words a row must all carry (size=, iterations= or a word of its
+  // settings, e.g. method=gs); empty = every row. Suites that know a row's words
+  // before running it skip the others (cloth-stability); `sticky bench` drops any
+  // other row that does not match after the suite has run.
+  std::vector<std::string> only;
 };
+
+// The words a row is matched against: "size=N iterations=I " + its settings.
+std::string rowWords(const Row& r);
+// True if every word of `only` is one of the space-separated words of `words`.
+bool matchesOnly(const std::vector<std::string>& only, const std::string& words);
 
 using SuiteFn = std::function<std::vector<Row>(const SuiteOptions&)>;
 

@@ -233,7 +233,12 @@ std::vector<Row> runClothStabilityBench(const SuiteOptions& opt) {
       for (int sub : {8, 16, 32, 64}) grid.push_back({128, 1, sub, &ts, Method::Gs});
   std::vector<Row> rows;
   rows.reserve(grid.size());
-  for (const Setting& st : grid) rows.push_back(runSetting(st));
+  for (const Setting& st : grid) {
+    const std::string words = "size=" + std::to_string(st.n) + " iterations=" + std::to_string(st.iterations) +
+                              " substeps=" + std::to_string(st.substeps) + " method=" + methodName(st.method) +
+                              " types=" + st.types->name;
+    if (matchesOnly(opt.only, words)) rows.push_back(runSetting(st));
+  }
   return rows;
 }
 

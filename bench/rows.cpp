@@ -85,6 +85,23 @@ class Output {
 
 }  // namespace
 
+std::string rowWords(const Row& r) {
+  return "size=" + std::to_string(r.size) + " iterations=" + std::to_string(r.iterations) + " " + r.settings;
+}
+
+bool matchesOnly(const std::vector<std::string>& only, const std::string& words) {
+  for (const std::string& want : only) {
+    bool found = false;
+    for (size_t at = 0; !found && at < words.size();) {
+      const size_t end = std::min(words.find(' ', at), words.size());
+      found = words.compare(at, end - at, want) == 0;
+      at = end + 1;
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
 std::string rowToJson(const Row& r) {
   nlohmann::ordered_json j;
   j["suite"] = r.suite;

@@ -1,4 +1,5 @@
 // `sticky bench SUITE`: benchmark suites writing DESIGN.md bench rows.
+#include <algorithm>
 #include <cstdio>
 
 #include "app/cli_checks.h"
@@ -35,6 +36,11 @@ int runBench(const BenchOptions& o) {
     std::fprintf(stderr, "sticky bench: running %s%s\n", s->name.c_str(),
                  o.suite_options.quick ? " (quick)" : "");
     std::vector<bench::Row> r = s->run(o.suite_options);
+    r.erase(std::remove_if(r.begin(), r.end(),
+                           [&](const bench::Row& row) {
+                             return !bench::matchesOnly(o.suite_options.only, bench::rowWords(row));
+                           }),
+            r.end());
     const std::string machine = bench::machineDescription();  // load as the suite ends
     for (bench::Row& row : r) row.machine = machine;
     std::fprintf(table, "%s", bench::formatTable(r).c_str());
@@ -59,6 +65,10 @@ Runner addBench(CLI::App& app) {
   app.add_option("--csv", o->csv_path, "write rows as CSV, numbers at full precision ('-': standard output)")
       ->check(outputFileCheck());
   app.add_flag("--quick", o->suite_options.quick, "a short run (as in CI)");
+  app.add_option("--only", o->suite_options.only,
+                 "keep only rows carrying every one of these key=value words, comma-separated "
+                 "(e.g. size=128,method=gs,substeps=8); cloth-stability runs only those")
+      ->delimiter(',');
   return [o] { return runBench(*o); };
 }
 
