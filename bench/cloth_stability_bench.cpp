@@ -17,7 +17,10 @@
 //
 // Methods: "gs" is the thesis's solver (Gauss-Seidel passes only); "tethers" adds
 // long-range attachments to the held particles (StepSettings::anchor_tethers);
-// "tethers+limit" also limits stretch to 4% (StepSettings::stretch_limit, 4 passes).
+// "tethers+limit" also limits stretch to 4% (StepSettings::stretch_limit, 4 passes);
+// "tethers+hlimit" limits it hierarchically (StepSettings::stretch_limit_levels: every
+// coarse level of each column and row, 2 passes each, then 4 passes; 2 such sweeps a
+// substep).
 // The full sweep runs "gs" over the whole grid and the new methods over the settings
 // a frame budget allows, at 16 to 128 per side; "gs" at 128 only where it can hold.
 //
@@ -67,9 +70,15 @@ const std::vector<TypeSet>& typeSets() {
 }
 
 // How the constraints are satisfied (see the header).
-enum class Method { Gs, Tethers, TethersLimit };
+enum class Method { Gs, Tethers, TethersLimit, TethersHLimit };
 const char* methodName(Method m) {
-  return m == Method::Gs ? "gs" : m == Method::Tethers ? "tethers" : "tethers+limit";
+  switch (m) {
+    case Method::Gs: return "gs";
+    case Method::Tethers: return "tethers";
+    case Method::TethersLimit: return "tethers+limit";
+    case Method::TethersHLimit: return "tethers+hlimit";
+  }
+  return "?";
 }
 
 struct Setting {
@@ -124,9 +133,14 @@ Row runSetting(const Setting& st) {
   s.max_substep_dt_s = kFrameS;
   s.tearing = false;
   s.anchor_tethers = st.method != Method::Gs;
-  if (st.method == Method::TethersLimit) {
+  if (st.method == Method::TethersLimit || st.method == Method::TethersHLimit) {
     s.stretch_limit = 0.04f;
     s.stretch_limit_passes = 4;
+  }
+  if (st.method == Method::TethersHLimit) {
+    s.stretch_limit_levels = 16;  // all of them
+    s.stretch_limit_coarse_passes = 2;
+    s.stretch_limit_sweeps = 2;
   }
   // Fingers on the corners (0, 0) and (0, n-1): tiny radius, one particle each.
   auto corner = [&](int c) {
@@ -228,6 +242,13 @@ std::vector<Row> runClothStabilityBench(const SuiteOptions& opt) {
         if (opt.quick && &ts != &typeSets()[3]) continue;
         for (const auto& [it, sub] : new_settings) grid.push_back({n, it, sub, &ts, m});
       }
+  // The hierarchical limit costs about two plain substeps a substep: fewer substeps.
+  const std::vector<int> h_subs = opt.quick ? std::vector<int>{2} : std::vector<int>{1, 2, 3, 4};
+  for (int n : new_sizes)
+    for (const TypeSet& ts : typeSets()) {
+      if (opt.quick && &ts != &typeSets()[3]) continue;
+      for (int sub : h_subs) grid.push_back({n, 1, sub, &ts, Method::TethersHLimit});
+    }
   if (!opt.quick)
     for (const TypeSet& ts : typeSets())
       for (int sub : {8, 16, 32, 64}) grid.push_back({128, 1, sub, &ts, Method::Gs});

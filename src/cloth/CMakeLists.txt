@@ -22,6 +22,7 @@ add_library(sticky_cloth STATIC
   outline_mesh.cpp
   split_tear.cpp
   step.cpp
+  stretch_hierarchy.cpp
   stretch_limit.cpp
   tear.cpp
   topology_edit.cpp
@@ -36,5 +37,5 @@ sticky_target(sticky_cloth)
 # The projection kernels must round alike at every SIMD width (bit-identical results):
 # no contraction of a multiply and an add into an FMA, which GCC does by default in
 # C++ wherever the target has FMA (the AVX-512 kernel's target implies it).
-set_source_files_properties(constraints.cpp projection_kernels.cpp stretch_limit.cpp
+set_source_files_properties(constraints.cpp projection_kernels.cpp stretch_hierarchy.cpp stretch_limit.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

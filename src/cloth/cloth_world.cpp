@@ -163,6 +163,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   ensureAnchorScratch(world.anchors, m.particles());
   ensureAnchorTetherScratch(world.anchor_tethers, m.particles());
   buildProjectionPlan(m, world.projection);
+  appendGridToStretchHierarchy(m, info.first_particle, def.rows, def.cols, world.stretch_hierarchy);
   world.anchors.entries.reserve(static_cast<size_t>(m.particles()) * 2);
   // Seed the initial velocity. The world's other cloths keep their velocity: seeding
   // only touches this cloth's x_prev, and h_last_s stays the world's substep.

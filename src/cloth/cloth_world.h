@@ -14,6 +14,7 @@
 #include "cloth/colliders.h"
 #include "cloth/projection_plan.h"
 #include "cloth/repulsion.h"
+#include "cloth/stretch_hierarchy.h"
 
 namespace sticky::cloth {
 
@@ -71,6 +72,7 @@ struct ClothWorld {
   AnchorTethers anchor_tethers;            // long-range attachments to held particles (if enabled)
   ProjectionPlan projection;               // wide-kernel plan of the batches, planes scratch
   RepulsionGrid repulsion;                 // hash grid of the particle-particle repulsion (if enabled)
+  StretchHierarchy stretch_hierarchy;      // coarse grids of the grid cloths (hierarchical strain limit)
   int next_layer = 0;
 };
 

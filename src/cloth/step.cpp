@@ -9,6 +9,7 @@
 #include "cloth/constraints.h"
 #include "cloth/integrate.h"
 #include "cloth/repulsion.h"
+#include "cloth/stretch_hierarchy.h"
 #include "cloth/stretch_limit.h"
 #include "cloth/tear.h"
 
@@ -60,9 +61,14 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
     }
     if (settings.tethers) applyTethers(model, state);
     if (settings.anchor_tethers) applyAnchorTethers(model, state, world.anchor_tethers);
-    if (settings.stretch_limit > 0)
+    for (int sweep = 0; settings.stretch_limit > 0 && sweep < std::clamp(settings.stretch_limit_sweeps, 1, 100);
+         ++sweep) {
+      limitStretchCoarse(model, state, world.stretch_hierarchy, settings.stretch_limit,
+                         std::clamp(settings.stretch_limit_levels, 0, 64),
+                         std::clamp(settings.stretch_limit_coarse_passes, 0, 1000));
       limitStretch(model, state, world.projection, settings.stretch_limit,
                    std::clamp(settings.stretch_limit_passes, 0, 1000), settings.simd_width);
+    }
     // 4. collide: with repulsion, particle pairs, then the scene's shapes, once more
     //    after the tethers and limits
     if (repel)

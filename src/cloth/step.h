@@ -16,7 +16,8 @@ struct StepReport {
 // Steps the world by dt_s (normally settings.frame_dt_s). Per substep h:
 //   1. integrate  (eq. 2.1-2.2, gravity, air drag)
 //   2. sticky/pins (stuck particles follow their anchors, interpolated over the frame)
-//   3. constraints (settings.iterations passes of eq. 2.3-2.6; then tethers if enabled;
+//   3. constraints (settings.iterations passes of eq. 2.3-2.6; then tethers and the
+//                   strain limit (plain or hierarchical) if enabled;
 //                   with repulsion, each pass followed by a repulsion pass and stage 4)
 //   4. collide     (particle pairs if settings.repulsion_m > 0; then floor and
 //                   colliders, surface offset, friction)

@@ -41,6 +41,17 @@ struct StepSettings {
   // in up to stretch_limit_passes passes. 0 = off (the thesis's solver).
   float stretch_limit = 0.0f;
   int stretch_limit_passes = 8;
+  // Hierarchical strain limiting (stretch_hierarchy.h): with stretch_limit > 0, each
+  // sweep first limits up to this many coarser levels of each grid cloth's columns,
+  // then of its rows (every other particle of a line kept per level, coarsest first,
+  // stretch_limit_coarse_passes passes each, corrections interpolated along the line),
+  // then runs the stretch_limit_passes passes above. 0 = off (the plain limit); more
+  // levels than a line has use all of its own (7 for 128 particles). Meshes and torn
+  // worlds get the plain passes only. Scalar (the passes stay on the wide kernels).
+  int stretch_limit_levels = 0;
+  int stretch_limit_coarse_passes = 2;
+  // Sweeps a substep (each: the coarse levels if on, then stretch_limit_passes passes).
+  int stretch_limit_sweeps = 1;
   // Particle-particle repulsion (repulsion.h, thesis ch. 4): pairs closer than this
   // (m, the cloth's thickness) are pushed apart to it, within a cloth and between
   // cloths, so layers rest one on another and a cloth can hang on a line of

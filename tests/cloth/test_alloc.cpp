@@ -54,6 +54,8 @@ TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, subste
   // The wide kernel, anchor tethers and strain limiting too (issue 17).
   s.anchor_tethers = true;
   s.stretch_limit = 0.04f;
+  s.stretch_limit_levels = 16;  // hierarchical (until the first tear switches it off)
+  s.stretch_limit_sweeps = 2;
   const long before = g_allocations.load();
   int torn = 0;
   for (int k = 1; k <= 60; ++k) {

@@ -1,11 +1,15 @@
 // Big cloths held by fingers (issue 17): anchor tethers (long-range attachments to the
-// held particles) and strain limiting, on the stability sweep's hold-and-jerk case.
+// held particles), strain limiting and its coarse levels along the grid lines, on the
+// stability sweep's hold-and-jerk case.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <memory>
 
 #include "cloth/anchor_tethers.h"
 #include "cloth/constraints.h"
+#include "cloth/stretch_hierarchy.h"
+#include "cloth/stretch_limit.h"
 #include "cloth/tear.h"
 #include "cloth_test_context.h"
 
@@ -73,7 +77,115 @@ StepSettings tethersAndLimit() {
   return s;
 }
 
+// The hierarchical limit at the issue's budget: 1 iteration x 2 substeps, anchor
+// tethers, stretch limited to 4% by two sweeps a substep of every coarse level of the
+// columns and rows (2 passes each) and 4 passes (the bench's "tethers+hlimit").
+StepSettings tethersAndHierarchicalLimit() {
+  StepSettings s;
+  s.iterations = 1;
+  s.substeps = 2;
+  s.anchor_tethers = true;
+  s.stretch_limit = 0.04f;
+  s.stretch_limit_passes = 4;
+  s.stretch_limit_levels = 16;
+  s.stretch_limit_coarse_passes = 2;
+  s.stretch_limit_sweeps = 2;
+  return s;
+}
+
+// Rest distance of two particles, m.
+double restDist(const ClothWorld& w, int a, int b) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = w.model.rest_x[3 * a + k] - w.model.rest_x[3 * b + k];
+    d2 += d * d;
+  }
+  return std::sqrt(d2);
+}
+
 }  // namespace
+
+TEST_CASE("the coarse levels of a grid's lines: kept particles nested, rest lengths the fine path lengths, "
+          "interpolation from the two kept particles around",
+          "[cloth][hierarchy]") {
+  ClothWorld w;
+  GridDef d = flatCloth(0, 0, 0.4, 0.2);  // 17 x 9
+  d.wrinkle_amplitude_m = 0.02f;          // a rippled rest shape: path longer than chord
+  d.wrinkle_waves = 3;
+  const ClothId id = addGridCloth(w, d);
+  const int cols = 17, rows = 9;
+  const StretchHierarchy& h = w.stretch_hierarchy;
+  REQUIRE(h.family[0].size() == 3);  // 9 -> 5 -> 3 -> 2 rows kept
+  REQUIRE(h.family[1].size() == 4);  // 17 -> 9 -> 5 -> 3 -> 2 columns kept
+  for (int dir = 0; dir < 2; ++dir) {
+    const int len = dir == 0 ? rows : cols, lines = dir == 0 ? cols : rows;
+    auto at = [&](int along, int line) {
+      return dir == 0 ? gridParticle(w, id, along, line) : gridParticle(w, id, line, along);
+    };
+    auto alongOf = [&](int p) { return dir == 0 ? (p - at(0, 0)) / cols : (p - at(0, 0)) % cols; };
+    int kept = len;
+    for (const StretchLevel& L : h.family[dir]) {
+      const int next = static_cast<int>(L.ci.size()) / lines + 1;  // kept per line on this level
+      CHECK(next == (kept + 1) / 2 + (kept % 2 == 0 ? 1 : 0));     // every other one, and the last
+      for (size_t c = 0; c < L.ci.size(); ++c) {
+        const int a = alongOf(L.ci[c]), b = alongOf(L.cj[c]);
+        REQUIRE(a < b);
+        const int line = dir == 0 ? (L.ci[c] - at(0, 0)) % cols : (L.ci[c] - at(0, 0)) / cols;
+        double path = 0;
+        for (int v = a; v < b; ++v) path += restDist(w, at(v, line), at(v + 1, line));
+        CHECK(L.rest[c] == Approx(path).margin(kFloatOneOpM));
+        CHECK(L.rest[c] > restDist(w, L.ci[c], L.cj[c]) - kFloatOneOpM);  // never shorter than the chord
+      }
+      CHECK(static_cast<int>(L.fine.size()) == (kept - next) * lines);  // the dropped ones
+      for (size_t f = 0; f < L.fine.size(); ++f) {
+        const int v = alongOf(L.fine[f]), v0 = alongOf(L.from[2 * f]), v1 = alongOf(L.from[2 * f + 1]);
+        CHECK(v0 < v);
+        CHECK(v < v1);
+        CHECK(L.weight[2 * f] + L.weight[2 * f + 1] == Approx(1.0f).margin(1e-6));
+        CHECK(L.weight[2 * f + 1] == Approx(double(v - v0) / (v1 - v0)).margin(1e-6));
+      }
+      kept = next;
+    }
+    CHECK(kept == 2);
+  }
+}
+
+TEST_CASE("a cloth hung from its first row and stretched 10% down its columns is within the limit after one "
+          "hierarchical sweep; plain passes leave it far over",
+          "[cloth][hierarchy]") {
+  auto stretched = [] {
+    auto w = std::make_unique<ClothWorld>();
+    GridDef d;
+    d.cols = d.rows = 128;
+    d.origin = {-0.5f, -0.5f, 1.0f};
+    d.edge_u = {1, 0, 0};
+    d.edge_v = {0, 1, 0};
+    d.fix_first_row = true;
+    addGridCloth(*w, d);
+    for (int p = 0; p < w->model.particles(); ++p) w->state.x[3 * p + 1] = -0.5f + 1.1f * (w->state.x[3 * p + 1] + 0.5f);
+    return w;
+  };
+  // One sweep: the coarse levels (2 passes each), then 4 passes. The coarsest level
+  // shortens each column's two ends to 1.04 m and interpolation carries that down the
+  // column, so every link is at 4% (to rounding) before the passes even start.
+  auto h = stretched();
+  REQUIRE(stretchStats(h->model, h->state).max == Approx(0.1).margin(1e-4));
+  limitStretchCoarse(h->model, h->state, h->stretch_hierarchy, 0.04f, 16, 2);
+  limitStretch(h->model, h->state, h->projection, 0.04f, 4);
+  CHECK(stretchStats(h->model, h->state).max < 0.04 + 1e-4);
+  CHECK(stretchStats(h->model, h->state).max > 0.04 - 1e-4);  // shortened to the limit, not beyond
+  // The plain limit at 64 passes: the correction crosses a constraint a pass, and the
+  // shortened links near the rod pull the next ones longer (measured 0.16).
+  auto p = stretched();
+  limitStretch(p->model, p->state, p->projection, 0.04f, 64);
+  CHECK(stretchStats(p->model, p->state).max > 0.1);
+  // Torn: the coarse levels are off (their grid lines no longer hold).
+  auto t = stretched();
+  const auto before = t->state.x;
+  t->state.tears = 1;
+  limitStretchCoarse(t->model, t->state, t->stretch_hierarchy, 0.04f, 16, 2);
+  CHECK(t->state.x == before);
+}
 
 TEST_CASE("an anchor tether pulls a particle back onto the sphere of its rest distance to the held one",
           "[cloth][tethers]") {
@@ -129,6 +241,43 @@ TEST_CASE("hold-and-jerk at 128x128: anchor tethers and strain limiting at 8 pas
   CHECK(tl.end_stretch < 0.25);
   CHECK(tl.end_p90 < 0.1);
   CHECK(tl.end_stretch < gs.end_stretch / 3);
+}
+
+TEST_CASE("hold-and-jerk at 128x128: the hierarchical strain limit at 1 x 2 holds four times closer than the "
+          "plain one at 1 x 8",
+          "[cloth][hierarchy][big]") {
+  const HoldAndJerk hl(128, tethersAndHierarchicalLimit());
+  const HoldAndJerk tl(128, tethersAndLimit());
+  INFO("tethers+hlimit 1x2: peak " << hl.peak_stretch << " end " << hl.end_stretch << " end p90 " << hl.end_p90);
+  INFO("tethers+limit 1x8: peak " << tl.peak_stretch << " end " << tl.end_stretch);
+  CHECK(hl.finite);
+  // Measured: peak 0.123 against 0.60, end 0.060 against 0.18 (nine in ten within
+  // 4.2%). The issue's 5% is not reached: the jerk's waves still stretch the
+  // cloth near the moving finger by about 10%.
+  CHECK(hl.peak_stretch < 0.2);
+  CHECK(hl.peak_stretch < tl.peak_stretch / 3);
+  CHECK(hl.end_stretch < 0.08);
+  CHECK(hl.end_stretch < tl.end_stretch / 2);
+  CHECK(hl.end_p90 < 0.045);
+}
+
+TEST_CASE("the hierarchical strain limit is deterministic, at every SIMD width", "[cloth][hierarchy][determinism]") {
+  std::uint64_t want = 0;
+  for (int width : {1, 4, 8, 16}) {
+    if (width > widestSupportedWidth()) continue;
+    StepSettings s = tethersAndHierarchicalLimit();
+    s.simd_width = width;
+    const HoldAndJerk run(32, s);
+    INFO("width " << width);
+    if (want == 0) want = stateHash(run.world.state);
+    CHECK(stateHash(run.world.state) == want);
+  }
+  const HoldAndJerk again(32, tethersAndHierarchicalLimit());
+  CHECK(stateHash(again.world.state) == want);
+  // And the coarse levels do something: not the plain limit's state.
+  StepSettings plain = tethersAndHierarchicalLimit();
+  plain.stretch_limit_levels = 0;
+  CHECK(stateHash(HoldAndJerk(32, plain).world.state) != want);
 }
 
 TEST_CASE("anchor tethers and strain limiting are deterministic, at every SIMD width", "[cloth][tethers][determinism]") {
