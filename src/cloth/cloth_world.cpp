@@ -163,7 +163,6 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   ensureAnchorScratch(world.anchors, m.particles());
   ensureAnchorTetherScratch(world.anchor_tethers, m.particles());
   buildProjectionPlan(m, world.projection);
-  appendGridToStretchHierarchy(m, info.first_particle, def.rows, def.cols, world.stretch_hierarchy);
   world.anchors.entries.reserve(static_cast<size_t>(m.particles()) * 2);
   // Seed the initial velocity. The world's other cloths keep their velocity: seeding
   // only touches this cloth's x_prev, and h_last_s stays the world's substep.
@@ -171,6 +170,19 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   seedVelocity(m, s, info.first_particle, info.n_particles, def.velocity, {0, 0, 0}, h_s);
   if (h_keep > 0) s.h_last_s = h_keep;
   return ClothId{cloth_index};
+}
+
+void ensureStretchHierarchy(ClothWorld& world) {
+  StretchHierarchy& h = world.stretch_hierarchy;
+  const int n = static_cast<int>(world.cloths.size());
+  if (h.cloths_built >= n || world.state.tears > 0) return;
+  // In the order the cloths were added, so levels appended frame by frame equal those
+  // built at once (tested). Meshes have rows = cols = 0: no levels.
+  for (int k = h.cloths_built; k < n; ++k) {
+    const ClothInfo& c = world.cloths[static_cast<size_t>(k)];
+    appendGridToStretchHierarchy(world.model, c.first_particle, c.rows, c.cols, h);
+  }
+  h.cloths_built = n;
 }
 
 }  // namespace sticky::cloth

@@ -72,7 +72,7 @@ struct ClothWorld {
   AnchorTethers anchor_tethers;            // long-range attachments to held particles (if enabled)
   ProjectionPlan projection;               // wide-kernel plan of the batches, planes scratch
   RepulsionGrid repulsion;                 // hash grid of the particle-particle repulsion (if enabled)
-  StretchHierarchy stretch_hierarchy;      // coarse grids of the grid cloths (hierarchical strain limit)
+  StretchHierarchy stretch_hierarchy;      // coarse levels of the grid cloths (only once the option is on)
   int next_layer = 0;
 };
 
@@ -80,6 +80,14 @@ struct ClothWorld {
 // arrays. Seeds its velocity for a first substep of h_s (see seedVelocity). Invalid
 // defs (fewer than 2 rows or columns, non-finite numbers) give an invalid id.
 ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s = 1.0 / 60.0);
+
+// Appends the coarse levels of the hierarchical strain limit (stretch_hierarchy.h) for
+// the grid cloths added since it last ran (all of them the first time) to
+// world.stretch_hierarchy; does nothing once every cloth is in, or once anything has
+// torn. stepWorld calls it when stretch_limit > 0 and stretch_limit_levels > 0, so
+// that frame allocates; call it after adding cloths to keep even that frame free of
+// allocation. Allocates only when it appends.
+void ensureStretchHierarchy(ClothWorld& world);
 
 // Particle index of (r, c) of a cloth.
 inline int gridParticle(const ClothWorld& w, ClothId id, int r, int c) {

@@ -38,6 +38,9 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
   // A world grown by other means than addGridCloth: plan its batches (allocates once).
   if (!projectionPlanCurrent(model, world.projection)) buildProjectionPlan(model, world.projection);
   if (settings.anchor_tethers) updateAnchorTethers(model, state, world.anchors, world.anchor_tethers);
+  // The hierarchical strain limit's coarse levels: built the first frame it is on (and
+  // for cloths added since), never while it is off.
+  if (settings.stretch_limit > 0 && settings.stretch_limit_levels > 0) ensureStretchHierarchy(world);
   for (int sub = 0; sub < n; ++sub) {
     // 1. integrate
     integrateVerlet(model, state, settings.gravity, settings.air_drag, h);

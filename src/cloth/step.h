@@ -24,7 +24,9 @@ struct StepReport {
 // and once per frame, after the last substep:
 //   5. tear        (§2.3.5, capped, only while fingers move if so set)
 // dt_s <= 0 or non-finite steps nothing (anchors keep their pending motion).
-// Allocates nothing (with repulsion on: only in a frame after the particle count changed).
+// Allocates nothing (with repulsion on: only in a frame after the particle count changed;
+// with stretch_limit_levels > 0: in the first such frame and the first after a cloth is
+// added, unless ensureStretchHierarchy was called).
 StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_s);
 
 // Number of substeps and their length for a frame of dt_s (the spike rule).

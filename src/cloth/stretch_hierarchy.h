@@ -25,10 +25,13 @@
 // passes (limitStretch, the wide kernels). Stuck and fixed particles (w = 0) are never
 // moved; their displacement is 0, so interpolation near a finger fades out.
 //
-// Built per grid cloth when it is added (O(n log n) memory: about 2 n coarse
-// constraints); meshes get no coarse levels (the plain limit only). Switched off for
-// the whole world once anything has torn (state.tears > 0: the grid lines no longer
-// hold).
+// Built only while the option is on (O(n log n) memory: about 2 n coarse constraints,
+// some 1 MB at 128 x 128): ensureStretchHierarchy (cloth_world.h), which stepWorld
+// calls before its substeps when stretch_limit and stretch_limit_levels are > 0,
+// appends the levels of the grid cloths added since it last ran, and keeps them; a
+// world that never turns the option on holds none. Meshes get no coarse levels (the plain limit only). Switched
+// off for the whole world once anything has torn (state.tears > 0: the grid lines no
+// longer hold); nothing is built from then on.
 #pragma once
 
 #include <cstdint>
@@ -58,6 +61,7 @@ struct StretchHierarchy {
   std::vector<StretchLevel> family[2];
   int end_particle = 0;        // one past the largest particle index used
   std::vector<float> x_start;  // (3 · end_particle) positions when a family's sweep began
+  int cloths_built = 0;        // the world's cloths (grid or not) already appended, in order
 };
 
 // Appends the coarse levels of the grid cloth whose particle (r, c) is

@@ -56,6 +56,7 @@ TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, subste
   s.stretch_limit = 0.04f;
   s.stretch_limit_levels = 16;  // hierarchical (until the first tear switches it off)
   s.stretch_limit_sweeps = 2;
+  ensureStretchHierarchy(w);  // its coarse levels, which the first frame would build
   const long before = g_allocations.load();
   int torn = 0;
   for (int k = 1; k <= 60; ++k) {
@@ -66,4 +67,31 @@ TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, subste
   const long during = g_allocations.load() - before;
   CHECK(torn > 0);  // the tear stage did work
   CHECK(during == 0);
+}
+
+TEST_CASE("the hierarchical strain limit's coarse levels are built in the first frame it is on, then never again",
+          "[cloth][step][hierarchy]") {
+#ifndef STICKY_COUNT_ALLOCATIONS
+  WARN("allocation counting is off under AddressSanitizer");
+  return;
+#endif
+  ClothWorld w;
+  addGridCloth(w, flatCloth(0, 0, 0.4, 0.4));
+  const AnchorId a = createAnchor(w.anchors, AnchorKind::Finger, {-0.2f, -0.2f, 0}, 0.03f);
+  stickParticles(w.model, w.state, w.anchors, a, StickSelect::AllLayers);
+  StepSettings s;
+  s.stretch_limit = 0.04f;  // the plain limit: no levels
+  long before = g_allocations.load();
+  for (int k = 0; k < 5; ++k) stepWorld(w, s, s.frame_dt_s);
+  CHECK(g_allocations.load() - before == 0);
+  s.stretch_limit_levels = 16;
+  before = g_allocations.load();
+  stepWorld(w, s, s.frame_dt_s);
+  CHECK(g_allocations.load() - before > 0);  // the levels, once
+  before = g_allocations.load();
+  for (int k = 0; k < 20; ++k) {
+    moveAnchor(w.anchors, a, {-0.2f - 0.002f * k, -0.2f, 0.002f * k});
+    stepWorld(w, s, s.frame_dt_s);
+  }
+  CHECK(g_allocations.load() - before == 0);
 }

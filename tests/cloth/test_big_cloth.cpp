@@ -113,6 +113,7 @@ TEST_CASE("the coarse levels of a grid's lines: kept particles nested, rest leng
   d.wrinkle_amplitude_m = 0.02f;          // a rippled rest shape: path longer than chord
   d.wrinkle_waves = 3;
   const ClothId id = addGridCloth(w, d);
+  ensureStretchHierarchy(w);
   const int cols = 17, rows = 9;
   const StretchHierarchy& h = w.stretch_hierarchy;
   REQUIRE(h.family[0].size() == 3);  // 9 -> 5 -> 3 -> 2 rows kept
@@ -162,6 +163,7 @@ TEST_CASE("a cloth hung from its first row and stretched 10% down its columns is
     d.edge_v = {0, 1, 0};
     d.fix_first_row = true;
     addGridCloth(*w, d);
+    ensureStretchHierarchy(*w);
     for (int p = 0; p < w->model.particles(); ++p) w->state.x[3 * p + 1] = -0.5f + 1.1f * (w->state.x[3 * p + 1] + 0.5f);
     return w;
   };
@@ -185,6 +187,74 @@ TEST_CASE("a cloth hung from its first row and stretched 10% down its columns is
   t->state.tears = 1;
   limitStretchCoarse(t->model, t->state, t->stretch_hierarchy, 0.04f, 16, 2);
   CHECK(t->state.x == before);
+}
+
+TEST_CASE("the coarse levels are built only once the hierarchical limit is on: none while it is off, then "
+          "the levels of every grid cloth, appended for one added later, kept",
+          "[cloth][hierarchy]") {
+  auto empty = [](const StretchHierarchy& h) {
+    return h.family[0].empty() && h.family[1].empty() && h.family[0].capacity() == 0 &&
+           h.family[1].capacity() == 0 && h.x_start.capacity() == 0 && h.end_particle == 0 && h.cloths_built == 0;
+  };
+  // The levels a world of these cloths would have, built at once.
+  auto builtAtOnce = [](std::initializer_list<GridDef> defs) {
+    auto w = std::make_unique<ClothWorld>();
+    for (const GridDef& d : defs) addGridCloth(*w, d);
+    ensureStretchHierarchy(*w);
+    return w;
+  };
+  auto same = [](const StretchHierarchy& a, const StretchHierarchy& b) {
+    bool eq = a.end_particle == b.end_particle && a.x_start.size() == b.x_start.size() &&
+              a.cloths_built == b.cloths_built;
+    for (int dir = 0; dir < 2 && eq; ++dir) {
+      eq = a.family[dir].size() == b.family[dir].size();
+      for (size_t k = 0; eq && k < a.family[dir].size(); ++k) {
+        const StretchLevel &p = a.family[dir][k], &q = b.family[dir][k];
+        eq = p.ci == q.ci && p.cj == q.cj && p.rest == q.rest && p.fine == q.fine && p.from == q.from &&
+             p.weight == q.weight;
+      }
+    }
+    return eq;
+  };
+  // Off (the default solver, the plain limit, levels without a limit): nothing built.
+  const HoldAndJerk plain(32, tethersAndLimit());
+  CHECK(empty(plain.world.stretch_hierarchy));
+  const HoldAndJerk thesis(32, StepSettings{});
+  CHECK(empty(thesis.world.stretch_hierarchy));
+  StepSettings levels_only = tethersAndHierarchicalLimit();
+  levels_only.stretch_limit = 0;
+  const HoldAndJerk unlimited(32, levels_only);
+  CHECK(empty(unlimited.world.stretch_hierarchy));
+  // On: the first frame builds them, for every grid cloth in the world.
+  const GridDef a = flatCloth(0, 0, 0.4, 0.2);  // 17 x 9
+  GridDef b = flatCloth(0, 0, 0.2, 0.4);        // 9 x 17
+  b.origin[2] = 0.1f;
+  ClothWorld w;
+  addGridCloth(w, a);
+  StepSettings off = tethersAndHierarchicalLimit();
+  off.stretch_limit_levels = 0;
+  stepWorld(w, off, off.frame_dt_s);
+  CHECK(empty(w.stretch_hierarchy));
+  const StepSettings on = tethersAndHierarchicalLimit();
+  stepWorld(w, on, on.frame_dt_s);
+  CHECK(w.stretch_hierarchy.family[0].size() == 3);  // 9 -> 5 -> 3 -> 2 rows kept
+  CHECK(w.stretch_hierarchy.family[1].size() == 4);  // 17 -> 9 -> 5 -> 3 -> 2 columns kept
+  CHECK(same(w.stretch_hierarchy, builtAtOnce({a})->stretch_hierarchy));
+  // A cloth added later: appended the next frame it is on, as if both were there at once.
+  addGridCloth(w, b);
+  stepWorld(w, on, on.frame_dt_s);
+  CHECK(w.stretch_hierarchy.cloths_built == 2);
+  CHECK(w.stretch_hierarchy.end_particle == w.model.particles());
+  CHECK(same(w.stretch_hierarchy, builtAtOnce({a, b})->stretch_hierarchy));
+  // Off again: kept (turning it back on costs nothing).
+  stepWorld(w, off, off.frame_dt_s);
+  CHECK(same(w.stretch_hierarchy, builtAtOnce({a, b})->stretch_hierarchy));
+  // Torn before it was ever on: never built (the coarse levels would not run).
+  ClothWorld t;
+  addGridCloth(t, a);
+  t.state.tears = 1;
+  stepWorld(t, on, on.frame_dt_s);
+  CHECK(empty(t.stretch_hierarchy));
 }
 
 TEST_CASE("an anchor tether pulls a particle back onto the sphere of its rest distance to the held one",
