@@ -32,6 +32,7 @@ const std::vector<MeasureInfo>& measureRegistry() {
       {"object_goal_distance", A::Teleop, true, true, false},
       {"object_displacement", A::Teleop, true, false, false},
       {"object_rise", A::Teleop, true, false, false},
+      {"object_com_rise", A::Teleop, true, false, false},
       {"object_yaw_deg", A::Teleop, true, false, false},
       {"tip_object_distance", A::Teleop, true, false, false},
       {"longest_stall_s", A::Teleop, false, false, false},

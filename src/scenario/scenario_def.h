@@ -179,6 +179,10 @@ struct TaskDef {
   // yaw seen as they closed, so a turn in the grip does not swing the hand); false =
   // world axes. Push slides keep the push direction's frame.
   bool fingers_in_object_frame = false;
+  // Pinches: where on the object the pinch closes, from the object's origin in the
+  // frame of `fingers` (the object's own with fingers_frame object). `fingers` are
+  // offsets from it, and each finger opens and closes along its offset's direction.
+  std::array<double, 2> grasp_center{0, 0};
   double approach_m = 0.03;    // slide: fingers touch down this far behind their contact points
   double lead_m = 0.012;       // slide: fingers aim this far past the seen contact points
   double speed_m_s = 0.06;     // finger speed over the table (push, carry)

@@ -515,7 +515,7 @@ void checkNotTold(const Ctx& c, const YAML::Node& n) {
 
 // The watching operator's task (scenario_def.h TaskDef).
 TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "fingers_frame", "approach", "lead", "speed", "stop",
+  checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "fingers_frame", "grasp_center", "approach", "lead", "speed", "stop",
                    "done", "open", "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z", "retries",
                    "observe"});
   TaskDef t;
@@ -547,6 +547,11 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
     const std::string frame = string(c / "fingers_frame", n["fingers_frame"]);
     if (frame != "world" && frame != "object") fail(c / "fingers_frame", n["fingers_frame"], "must be world or object");
     t.fingers_in_object_frame = frame == "object";
+  }
+  if (n["grasp_center"]) {
+    if (t.kind == "slide" && t.grip == "push")
+      fail(c / "grasp_center", n["grasp_center"], "grasp_center is for pinches (pick_place, grip: pinch)");
+    t.grasp_center = r.vecIn<2>(c / "grasp_center", n["grasp_center"], -1, 1);
   }
   auto len = [&](const char* k, double& v, double lo, double hi) {
     if (n[k]) v = r.numIn(c / k, n[k], lo, hi);

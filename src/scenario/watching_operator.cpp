@@ -44,6 +44,12 @@ int robotFinger(const std::string& name) {
   return 0;
 }
 
+// v turned by a radians about z.
+std::array<double, 2> turned(std::array<double, 2> v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
+}
+
 std::array<double, 2> unit(std::array<double, 2> v) {
   const double n = std::hypot(v[0], v[1]);
   return n > 1e-12 ? std::array<double, 2>{v[0] / n, v[1] / n} : std::array<double, 2>{1, 0};
@@ -94,12 +100,12 @@ std::map<std::string, std::array<double, 2>> WatchingOperator::pinchPoints(const
   // seen as the fingers closed.
   const bool closed = phase_ >= Phase::Close && phase_ != Phase::Done;
   const double a = task_.fingers_in_object_frame ? (closed ? grip_yaw_ : o.yaw) : 0.0;
-  const double c = std::cos(a), s = std::sin(a);
+  const auto centre = turned(task_.grasp_center, a);
   std::map<std::string, std::array<double, 2>> out;
   for (const auto& [name, given] : task_.fingers) {
-    const std::array<double, 2> f{c * given[0] - s * given[1], s * given[0] + c * given[1]};
+    const auto f = turned(given, a);
     const auto n = unit(f);
-    out[name] = {o.x + f[0] + out_m * n[0], o.y + f[1] + out_m * n[1]};
+    out[name] = {o.x + centre[0] + f[0] + out_m * n[0], o.y + centre[1] + f[1] + out_m * n[1]};
   }
   return out;
 }
@@ -187,7 +193,8 @@ void WatchingOperator::openFromHere(const touch::Region& region) {
   std::map<std::string, std::array<double, 2>> targets;
   for (const auto& [name, f] : fingers_) {
     const auto w = touch::padToWorld(region, f.u, f.v);
-    const auto n = unit(task_.fingers.at(name));
+    // Along the finger's offset as it closed (turned by the yaw seen then, in the object frame).
+    const auto n = unit(turned(task_.fingers.at(name), task_.fingers_in_object_frame ? grip_yaw_ : 0.0));
     const double out_m = task_.open_m + squeeze_m_;
     targets[name] = {w[0] + out_m * n[0], w[1] + out_m * n[1]};
   }

@@ -66,6 +66,7 @@ void TeleopSession::start() {
     st.body = mj_name2id(m, mjOBJ_BODY, o.name.c_str());
     if (st.body < 0) throw std::runtime_error("object '" + o.name + "' has no body in the scene");
     for (size_t i = 0; i < 3; ++i) st.pos[i] = app_->data()->xpos[3 * st.body + static_cast<int>(i)];
+    st.com_z = app_->data()->xipos[3 * st.body + 2];
     st.yaw = yawOf(app_->data(), st.body);
     objects_[o.name] = st;
   }
@@ -176,6 +177,9 @@ double TeleopSession::objectMeasure(const scenario::Criterion& c) const {
   if (k == "object_goal_distance") return std::hypot(p[0] - c.goal[0], p[1] - c.goal[1]);
   if (k == "object_displacement") return std::hypot(p[0] - o.pos[0], p[1] - o.pos[1]);
   if (k == "object_rise") return p[2] - o.pos[2];
+  // The centre of mass does not circle as the object rolls about it (a screwdriver's
+  // origin, on its footprint, rises 6.5 mm a flat of its hexagonal handle it turns).
+  if (k == "object_com_rise") return d->xipos[3 * o.body + 2] - o.com_z;
   if (k == "object_yaw_deg") return wrapPi(yawOf(d, o.body) - o.yaw) * 180 / M_PI;
   if (k == "tip_object_distance") {  // the nearest fingertip site to the object's origin
     double best = 1e300;

@@ -51,6 +51,7 @@ class TeleopSession : public Session {
   struct ObjectStart {
     int body = -1;
     std::array<double, 3> pos{};  // world, m
+    double com_z = 0;             // the body's centre of mass height, world m
     double yaw = 0;               // about world z, rad
   };
   // Run-long bookkeeping of the IK measures, over the control steps taken since the

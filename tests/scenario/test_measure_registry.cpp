@@ -6,12 +6,16 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "scenario/measure_registry.h"
 #include "session/run.h"
+#include "session/session.h"
 #include "scenario/scenario_file.h"
 #include "test_files.h"
 
@@ -105,4 +109,44 @@ TEST_CASE("measures: a cloth that did not exist at the start measures NaN agains
     CHECK(std::isnan(c.value));
     CHECK_FALSE(c.pass);
   }
+}
+
+TEST_CASE("measures: a screwdriver rolled a flat raises its origin 6.5 mm and its centre of mass not at all",
+          "[scenario]") {
+  // The hexagonal handle (26 mm across flats) lies along x with its axis 13 mm above the
+  // table. Rolled 60 degrees about that axis (the next flat down), the origin on the
+  // footprint circles the axis: it rises 13 mm (1 - cos 60) = 6.5 mm; the centre of
+  // mass, on the axis, stays.
+  const std::string path = tempPath("measures_roll");
+  {
+    std::ofstream(path) << R"(name: roll
+app: teleop
+time_limit: 1
+scene:
+  robot: true
+  table: true
+  objects:
+    - {name: screwdriver, pos: [0.9, -0.3, 0.66], yaw_deg: 0}
+success:
+  - {measure: object_rise, object: screwdriver, min: -1}
+  - {measure: object_com_rise, object: screwdriver, min: -1}
+)";
+  }
+  const ScenarioDef def = loadScenario(path);
+  std::remove(path.c_str());
+  std::unique_ptr<sticky::session::Session> s = sticky::session::makeSession(def);
+  CHECK(s->measure(def.criteria[0]) == Approx(0).margin(1e-12));
+  CHECK(s->measure(def.criteria[1]) == Approx(0).margin(1e-12));
+  const mjModel* m = s->model();
+  mjData* d = const_cast<mjData*>(s->data());  // the test poses the object by hand
+  const int q = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "screwdriver_free")];
+  const double a = M_PI / 3, axis_h = 0.013;
+  d->qpos[q + 1] = -0.3 + axis_h * std::sin(a);  // origin = axis - R_x(a) (0, 0, h)
+  d->qpos[q + 2] = 0.66 + axis_h - axis_h * std::cos(a);
+  d->qpos[q + 3] = std::cos(a / 2);
+  d->qpos[q + 4] = std::sin(a / 2);
+  d->qpos[q + 5] = d->qpos[q + 6] = 0;
+  mj_forward(m, d);
+  CHECK(s->measure(def.criteria[0]) == Approx(0.0065).margin(1e-9));
+  CHECK(s->measure(def.criteria[1]) == Approx(0).margin(1e-9));
 }

@@ -349,6 +349,48 @@ TEST_CASE("watching operator: a dragged object that leaves the grip is let go an
   CHECK(past < 0.04);  // the 2.5 cm the grip may lose before the operator lets go, and its delay
 }
 
+TEST_CASE("watching operator: grasp_center moves the pinch along the object, in its frame; push slides refuse it",
+          "[scenario]") {
+  TaskDef task = thumbIndexPickPlace();
+  task.fingers_in_object_frame = true;
+  task.grasp_center = {0.02, 0};  // 2 cm along the object's own x
+  const touch::Region region = padRegionOverOrigin();
+  WatchingOperator op(task, 60, EdgeScrollSettings{});
+  std::vector<std::array<double, 3>> pts;  // thumb, index (registration order)
+  for (int k = 0; k < 100 && pts.empty(); ++k) {
+    Observation o;
+    o.t_s = k * 0.02;
+    o.objects["thing"] = {0, 0, 0.66, M_PI / 2};  // turned 90 degrees: its x is world y
+    for (const auto& e : op.advance(k * 0.02, region, o))
+      if (e.frame && e.frame->touches.size() == 2)
+        for (const touch::Touch& tc : e.frame->touches) pts.push_back(touch::padToWorld(region, tc.u, tc.v));
+  }
+  REQUIRE(pts.size() == 2);
+  // Touch-down open_m outside each contact point, along its offset from the centre:
+  // the centre at world (0, 0.02); the thumb's +y offset turned to world -x.
+  const double r = 0.03 + task.open_m;
+  CHECK(pts[0][0] == Approx(-r).margin(1e-6));
+  CHECK(pts[0][1] == Approx(0.02).margin(1e-6));
+  CHECK(pts[1][0] == Approx(r).margin(1e-6));
+  CHECK(pts[1][1] == Approx(0.02).margin(1e-6));
+  // The reader: a push slide has no pinch to centre.
+  const std::string push = hiddenTask("", R"(task:
+  kind: slide
+  object: pill_bottle
+  goal: [$goal_x, $goal_y]
+  fingers: {thumb: [0, 0.028], index: [0, -0.028]}
+  grasp_center: [0.01, 0]
+)");
+  CHECK_THAT(loadError(push), Catch::Contains("grasp_center is for pinches"));
+  CHECK(loadError(hiddenTask("", R"(task:
+  kind: pick_place
+  object: pill_bottle
+  goal: [$goal_x, $goal_y]
+  fingers: {thumb: [0, 0.028], index: [0, -0.028]}
+  grasp_center: [0.01, 0]
+)")).empty());
+}
+
 namespace {
 std::vector<nlohmann::json> traceLines(const std::string& path) {
   std::vector<nlohmann::json> out;
