@@ -243,13 +243,7 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     // Level 2: palm roll (eq. 3.5) in the damped nullspace of the tips, as eq. 3.5 reads
     // with the damped J+ (near a singularity the roll takes what the tips gave up: the
     // palm stays level at full stretch); the tiny damping only guards a vanishing row.
-    // Not while level 0 holds the roll at its limit (roll_hard): the roll row is then
-    // in level 0, so strict priority leaves level 2 no motion at all, and what its row
-    // kept after level 0's damped projection was leakage that the solve turned into a
-    // full-speed move against the tips. Every trial step then raised the tip error and
-    // was refused, the next control step began from the same pose, and the hand froze
-    // for good with no stall reported (a screwdriver held at full reach, 30 s).
-    if (!roll_hard) {
+    {
       Eigen::Matrix<double, 1, 1> x2;
       x2(0) = x2dot - d.J2.dot(d.dq);
       before = d.dq_free;

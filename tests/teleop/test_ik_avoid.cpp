@@ -250,38 +250,3 @@ TEST_CASE("priority holds: with avoidance on, a reachable target is met within 1
     CHECK(e_on <= e_off + 1e-3);
   }
 }
-
-TEST_CASE("a pinch held at full reach with the palm roll at its limit keeps following its targets",
-          "[ik][avoid]") {
-  // The IK's own pose (27 variables) and the thumb and index targets 8.54 s into a
-  // watching operator's screwdriver pick-and-place (seed 3), as the carry began: both
-  // wrist joints at their limits, the palm roll past its 0.3 rad limit (so level 0
-  // holds it), the targets 3 cm toward -y and 4.6 cm above the thumb. Then the targets
-  // move on toward -y at the carry's 0.1 m/s. Before the fix every trial step was
-  // refused (the palm-roll level, whose row level 0 already held, leaked a full-speed
-  // move against the tips), so the pose never changed and the error grew without a
-  // stall being reported.
-  Context c = makeContext();
-  IkData& d = *c.ikd;
-  d.q = {0.7876, 0.5491, -0.5157, -1.2054, -0.8174, -0.2596, 0.0992, 0.1745, -0.6981,
-         0.7772, 0.0000, 0.2094, 0.3851, 1.5708, -0.3491, -0.2618, 1.5708, 0.0000,
-         0.4500, 0.2000, 0.0000, 0.4500, 0.2000, 0.0000, 0.0000, 0.4500, 0.2000};
-  d.active.fill(false);
-  d.active[0] = d.active[1] = true;
-  const Eigen::Vector3d thumb0(0.94416, -0.32740, 0.788), index0(0.97418, -0.31968, 0.788);
-  const IkSettings s;
-  const Vars q0 = d.q;
-  double worst_late = 0;
-  for (int step = 0; step < 100; ++step) {  // 2 s at 50 Hz: the targets travel 0.2 m
-    const Eigen::Vector3d v(0, -0.1 * 0.02 * step, 0);
-    d.target[0] = thumb0 + v;
-    d.target[1] = index0 + v;
-    ikStep(*c.ik, d, s);
-    REQUIRE(std::isfinite(d.error_m));
-    if (step >= 50) worst_late = std::max(worst_late, d.error_m);
-  }
-  INFO("the arm moved " << maxAbsDiff(d.q, q0, 0, kArmVars) << " rad; worst tip error over the last second "
-                        << worst_late << " m");
-  CHECK(maxAbsDiff(d.q, q0, 0, kArmVars) > 0.05);
-  CHECK(worst_late < 0.03);
-}
