@@ -15,7 +15,8 @@
 # fingertip friction 0.8..1.2, and an errant touch on one seed in five.
 # Criteria: at_goal = the bottle's xy distance from the goal at the end <= 4 cm;
 # upright = its height within +-1 cm of where it started (standing, not lying or
-# held); longest_stall_s <= 0.5; finite. The run ends 1 s after the operator is done,
+# held); finished = the operator let go and was done in time; longest_stall_s <= 0.5;
+# finite. The run ends 1 s after the operator is done,
 # so sim_time_s is the task's time; the budget is the thesis's 40 s.
 # Tuned on seeds 0..49 (49/50); reported on seeds 100..199 in docs/scenarios.md.
 name: teleop_pick_place_pill_bottle
@@ -46,6 +47,7 @@ success:
   - {name: at_goal, measure: object_goal_distance, object: pill_bottle, goal: [$goal_x, $goal_y], max: 0.04}
   - {name: upright_low, measure: object_rise, object: pill_bottle, min: -0.01}
   - {name: upright_high, measure: object_rise, object: pill_bottle, max: 0.01}
+  - {name: finished, measure: operator_done, min: 1}
   - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.93, -0.40, 0.70], distance: 1.1, azimuth: 160, elevation: -40}

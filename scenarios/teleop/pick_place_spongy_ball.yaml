@@ -7,7 +7,7 @@
 # at the ball's equator (3.5 cm up), closes 12 mm inside its 35 mm radius, tilts up
 # until the ball has risen 5 cm, carries it to the goal, tilts down until it rests,
 # opens each finger outward, tilts up and away, lets go, and checks; a slip re-grasps
-# 3 mm deeper, a ball that leaves the grip or is dropped is grasped again where it lies.
+# 3 mm deeper, a dropped ball is grasped again where it lies.
 # The ball's body origin is its centre (models/objects/spongy_ball.xml), so rises and
 # goal distances do not swing as it rolls. Its nominal start is 4 cm farther from the
 # robot than the pill bottle's: nearer, the hand's start pose touches it.
@@ -17,7 +17,8 @@
 # 0.8..1.2, and an errant touch on one seed in five.
 # Criteria: at_goal = the ball's xy distance from the goal at the end <= 4 cm;
 # on_table = its centre within +-1 cm of its resting height at the end (resting, not
-# held or squashed); longest_stall_s <= 0.5; finite. The run ends 1 s after the
+# held or squashed); finished = the operator let go and was done in time;
+# longest_stall_s <= 0.5; finite. The run ends 1 s after the
 # operator is done, so sim_time_s is the task's time; the budget is the thesis's 40 s.
 # This replaces a fixed four-finger script on the pre-wave IK (stalled on 92% of its
 # control steps; on the default IK it squeezed the ball up out of the hand).
@@ -50,6 +51,7 @@ success:
   - {name: at_goal, measure: object_goal_distance, object: spongy_ball, goal: [$goal_x, $goal_y], max: 0.04}
   - {name: on_table_low, measure: object_rise, object: spongy_ball, min: -0.01}
   - {name: on_table_high, measure: object_rise, object: spongy_ball, max: 0.01}
+  - {name: finished, measure: operator_done, min: 1}
   - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.93, -0.40, 0.70], distance: 1.1, azimuth: 160, elevation: -40}

@@ -12,7 +12,8 @@
 # Criteria: at_goal = the bottle's xy distance from the goal at the end <= 3.5 cm;
 # upright and on_table = its height within -1..+1 cm of where it started all run (it
 # stays on the table, standing: a dragged bottle that tips raises its base's centre);
-# longest_stall_s <= 0.5; finite. Budget: the thesis's 20 s.
+# finished = the operator let go and was done in time; longest_stall_s <= 0.5; finite.
+# Budget: the thesis's 20 s.
 # Tuned on seeds 0..59: 39/60. Most failures: the bottle tips in the drag (its base
 # catches on the table) and falls when let go. Not yet at issue 12's 90%.
 name: teleop_slide_pill_bottle_watched
@@ -44,6 +45,7 @@ success:
   - {name: at_goal, measure: object_goal_distance, object: pill_bottle, goal: [$goal_x, $goal_y], max: 0.035}
   - {name: upright, measure: object_rise, object: pill_bottle, during: [0, 20], min: -0.01}
   - {name: on_table, measure: object_rise, object: pill_bottle, during: [0, 20], max: 0.01}
+  - {name: finished, measure: operator_done, min: 1}
   - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.93, -0.35, 0.70], distance: 0.9, azimuth: 160, elevation: -40}

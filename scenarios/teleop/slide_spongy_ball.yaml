@@ -13,7 +13,8 @@
 # drawn; an errant touch on one seed in five), never told to the operator.
 # Criteria: at_goal = the ball's xy distance from the goal at the end <= 3 cm;
 # on_table = its centre within -1..+1 cm of its resting height all run (slid, not
-# lifted or squashed); longest_stall_s <= 0.5; finite. Budget: the thesis's 20 s.
+# lifted or squashed); finished = the operator let go and was done in time;
+# longest_stall_s <= 0.5; finite. Budget: the thesis's 20 s.
 # This replaces a fixed four-finger cage on the pre-wave IK (stalled on 86% of its
 # control steps; on the default IK it squeezed the ball off the table).
 # Tuned on seeds 0..99; reported on seeds 100..199 in docs/scenarios.md.
@@ -46,6 +47,7 @@ success:
   - {name: at_goal, measure: object_goal_distance, object: spongy_ball, goal: [$goal_x, $goal_y], max: 0.03}
   - {name: on_table_low, measure: object_rise, object: spongy_ball, during: [0, 20], min: -0.01}
   - {name: on_table_high, measure: object_rise, object: spongy_ball, during: [0, 20], max: 0.01}
+  - {name: finished, measure: operator_done, min: 1}
   - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
 camera: {lookat: [0.93, -0.35, 0.70], distance: 0.9, azimuth: 160, elevation: -40}

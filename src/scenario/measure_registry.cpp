@@ -35,6 +35,7 @@ const std::vector<MeasureInfo>& measureRegistry() {
       {"object_com_rise", A::Teleop, true, false, false},
       {"object_yaw_deg", A::Teleop, true, false, false},
       {"tip_object_distance", A::Teleop, true, false, false},
+      {"operator_done", A::Teleop, false, false, false},
       {"longest_stall_s", A::Teleop, false, false, false},
       {"stall_fraction", A::Teleop, false, false, false},
       {"held_particles", A::Teleop, false, false, false},

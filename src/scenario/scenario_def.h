@@ -53,7 +53,7 @@ struct ShapePiece {            // a scene shape the cloth collides with
 
 struct ObjectPiece {           // a MuJoCo object piece (models/objects/NAME.xml)
   std::string name;
-  Vec3 pos{0, 0, 0};           // world position of its footprint centre on the table
+  Vec3 pos{0, 0, 0};           // world position of its origin: its footprint centre (the ball: its centre)
   double yaw_rad = 0;
   bool known = false;          // a known fixture: in the IK's collision world (teleop/ik.h),
                                // which otherwise holds only the robot, table and floor
@@ -169,6 +169,9 @@ struct ObserveSettings {
 struct TaskDef {
   std::string kind;            // slide | pick_place
   std::string grip = "push";   // slide: push (fingers behind it) | pinch (dragged along the table)
+                               // | pin (fingertips on its top press it to the table and drag
+                               // it by friction, thesis fig. 3.8: a pinch with squeeze and
+                               // open 0 unless given)
   std::string object;
   std::array<double, 2> goal{0, 0};           // world xy: where the object should end
   // Contact points: finger name -> offset from the object's centre, world xy, in the

@@ -525,7 +525,8 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
   if (t.kind == "slide") t.grasp_z_m = 0;  // slides push at the table unless told
   if (n["grip"]) {
     t.grip = string(c / "grip", n["grip"]);
-    if (t.grip != "push" && t.grip != "pinch") fail(c / "grip", n["grip"], "must be push or pinch");
+    if (t.grip != "push" && t.grip != "pinch" && t.grip != "pin")
+      fail(c / "grip", n["grip"], "must be push, pinch or pin");
     if (t.kind != "slide") fail(c / "grip", n["grip"], "grip is for slides (a pick_place always pinches)");
   }
   t.goal = r.vecIn<2>(c / "goal", need(c, n, n["goal"], "goal"), -kWorld_m, kWorld_m);
@@ -556,6 +557,7 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
   auto len = [&](const char* k, double& v, double lo, double hi) {
     if (n[k]) v = r.numIn(c / k, n[k], lo, hi);
   };
+  if (t.grip == "pin") t.squeeze_m = t.open_m = 0;  // pressed on the top: nothing to close on
   len("approach", t.approach_m, 0, 0.5);
   len("lead", t.lead_m, 0, 0.1);
   len("speed", t.speed_m_s, 0.001, 1);

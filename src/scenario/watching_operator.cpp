@@ -212,7 +212,8 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
   const std::array<double, 2> to_goal{task_.goal[0] - o.x, task_.goal[1] - o.y};
   const double remaining = std::hypot(to_goal[0], to_goal[1]);
   // A slide pushes (fingers behind the object) or drags in a pinch along the table
-  // (grip: pinch); a pick-and-place pinches and lifts.
+  // (grip: pinch; grip: pin is a pinch pressed on the object's top that does not
+  // close); a pick-and-place pinches and lifts.
   const bool slide = task_.kind == "slide";
   const bool push = slide && task_.grip == "push";
 

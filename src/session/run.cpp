@@ -91,7 +91,11 @@ RunResult runScenario(const ScenarioDef& def, const RunOptions& opt, Session& se
   bool errant_down = false;         // as in the frame last handed to the session
 
   CriteriaEval eval(def.criteria);
-  const MeasureFn measure = [&](const Criterion& c) { return session.measure(c); };
+  // operator_done is the runner's: the watching operator lives here, not in the session.
+  const MeasureFn measure = [&](const Criterion& c) {
+    if (c.measure == "operator_done") return watcher && watcher->done() && !watcher->gaveUp() ? 1.0 : 0.0;
+    return session.measure(c);
+  };
   std::unique_ptr<render::OffscreenVideo> video;
   if (!opt.video_path.empty()) {
     render::RendererSettings rs;

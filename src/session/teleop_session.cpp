@@ -153,6 +153,7 @@ double TeleopSession::measure(const scenario::Criterion& c) {
   const mjData* d = app_->data();
   const std::string& k = c.measure;
   if (k == "longest_stall_s") return tracker_.longest_stall_s;
+  if (k == "operator_done") return std::nan("");  // the runner's (session/run.cpp): no operator here
   if (k == "stall_fraction") return tracker_.stallFraction();
   if (k == "ik_error") return c.at_s || c.during_s ? app_->ik().error_m : tracker_.max_ik_error;
   if (k == "finite") {
@@ -178,7 +179,7 @@ double TeleopSession::objectMeasure(const scenario::Criterion& c) const {
   if (k == "object_displacement") return std::hypot(p[0] - o.pos[0], p[1] - o.pos[1]);
   if (k == "object_rise") return p[2] - o.pos[2];
   // The centre of mass does not circle as the object rolls about it (a screwdriver's
-  // origin, on its footprint, rises 6.5 mm a flat of its hexagonal handle it turns).
+  // origin, on its footprint, rises 6.5 mm when the hexagonal handle rolls one flat).
   if (k == "object_com_rise") return d->xipos[3 * o.body + 2] - o.com_z;
   if (k == "object_yaw_deg") return wrapPi(yawOf(d, o.body) - o.yaw) * 180 / M_PI;
   if (k == "tip_object_distance") {  // the nearest fingertip site to the object's origin

@@ -20,10 +20,11 @@ namespace sticky::teleop {
 // an install's share/sticky, else the source tree).
 std::string defaultModelsDir();
 
-// One object piece, models/objects/<name>.xml, placed with its footprint centre at pos.
+// One object piece, models/objects/<name>.xml, placed with its body origin at pos (the
+// footprint centre, or the spongy ball's centre).
 struct ObjectPlacement {
   std::string name;                          // "cup", "pen", ... (file stem and body name)
-  std::array<double, 3> pos{0, 0, 0};        // world, metres; z = table top to rest on it
+  std::array<double, 3> pos{0, 0, 0};        // world, metres; z = table top to rest on it (ball: + its radius)
   std::array<double, 4> quat{1, 0, 0, 0};    // world orientation (w x y z)
   bool at_home = true;                       // true: keep the file's home spot, ignore pos/quat
   bool known = false;                        // a known fixture for the IK (ik.h IkWorldSpec)

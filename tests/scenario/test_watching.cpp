@@ -391,6 +391,27 @@ TEST_CASE("watching operator: grasp_center moves the pinch along the object, in 
 )")).empty());
 }
 
+TEST_CASE("watching operator: grip pin is a pinch that neither closes nor opens unless told", "[scenario]") {
+  const auto task = [](const std::string& extra) {
+    const std::string path = writeTemp(hiddenTask("", "task:\n  kind: slide\n  grip: pin\n  object: pill_bottle\n"
+                                                      "  goal: [$goal_x, $goal_y]\n  fingers: {thumb: [0, 0.01]}\n" +
+                                                          extra));
+    const ScenarioDef def = loadScenario(path, 0);
+    std::remove(path.c_str());
+    return *def.task;
+  };
+  const TaskDef plain = task("");
+  CHECK(plain.grip == "pin");
+  CHECK(plain.squeeze_m == 0);
+  CHECK(plain.open_m == 0);
+  const TaskDef told = task("  squeeze: 0.002\n  open: 0.004\n");
+  CHECK(told.squeeze_m == 0.002);
+  CHECK(told.open_m == 0.004);
+  CHECK_THAT(loadError(hiddenTask("", "task:\n  kind: slide\n  grip: grab\n  object: pill_bottle\n"
+                                      "  goal: [$goal_x, $goal_y]\n  fingers: {thumb: [0, 0.01]}\n")),
+             Catch::Contains("must be push, pinch or pin"));
+}
+
 namespace {
 std::vector<nlohmann::json> traceLines(const std::string& path) {
   std::vector<nlohmann::json> out;
@@ -432,6 +453,17 @@ TEST_CASE("watching operator: the pill-bottle carry scrolls the pad-sized region
   CHECK(r.values.at("goal_x") == def.values.at("goal_x"));
   CHECK(r.operator_stats.at("done_s") > 0);
   CHECK(r.sim_time_s < def.time_limit_s);
+  // operator_done: 1 for an operator that finished; the same file cut short of its end
+  // (the operator still at work) measures 0.
+  const auto finished = [](const RunResult& res) {
+    for (const CriterionResult& c : res.criteria)
+      if (c.name == "finished") return c.value;
+    return -1.0;
+  };
+  CHECK(finished(r) == 1);
+  ScenarioDef cut = def;
+  cut.time_limit_s = 5;
+  CHECK(finished(runScenario(cut, RunOptions{})) == 0);
   const auto j = nlohmann::json::parse(resultsToJson(r, false));
   CHECK(j.contains("hidden"));
   CHECK(j["operator"]["gave_up"] == 0);
