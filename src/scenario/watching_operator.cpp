@@ -110,20 +110,27 @@ std::map<std::string, std::array<double, 2>> WatchingOperator::pinchPoints(const
   return out;
 }
 
-std::array<double, 2> WatchingOperator::offsetAmongTips(const SeenPose& o, const Observation& seen) const {
-  double x = 0, y = 0;
-  for (const auto& [name, f] : task_.fingers) {
-    x += seen.tips[static_cast<size_t>(robotFinger(name))][0];
-    y += seen.tips[static_cast<size_t>(robotFinger(name))][1];
-  }
-  const double n = static_cast<double>(task_.fingers.size());
-  return {o.x - x / n, o.y - y / n};
+std::array<double, 3> WatchingOperator::meanTip(const Observation& seen) const {
+  std::array<double, 3> m{0, 0, 0};
+  for (const auto& [name, f] : task_.fingers)
+    for (size_t i = 0; i < 3; ++i) m[i] += seen.tips[static_cast<size_t>(robotFinger(name))][i];
+  for (double& v : m) v /= static_cast<double>(task_.fingers.size());
+  return m;
 }
 
-double WatchingOperator::tipHeight(const Observation& seen) const {
-  double z = 0;
-  for (const auto& [name, f] : task_.fingers) z += seen.tips[static_cast<size_t>(robotFinger(name))][2];
-  return z / static_cast<double>(task_.fingers.size());
+std::array<double, 2> WatchingOperator::offsetAmongTips(const SeenPose& o, const Observation& seen) const {
+  const auto m = meanTip(seen);
+  return {o.x - m[0], o.y - m[1]};
+}
+
+double WatchingOperator::tipHeight(const Observation& seen) const { return meanTip(seen)[2]; }
+
+void WatchingOperator::beginCarry(double t, const SeenPose& o, const Observation& seen) {
+  grip_offset_ = offsetAmongTips(o, seen);  // read by the lost-grip check (slides)
+  near_since_ = -1;
+  speed_m_s_ = task_.speed_m_s;
+  phase_retries_ = 0;
+  enter(Phase::Carry, t);
 }
 
 bool WatchingOperator::misregistered(const touch::Region& region, const Observation& seen, double limit_m) const {
@@ -308,15 +315,15 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       if (!fresh) break;
       const auto want = unit(to_goal);
       const double cross = push_dir_[0] * want[1] - push_dir_[1] * want[0];
-      const double turned = std::atan2(cross, push_dir_[0] * want[0] + push_dir_[1] * want[1]);
+      const double turn_rad = std::atan2(cross, push_dir_[0] * want[0] + push_dir_[1] * want[1]);
       // Near the goal a small sideways offset is a large angle: only far from it does a
       // turned direction mean the object got away from the fingers.
-      if (remaining <= task_.stop_m || (std::abs(turned) > kTurnLimitRad && remaining > kTurnCheckM)) {
+      if (remaining <= task_.stop_m || (std::abs(turn_rad) > kTurnLimitRad && remaining > kTurnCheckM)) {
         enter(Phase::Release, t);
         break;
       }
       // Steer toward the goal, but keep the hand's line of fingers near where it began.
-      const double a = std::clamp(turned, -kSteerRad, kSteerRad);
+      const double a = std::clamp(turn_rad, -kSteerRad, kSteerRad);
       const std::array<double, 2> d{push_dir_[0] * std::cos(a) - push_dir_[1] * std::sin(a),
                                     push_dir_[0] * std::sin(a) + push_dir_[1] * std::cos(a)};
       speed_m_s_ = std::min(task_.speed_m_s, std::max(0.01, 2.0 * remaining));
@@ -364,11 +371,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       grip_tip_z_ = tipHeight(seen);
       grip_obj_z_ = o.z;
       if (slide) {  // a pinch slide drags along the table: no lift
-        grip_offset_ = offsetAmongTips(o, seen);
-        near_since_ = -1;
-        speed_m_s_ = task_.speed_m_s;
-        phase_retries_ = 0;
-        enter(Phase::Carry, t);
+        beginCarry(t, o, seen);
         break;
       }
       tilt_raw_ = kTiltRad;
@@ -379,11 +382,7 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
       const double rise_o = o.z - grip_obj_z_, rise_t = tipHeight(seen) - grip_tip_z_;
       if (rise_o >= task_.lift_m) {
         tilt_raw_ = 0;
-        grip_offset_ = offsetAmongTips(o, seen);
-        near_since_ = -1;
-        speed_m_s_ = task_.speed_m_s;
-        phase_retries_ = 0;
-        enter(Phase::Carry, t);
+        beginCarry(t, o, seen);
       } else if (rise_t - rise_o > kSlipM || t - phase_t0_ > 5.0) {  // slipped: open, lower, grip deeper
         tilt_raw_ = 0;
         if (!retry(t)) break;

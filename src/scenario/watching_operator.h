@@ -56,12 +56,14 @@ class WatchingOperator {
   void openFromHere(const touch::Region& region);
   void reregister(double t, double wait_s, std::vector<OperatorEvent>& out);
   void enter(Phase p, double t);
+  void beginCarry(double t, const SeenPose& o, const Observation& seen);  // notes the grip, then carries
   bool retry(double t);  // counts a correction; false (and Done) when none is left
   // Slide: contact points turned to push along d (unit, world xy).
   std::map<std::string, std::array<double, 2>> slidePoints(const SeenPose& o, std::array<double, 2> d,
                                                            double along) const;
   // Pick-and-place: contact points pushed out (+) or in (-) along each offset by `out_m`.
   std::map<std::string, std::array<double, 2>> pinchPoints(const SeenPose& o, double out_m) const;
+  std::array<double, 3> meanTip(const Observation& seen) const;  // mean seen position of the task's fingertips
   double tipHeight(const Observation& seen) const;  // mean seen height of the task's fingertips
   // The seen object's xy offset from the mean seen xy of the task's fingertips, world m.
   std::array<double, 2> offsetAmongTips(const SeenPose& o, const Observation& seen) const;

@@ -306,17 +306,20 @@ TEST_CASE("watching operator: a dragged object that leaves the grip is let go an
   task.grip = "pinch";
   task.goal = {0.06, 0};
   const touch::Region region = padRegionOverOrigin();
-  const auto run = [&](double slip_at_m, double* open_at_remaining, double* tips_past_m) {
+  const auto run = [&](double slip_at_m, double* open_at_remaining, double* tips_past_m, bool* regrasped) {
     WatchingOperator op(task, 60, EdgeScrollSettings{});
     std::array<double, 2> obj{0, 0};
     std::vector<std::array<double, 3>> tips;  // thumb, index: world
-    bool slipped = false, carried = false;
+    bool slipped = false, carried = false, checked = false;
     *open_at_remaining = -1;
     *tips_past_m = 0;
-    for (int k = 0; k < 400 && !op.done(); ++k) {  // 8 s
+    *regrasped = false;
+    for (int k = 0; k < 1000 && !op.done(); ++k) {  // 20 s
       const double t = k * 0.02;
       const std::string phase = op.phaseName();
       if (phase == "carry") carried = true;
+      if (phase == "check") checked = true;
+      if (checked && phase == "close") *regrasped = true;  // placed and closed again
       if (carried && tips.size() == 2 && !slipped) {
         obj = {0.5 * (tips[0][0] + tips[1][0]), 0.5 * (tips[0][1] + tips[1][1])};
         slipped = obj[0] >= slip_at_m;
@@ -339,14 +342,17 @@ TEST_CASE("watching operator: a dragged object that leaves the grip is let go an
     }
   };
   double open_at = 0, past = 0;
-  run(1e9, &open_at, &past);  // held all the way: opens at the goal
+  bool regrasped = false;
+  run(1e9, &open_at, &past, &regrasped);  // held all the way: opens at the goal
   INFO("held: opened " << open_at << " m short of the goal; tips at most " << past << " m past the object");
   CHECK(open_at >= 0);
   CHECK(open_at <= task.stop_m + 1e-9);
-  run(0.02, &open_at, &past);  // slips after 2 cm: opens far from the goal, does not chase on
+  CHECK_FALSE(regrasped);
+  run(0.02, &open_at, &past, &regrasped);  // slips after 2 cm: opens far from the goal, does not chase on
   INFO("slipped: opened " << open_at << " m short of the goal; tips at most " << past << " m past the object");
   CHECK(open_at > 0.03);
   CHECK(past < 0.04);  // the 2.5 cm the grip may lose before the operator lets go, and its delay
+  CHECK(regrasped);    // and it grasps the object again where it lies
 }
 
 TEST_CASE("watching operator: grasp_center moves the pinch along the object, in its frame; push slides refuse it",
