@@ -15,9 +15,9 @@
 # flat = it stays on the table all run (object_rise within +-5 mm: not flipped up onto
 # a fingertip); finished = the operator let go and was done in time; longest_stall_s
 # <= 0.5; finite. Budget: the thesis's 20 s.
-# With the fingertips sites 5 mm up (the pinch's tolerance left some above the disk)
-# one of ten tuning seeds ran out of time; at the table top (0) the hand pressed so low
-# that the thumb's middle link met the table and the withdrawal stalled on 4 of 10.
+# With the fingertip sites 5 mm up, one of ten tuning seeds ran out of time 8.5 cm short
+# of the goal; at the table top (0), 4 of 10 failed on stalls (seed 4's trace: the hand
+# pressed so low that the thumb's middle link and the forearm met the table as it withdrew).
 # This replaces a fixed gathering push on a wide region and the pre-wave IK (on the
 # default IK it reached 11/20 of seeds 0..19).
 # Tuned on seeds 0..99 (100/100); reported on seeds 100..199 in docs/scenarios.md.

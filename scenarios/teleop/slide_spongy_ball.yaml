@@ -5,8 +5,10 @@
 # inside its 35 mm radius, drags it to the goal at 6 cm/s, opens each finger outward,
 # tilts up and away, lets go and checks; a ball that leaves the grip (it rolls out of a
 # drag along the pinch's axis) is let go and grasped again where it lies.
-# A 12 mm squeeze (the pick-and-place's) left the ball on a finger as the hand rose on
-# 4 of 40 tuning seeds; a three-finger pinch squeezed it up or out of the hand (10/40).
+# A 12 mm squeeze (the pick-and-place's) passed 35 of 40 tuning seeds (6 mm: 39/40); on
+# three of the failures the ball rose over 1 cm (seed 11's trace: it rose with a finger
+# as the fingers opened and withdrew); a three-finger pinch squeezed it up or out of the
+# hand (10/40).
 # The ball's body origin is its centre (models/objects/spongy_ball.xml).
 # Hidden conditions as for every slide (start +-2 cm; a goal 0.2 m away in any
 # direction that keeps it on the reachable table; mass, friction and fingertip friction

@@ -515,9 +515,9 @@ void checkNotTold(const Ctx& c, const YAML::Node& n) {
 
 // The watching operator's task (scenario_def.h TaskDef).
 TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
-  checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "fingers_frame", "grasp_center", "approach", "lead", "speed", "stop",
-                   "done", "open", "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z", "retries",
-                   "observe"});
+  checkKeys(c, n, {"kind", "grip", "object", "goal", "fingers", "fingers_frame", "grasp_center", "approach", "lead",
+                   "speed", "stop", "done", "open", "squeeze", "squeeze_step", "grasp_z", "lift", "clear_z", "table_z",
+                   "retries", "observe"});
   TaskDef t;
   t.kind = string(c / "kind", need(c, n, n["kind"], "kind"));
   if (t.kind != "slide" && t.kind != "pick_place") fail(c / "kind", n["kind"], "must be slide or pick_place");
@@ -551,7 +551,8 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
   }
   if (n["grasp_center"]) {
     if (t.kind == "slide" && t.grip == "push")
-      fail(c / "grasp_center", n["grasp_center"], "grasp_center is for pinches (pick_place, grip: pinch)");
+      fail(c / "grasp_center", n["grasp_center"],
+           "grasp_center is for pinches (pick_place, grip: pinch or pin)");
     t.grasp_center = r.vecIn<2>(c / "grasp_center", n["grasp_center"], -1, 1);
   }
   auto len = [&](const char* k, double& v, double lo, double hi) {
