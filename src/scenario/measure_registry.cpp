@@ -38,6 +38,8 @@ const std::vector<MeasureInfo>& measureRegistry() {
       {"operator_done", A::Teleop, false, false, false},
       {"longest_stall_s", A::Teleop, false, false, false},
       {"stall_fraction", A::Teleop, false, false, false},
+      {"longest_refused_s", A::Teleop, false, false, false},
+      {"refused_fraction", A::Teleop, false, false, false},
       {"held_particles", A::Teleop, false, false, false},
       {"ik_error", A::Teleop, false, false, false},
       {"finite", A::Both, false, false, false},

@@ -65,6 +65,7 @@ std::string resultsToJson(const RunResult& r, bool with_wall_time) {
   j["values"] = r.values;
   j["mujoco_warnings"] = r.mujoco_warnings;
   if (r.stall_fraction) j["stall_fraction"] = *r.stall_fraction;
+  if (r.refused_fraction) j["refused_fraction"] = *r.refused_fraction;
   if (!r.hidden.empty()) j["hidden"] = r.hidden;
   if (!r.operator_stats.empty()) j["operator"] = r.operator_stats;
   j["sticky_version"] = kVersion;
@@ -95,6 +96,8 @@ RunResult resultsFromJson(const std::string& text, const std::string& file) {
     r.mujoco_warnings = j.value("mujoco_warnings", 0L);
     if (j.contains("stall_fraction") && j["stall_fraction"].is_number())
       r.stall_fraction = j["stall_fraction"].get<double>();
+    if (j.contains("refused_fraction") && j["refused_fraction"].is_number())
+      r.refused_fraction = j["refused_fraction"].get<double>();
     r.sweep_id = j.value("sweep_id", "");
     if (j.contains("hidden") && j["hidden"].is_object())
       for (const auto& [k, v] : j["hidden"].items())

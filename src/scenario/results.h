@@ -30,6 +30,8 @@ struct RunResult {
   long mujoco_warnings = 0;  // teleop: warnings MuJoCo raised in the physics (d->warning)
   std::optional<double> stall_fraction;  // teleop: stalled control steps / all (ik.h: a
                                          // step refused by the §3.4 rule)
+  std::optional<double> refused_fraction;  // teleop: control steps whose solve ended on a
+                                           // refused iteration (ik.h IkData::refused) / all
   std::string sweep_id;      // the sweep that ran it ("" for `sticky run`)
   // teleop tasks with hidden conditions: what the seed drew (mass_scale, friction_scale,
   // tip_friction, errant_touch 0/1 and its errant_t_s, ...); the start and goal are in values.

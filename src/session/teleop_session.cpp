@@ -97,6 +97,10 @@ void TeleopSession::step() {
   ++tracker_.steps;
   tracker_.stalled_steps += ik.stalled ? 1 : 0;
   tracker_.longest_stall_s = std::max(tracker_.longest_stall_s, tracker_.stall_run_s);
+  const bool refused = ik.refused > 0;
+  tracker_.refused_run_s = refused ? tracker_.refused_run_s + dt : 0.0;
+  tracker_.refused_steps += refused ? 1 : 0;
+  tracker_.longest_refused_s = std::max(tracker_.longest_refused_s, tracker_.refused_run_s);
   bool any = false;
   for (bool a : ik.active) any = any || a;
   if (any) tracker_.max_ik_error = std::max(tracker_.max_ik_error, ik.error_m);
@@ -155,6 +159,8 @@ double TeleopSession::measure(const scenario::Criterion& c) {
   if (k == "longest_stall_s") return tracker_.longest_stall_s;
   if (k == "operator_done") return std::nan("");  // the runner's (session/run.cpp): no operator here
   if (k == "stall_fraction") return tracker_.stallFraction();
+  if (k == "longest_refused_s") return tracker_.longest_refused_s;
+  if (k == "refused_fraction") return tracker_.refusedFraction();
   if (k == "ik_error") return c.at_s || c.during_s ? app_->ik().error_m : tracker_.max_ik_error;
   if (k == "finite") {
     for (int i = 0; i < m->nq; ++i)
@@ -209,6 +215,7 @@ void TeleopSession::saveScene(const std::string& path) const {
 void TeleopSession::report(scenario::RunResult& r) const {
   for (int i = 0; i < mjNWARNING; ++i) r.mujoco_warnings += app_->data()->warning[i].number;
   r.stall_fraction = tracker_.stallFraction();
+  r.refused_fraction = tracker_.refusedFraction();
   if (towel_) r.towel_wall_s = towel_->wallTimeS();
 }
 

@@ -58,9 +58,13 @@ class TeleopSession : public Session {
   // start (steps: also the clock that stamps the frames, time = steps dt).
   struct Tracker {
     double stall_run_s = 0, longest_stall_s = 0;
-    long steps = 0, stalled_steps = 0;
+    // Steps whose solve ended on a refused iteration (IkData::refused): every trial
+    // raised the tip error, so the tips may have stayed off target without a stall.
+    double refused_run_s = 0, longest_refused_s = 0;
+    long steps = 0, stalled_steps = 0, refused_steps = 0;
     double max_ik_error = 0;  // over steps with a finger active, m
     double stallFraction() const { return steps > 0 ? static_cast<double>(stalled_steps) / steps : 0.0; }
+    double refusedFraction() const { return steps > 0 ? static_cast<double>(refused_steps) / steps : 0.0; }
   };
   void start();  // a new app (and towel) at the start pose; the trackers afresh
   double objectMeasure(const scenario::Criterion& c) const;

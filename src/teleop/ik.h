@@ -91,6 +91,11 @@ struct IkSettings {
   // the uniform bound scaling would then shrink the fingertips' step). The pre-wave
   // solver had no such bound (false reproduces it).
   bool bound_each_level = true;
+  // An iteration whose every halved trial raises the tip error is solved once more
+  // without the palm-roll level (ik_solve.cpp stageSolve): with the roll held at its
+  // limit by level 0, that level's leakage made every trial fail, and the hand froze at
+  // full reach with no stall (test_ik_avoid). false: the solver before that fix.
+  bool retry_without_roll = true;
 
   // ---- level 0 and 3: contact constraints and avoidance (distances between the IK's
   // simple shapes: capsules, boxes, spheres, planes; see ik_geometry.h)
@@ -238,6 +243,11 @@ struct IkData {
                              // target lies inside the known world or beyond a link)
   int clamped = 0;           // variables clamped at a limit during the step
   int iterations_used = 0;
+  int refused = 0;           // iterations ended because every trial raised the tip error,
+                             // with and without the palm-roll level (the step keeps what
+                             // the earlier iterations gave; tips may stay off target)
+  int roll_dropped = 0;      // iterations taken without the palm-roll level: with it every
+                             // trial raised the tip error (ik_solve.cpp, stageSolve)
   int near_pairs = 0;        // pairs within the activation distance at the last solve
   double lambda_m = 0;       // damping of the last fingertip solve
   // ---- kinematics cache (world frame), per node

@@ -153,7 +153,7 @@ double allowedApproach(const IkSettings& s, double dist, double min_dist) {
 // below its minimum before the step, so the step must push it out even at the cost of
 // the tip error.
 void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, double roll_s, bool tips_met,
-               bool* pushed) {
+               bool with_roll, bool* pushed, bool* roll_held) {
   const Eigen::Index m = 3 * st.nact;
   std::array<bool, kVars> lock = d.fixed;
   for (size_t i = 0; i < kVars; ++i) {
@@ -243,7 +243,8 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     // Level 2: palm roll (eq. 3.5) in the damped nullspace of the tips, as eq. 3.5 reads
     // with the damped J+ (near a singularity the roll takes what the tips gave up: the
     // palm stays level at full stretch); the tiny damping only guards a vanishing row.
-    {
+    // Without it (with_roll false) only level 0 keeps the roll within its limit.
+    if (with_roll) {
       Eigen::Matrix<double, 1, 1> x2;
       x2(0) = x2dot - d.J2.dot(d.dq);
       before = d.dq_free;
@@ -340,6 +341,7 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     }
     // A clamped variable's move stays in d.dq; the free ones are solved again.
   }
+  *roll_held = roll_hard;
 }
 
 // Largest uniform scale in [0, 1] that keeps every variable within its velocity bound
@@ -357,25 +359,28 @@ double boundScale(const IkData& d, const StepState& st) {
 
 // ---- stage 2: the linearised solves. Each step is scaled into the velocity bounds and
 // halved until it does not raise the tip error, unless it pushes a pair that is already
-// too close apart (its targets then lie in the known world, or beyond a link).
+// too close apart (its targets then lie in the known world, or beyond a link). A step
+// whose every halving raises the tip error is solved once more without the palm-roll
+// level: while level 0 holds the roll at its limit, what the roll row keeps after level
+// 0's damped projection is leakage, and its near-undamped solve can turn that into a
+// move at the velocity bound against the tips; every trial is then refused, and the
+// next control step starts from the same pose (a freeze at full reach, no stall). The
+// palm-roll level stays in every step it does not spoil. Every trial, with the level or
+// without, keeps the roll within its limit (or no further past it than at the start of
+// the iteration): without the level, level 0's damped hold alone let the palm roll to
+// 0.32 rad against the 0.3 limit at the edge of reach.
 void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st) {
   // Trial points need only the active tips and the palm (the error and the roll); the
   // rest of the tree is computed where it is read (near pairs, the §3.4 check, outputs).
   ikForwardChains(k, d, st.q.data(), st.act_bits);
   double worst = 0;
   double E = tipErrorSq(d, st.act, &worst);
-  for (int it = 0; it < s.iterations; ++it) {
-    const double roll_s = d.R[static_cast<size_t>(k.palm_node)](2, 0);  // sin(roll)
-    if (worst < s.tol_m && std::abs(roll_s) < s.roll_tol_rad) break;
-    d.iterations_used = it + 1;
-    bool pushed = false;
-    solveOnce(k, d, s, st, roll_s, worst < s.tol_m, &pushed);
-    d.constrained = d.constrained || pushed;
-    double scale = boundScale(d, st);
-    if (scale <= 0) break;
-    Vars qc{};
-    bool accepted = false;
-    double Ec = E, worst_c = worst;
+  Vars qc{};
+  double Ec = E, worst_c = worst;
+  // Halves the step in d.dq (scaled into the bounds by `scale`) until it does not raise
+  // the tip error and keeps |sin(palm roll)| within roll_cap; true with qc, Ec and
+  // worst_c set to the accepted trial.
+  auto tryStep = [&](double scale, bool pushed, double roll_cap) {
     for (int h = 0; h <= s.max_halvings; ++h) {
       for (size_t i = 0; i < kVars; ++i) {
         qc[i] = st.q[i] + scale * d.dq(static_cast<Eigen::Index>(i));
@@ -383,14 +388,42 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
       }
       ikForwardChains(k, d, qc.data(), st.act_bits);
       Ec = tipErrorSq(d, st.act, &worst_c);
-      if (Ec <= E || st.nact == 0 || pushed) {
-        accepted = true;
-        break;
-      }
+      const bool roll_ok = std::abs(d.R[static_cast<size_t>(k.palm_node)](2, 0)) <= roll_cap;
+      if (roll_ok && (Ec <= E || st.nact == 0 || pushed)) return true;
       scale *= 0.5;
     }
+    return false;
+  };
+  const double roll_lim_s = s.roll_limit_rad >= M_PI / 2 ? 2.0 : std::sin(s.roll_limit_rad);  // as solveOnce
+  for (int it = 0; it < s.iterations; ++it) {
+    const double roll_s = d.R[static_cast<size_t>(k.palm_node)](2, 0);  // sin(roll)
+    if (worst < s.tol_m && std::abs(roll_s) < s.roll_tol_rad) break;
+    d.iterations_used = it + 1;
+    bool accepted = false, bounded = true;
+    bool roll_held = false;
+    for (const bool with_roll : {true, false}) {
+      if (!with_roll && !(s.retry_without_roll && roll_held)) break;
+      bool pushed = false;
+      solveOnce(k, d, s, st, roll_s, worst < s.tol_m, with_roll, &pushed, &roll_held);
+      d.constrained = d.constrained || pushed;
+      const double scale = boundScale(d, st);
+      if (scale <= 0) {
+        bounded = false;
+        break;
+      }
+      // No trial may take the roll past its limit, nor further past it: solveOnce's
+      // level-0 hold is damped and predicts the roll linearly, so on its own it let the
+      // palm reach 0.306 rad against the 0.3 limit at the edge of reach.
+      accepted = tryStep(scale, pushed, std::max(std::abs(roll_s), roll_lim_s));
+      if (accepted) {
+        if (!with_roll) ++d.roll_dropped;
+        break;
+      }
+      ikForwardChains(k, d, st.q.data(), st.act_bits);  // the trials' cache, back to st.q
+    }
+    if (!bounded) break;
     if (!accepted) {
-      ikForwardChains(k, d, st.q.data(), st.act_bits);
+      ++d.refused;
       break;
     }
     st.q = qc;
@@ -476,6 +509,8 @@ void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const Fingers& h
   d.constrained = false;
   d.clamped = 0;
   d.iterations_used = 0;
+  d.refused = 0;
+  d.roll_dropped = 0;
   StepState st;
   for (size_t f = 0; f < kFingers; ++f) {
     st.act[f] = d.active[f] && finite3(d.target[f]) && !hold[f];

@@ -250,3 +250,78 @@ TEST_CASE("priority holds: with avoidance on, a reachable target is met within 1
     CHECK(e_on <= e_off + 1e-3);
   }
 }
+
+TEST_CASE("a pinch held at full reach with the palm roll at its limit keeps following its targets",
+          "[ik][avoid]") {
+  // The IK's own pose (27 variables) and the thumb and index targets 8.54 s into a
+  // watching operator's screwdriver pick-and-place (seed 3), as the carry began: both
+  // wrist joints at their limits, the palm roll past its 0.3 rad limit (so level 0
+  // holds it), the targets 3 cm toward -y and 4.6 cm above the thumb. Then the targets
+  // move on toward -y at the carry's 0.1 m/s. Without the retry (the solver before the
+  // fix) every trial step is refused (the palm-roll level, whose row level 0 already
+  // held, leaks a full-speed move against the tips), so the pose never changes and the
+  // error grows without a stall: only the refused iterations report it.
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  const bool retry = GENERATE(true, false);
+  INFO("retry_without_roll " << retry);
+  d.q = {0.7876, 0.5491, -0.5157, -1.2054, -0.8174, -0.2596, 0.0992, 0.1745, -0.6981,
+         0.7772, 0.0000, 0.2094, 0.3851, 1.5708, -0.3491, -0.2618, 1.5708, 0.0000,
+         0.4500, 0.2000, 0.0000, 0.4500, 0.2000, 0.0000, 0.0000, 0.4500, 0.2000};
+  d.active.fill(false);
+  d.active[0] = d.active[1] = true;
+  const Eigen::Vector3d thumb0(0.94416, -0.32740, 0.788), index0(0.97418, -0.31968, 0.788);
+  IkSettings s;
+  s.retry_without_roll = retry;
+  const Vars q0 = d.q;
+  double worst_late = 0, roll_max = 0, roll_first = 0;
+  int dropped = 0, refused_steps = 0;
+  for (int step = 0; step < 100; ++step) {  // 2 s at 50 Hz: the targets travel 0.2 m
+    const Eigen::Vector3d v(0, -0.1 * 0.02 * step, 0);
+    d.target[0] = thumb0 + v;
+    d.target[1] = index0 + v;
+    ikStep(*c.ik, d, s);
+    REQUIRE(std::isfinite(d.error_m));
+    if (step == 0) roll_first = std::abs(d.roll_rad);
+    roll_max = std::max(roll_max, std::abs(d.roll_rad));
+    dropped += d.roll_dropped;
+    refused_steps += d.refused > 0 ? 1 : 0;
+    CHECK_FALSE(d.stalled);
+    if (step >= 50) worst_late = std::max(worst_late, d.error_m);
+  }
+  INFO("the arm moved " << maxAbsDiff(d.q, q0, 0, kArmVars) << " rad; worst tip error over the last second "
+                        << worst_late << " m; palm roll " << roll_first << " rad after the first step, at most "
+                        << roll_max << " rad; " << dropped << " iterations without the palm-roll level; "
+                        << refused_steps << " of 100 steps ended refused");
+  if (retry) {
+    CHECK(maxAbsDiff(d.q, q0, 0, kArmVars) > 0.05);
+    CHECK(worst_late < 0.03);
+    CHECK(dropped > 0);  // the retry is what moved it
+    // The roll, past its limit at the start, is not taken further past it.
+    CHECK(roll_max <= std::max(roll_first, s.roll_limit_rad) + 1e-3);
+  } else {
+    // The freeze as it was: no stall, yet after its first step the hand does not
+    // follow; the refused iterations are what report it.
+    CHECK(worst_late > 0.1);
+    CHECK(refused_steps > 90);
+  }
+}
+
+TEST_CASE("a reachable target is met with no refused iteration", "[ik][avoid]") {
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  const IkSettings s;
+  d.q = startPose();
+  ikForward(*c.ik, d, d.q.data());
+  const Eigen::Vector3d tip0 = d.tip[1];
+  d.active.fill(false);
+  d.active[1] = true;
+  d.target[1] = tip0 + Eigen::Vector3d(0.02, -0.01, 0.01);
+  int refused = 0;
+  for (int step = 0; step < 50; ++step) {
+    ikStep(*c.ik, d, s);
+    refused += d.refused;
+  }
+  CHECK(d.error_m < 1e-4);
+  CHECK(refused == 0);
+}
