@@ -70,13 +70,21 @@ void TeleopSession::start() {
     st.yaw = yawOf(app_->data(), st.body);
     objects_[o.name] = st;
   }
-  // The goals drawn: a square of the tolerance around each object goal, at the
-  // object's start height.
+  // The goals drawn: a square of the tolerance around each object goal, 1 mm above the
+  // surface under it (a ray down from 2 m that passes through the object itself; the
+  // object's origin height would float the square where the origin is not at the
+  // object's base, as the spongy ball's centre). With nothing under it: the object's
+  // start height.
   goals_.clear();
   for (const scenario::Criterion& c : def_.criteria)
-    if (c.measure == "object_goal_distance" && objects_.count(c.object))
-      goals_.push_back({{c.goal[0], c.goal[1], objects_.at(c.object).pos[2]}, c.max.value_or(0.02),
-                        c.max.value_or(0.02), {0.2f, 1.0f, 0.4f, 1.0f}});
+    if (c.measure == "object_goal_distance" && objects_.count(c.object)) {
+      const ObjectStart& st = objects_.at(c.object);
+      const mjtNum from[3] = {c.goal[0], c.goal[1], 2.0}, down[3] = {0, 0, -1};
+      int hit_geom = -1;
+      const mjtNum depth = mj_ray(m, app_->data(), from, down, nullptr, 1, st.body, &hit_geom);
+      const double z = hit_geom >= 0 ? from[2] - depth + 0.001 : st.pos[2];
+      goals_.push_back({{c.goal[0], c.goal[1], z}, c.max.value_or(0.02), c.max.value_or(0.02), {0.2f, 1.0f, 0.4f, 1.0f}});
+    }
   tracker_ = {};
 }
 

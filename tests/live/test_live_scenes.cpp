@@ -210,6 +210,22 @@ TEST_CASE("teleop scene: pause stops time, region height keys move it within lim
   CHECK(s.time() == 0.0);
 }
 
+TEST_CASE("teleop scene: a goal's square lies on the table under the goal, whatever the object's origin", "[live]") {
+  // The spongy ball's origin is its centre, 3.5 cm up; the pill bottle's is its base.
+  for (const char* file : {"pick_place_spongy_ball.yaml", "pick_place_pill_bottle.yaml"}) {
+    INFO(file);
+    session::TeleopSession s(scenario::loadScenario(std::string(STICKY_SOURCE_DIR "/scenarios/teleop/") + file, 0));
+    const render::Overlay ov = s.overlay();
+    int goals = 0;
+    for (const render::Overlay::Rect& r : ov.regions) {
+      if (!(r.rgba[0] == 0.2f && r.rgba[1] == 1.0f && r.rgba[2] == 0.4f)) continue;  // the goal squares' green
+      ++goals;
+      CHECK(r.center[2] == Approx(0.661).margin(1e-6));  // the table top (0.66) + 1 mm
+    }
+    CHECK(goals == 1);
+  }
+}
+
 TEST_CASE("teleop scene of a towel scenario: the towel is drawn, settles under gravity, and reset lays it afresh", "[live]") {
   session::TeleopSession s(scenario::loadScenario(STICKY_SOURCE_DIR "/scenarios/teleop/fold_towel.yaml"));
   REQUIRE(s.towel() != nullptr);
