@@ -238,263 +238,288 @@ void WatchingOperator::decide(double t, const touch::Region& region, const Obser
     }
   }
 
+  const Look l{t, region, seen, o, fresh, to_goal, remaining, slide, push, out};
   switch (phase_) {
-    case Phase::Wait:
-      rest_z_ = o.z;
-      enter(Phase::Center, t);
-      break;
-    case Phase::Center: {
-      // Bring the work onto the pad first, by edge scrolling with one finger (§3.5.3):
-      // scroll toward the middle of the box round the object and the fingers' touch-down
-      // points until every one of those lies well inside the pad. The finger moves in
-      // the region's plane: the scene's region starts above the object.
-      auto down = push ? slidePoints(o, unit(to_goal), -task_.approach_m) : pinchPoints(o, task_.open_m);
-      down["__object"] = {o.x, o.y};
-      std::array<double, 2> lo{1e9, 1e9}, hi{-1e9, -1e9};
-      bool centred = true;
-      for (const auto& [name, w] : down) {
-        const auto q = touch::worldToPad(region, w[0], w[1]);
-        centred = centred && insideBy(q, kOnPadMargin);
-        for (size_t i = 0; i < 2; ++i) lo[i] = std::min(lo[i], q[i]), hi[i] = std::max(hi[i], q[i]);
-      }
-      const double du = 0.5 * (lo[0] + hi[0]) - 0.5, dv = 0.5 * (lo[1] + hi[1]) - 0.5;
-      if (fingers_.empty()) {
-        if (centred) {
-          enter(Phase::Place, t);
-          break;
-        }
-        if (!retry(t)) break;
-        // Down near where the thumb is seen (the first touch drives the thumb, §3.3.1),
-        // so it rises to the region's plane instead of sweeping across the scene; but
-        // well inside the pad, so that only the drag reaches the edge margin.
-        const auto q = touch::worldToPad(region, seen.tips[0][0], seen.tips[0][1]);
-        const auto at = touch::padToWorld(region, std::clamp(q[0], 0.25, 0.75), std::clamp(q[1], 0.25, 0.75));
-        pressAll({{"thumb", {at[0], at[1]}}}, region);
-        center_dir_ = unit({du, dv});
-        speed_m_s_ = task_.speed_m_s;
-        break;
-      }
-      // Drag toward the edge the work lies beyond (the finger stops at the hold line and
-      // dwells there while the region scrolls); lift once it is on the pad.
-      // Also stop once the work's middle has passed the pad's (the box may not fit).
-      const bool passed = du * center_dir_[0] + dv * center_dir_[1] <= 0;
-      if (((centred || passed) && fresh) || t - phase_t0_ > kCenterTimeoutS) {
-        liftAll();
-        phase_retries_ = 0;
-        enter(Phase::Place, t);
-        break;
-      }
-      Finger& f = fingers_.begin()->second;
-      const auto far = touch::padToWorld(region, 0.5 + center_dir_[0], 0.5 + center_dir_[1]);
-      f.target = {far[0], far[1]};
-      break;
+    case Phase::Wait: onWait(l); break;
+    case Phase::Center: onCenter(l); break;
+    case Phase::Place: onPlace(l); break;
+    case Phase::Settle: onSettle(l); break;
+    case Phase::Push: onPush(l); break;
+    case Phase::Height: onHeight(l); break;
+    case Phase::Close: onClose(l); break;
+    case Phase::Lift: onLift(l); break;
+    case Phase::Carry: onCarry(l); break;
+    case Phase::Lower: onLower(l); break;
+    case Phase::Open: onOpen(l); break;
+    case Phase::Withdraw: onWithdraw(l); break;
+    case Phase::Release: onRelease(l); break;
+    case Phase::Check: onCheck(l); break;
+    case Phase::Rise: onRise(l); break;
+    case Phase::Done: break;
+  }
+}
+
+void WatchingOperator::onWait(const Look& l) {
+  rest_z_ = l.o.z;
+  enter(Phase::Center, l.t);
+}
+
+void WatchingOperator::onCenter(const Look& l) {
+  // Bring the work onto the pad first, by edge scrolling with one finger (§3.5.3):
+  // scroll toward the middle of the box round the object and the fingers' touch-down
+  // points until every one of those lies well inside the pad. The finger moves in
+  // the l.region's plane: the scene's l.region starts above the object.
+  auto down = l.push ? slidePoints(l.o, unit(l.to_goal), -task_.approach_m) : pinchPoints(l.o, task_.open_m);
+  down["__object"] = {l.o.x, l.o.y};
+  std::array<double, 2> lo{1e9, 1e9}, hi{-1e9, -1e9};
+  bool centred = true;
+  for (const auto& [name, w] : down) {
+    const auto q = touch::worldToPad(l.region, w[0], w[1]);
+    centred = centred && insideBy(q, kOnPadMargin);
+    for (size_t i = 0; i < 2; ++i) lo[i] = std::min(lo[i], q[i]), hi[i] = std::max(hi[i], q[i]);
+  }
+  const double du = 0.5 * (lo[0] + hi[0]) - 0.5, dv = 0.5 * (lo[1] + hi[1]) - 0.5;
+  if (fingers_.empty()) {
+    if (centred) {
+      enter(Phase::Place, l.t);
+      return;
     }
-    case Phase::Place:
-      speed_m_s_ = task_.speed_m_s;
-      if (push) {
-        push_dir_ = unit(to_goal);
-        pressAll(slidePoints(o, push_dir_, -task_.approach_m), region);
-      } else {
-        pressAll(pinchPoints(o, task_.open_m), region);
-      }
-      enter(Phase::Settle, t);
-      break;
-    case Phase::Settle:
-      if (!push && fresh) pressAll(pinchPoints(o, task_.open_m), region);
-      if (t - phase_t0_ < kSettleS || !fresh) break;
-      if (misregistered(region, seen, kMisregSettleM) && t > reregister_wait_) {
-        reregister(t, kSettleS, out);
-        phase_t0_ = t;  // settle again
-        break;
-      }
-      pulses_ = 0;
-      pulse_end_s_ = -1;
-      enter(Phase::Height, t);
-      break;
-    case Phase::Push: {
-      if (!fresh) break;
-      const auto want = unit(to_goal);
-      const double cross = push_dir_[0] * want[1] - push_dir_[1] * want[0];
-      const double turn_rad = std::atan2(cross, push_dir_[0] * want[0] + push_dir_[1] * want[1]);
-      // Near the goal a small sideways offset is a large angle: only far from it does a
-      // turned direction mean the object got away from the fingers.
-      if (remaining <= task_.stop_m || (std::abs(turn_rad) > kTurnLimitRad && remaining > kTurnCheckM)) {
-        enter(Phase::Release, t);
-        break;
-      }
-      // Steer toward the goal, but keep the hand's line of fingers near where it began.
-      const double a = std::clamp(turn_rad, -kSteerRad, kSteerRad);
-      const std::array<double, 2> d{push_dir_[0] * std::cos(a) - push_dir_[1] * std::sin(a),
-                                    push_dir_[0] * std::sin(a) + push_dir_[1] * std::cos(a)};
-      speed_m_s_ = std::min(task_.speed_m_s, std::max(0.01, 2.0 * remaining));
-      pressAll(slidePoints(o, d, std::min(task_.lead_m, remaining)), region);
-      if (t - progress_t_ > kProgressWindowS) {
-        if (progress_ref_ - remaining < kProgressMinM) {
-          enter(Phase::Release, t);
-          break;
-        }
-        progress_ref_ = remaining;
-        progress_t_ = t;
-      }
-      break;
+    if (!retry(l.t)) return;
+    // Down near where the thumb is l.seen (the first touch drives the thumb, §3.3.1),
+    // so it rises to the l.region's plane instead of sweeping across the scene; but
+    // well inside the pad, so that only the drag reaches the edge margin.
+    const auto q = touch::worldToPad(l.region, l.seen.tips[0][0], l.seen.tips[0][1]);
+    const auto at = touch::padToWorld(l.region, std::clamp(q[0], 0.25, 0.75), std::clamp(q[1], 0.25, 0.75));
+    pressAll({{"thumb", {at[0], at[1]}}}, l.region);
+    center_dir_ = unit({du, dv});
+    speed_m_s_ = task_.speed_m_s;
+    return;
+  }
+  // Drag toward the edge the work lies beyond (the finger stops at the hold line and
+  // dwells there while the l.region scrolls); lift once it is on the pad.
+  // Also stop once the work's middle has passed the pad's (the box may not fit).
+  const bool passed = du * center_dir_[0] + dv * center_dir_[1] <= 0;
+  if (((centred || passed) && l.fresh) || l.t - phase_t0_ > kCenterTimeoutS) {
+    liftAll();
+    phase_retries_ = 0;
+    enter(Phase::Place, l.t);
+    return;
+  }
+  Finger& f = fingers_.begin()->second;
+  const auto far = touch::padToWorld(l.region, 0.5 + center_dir_[0], 0.5 + center_dir_[1]);
+  f.target = {far[0], far[1]};
+}
+
+void WatchingOperator::onPlace(const Look& l) {
+  speed_m_s_ = task_.speed_m_s;
+  if (l.push) {
+    push_dir_ = unit(l.to_goal);
+    pressAll(slidePoints(l.o, push_dir_, -task_.approach_m), l.region);
+  } else {
+    pressAll(pinchPoints(l.o, task_.open_m), l.region);
+  }
+  enter(Phase::Settle, l.t);
+}
+
+void WatchingOperator::onSettle(const Look& l) {
+  if (!l.push && l.fresh) pressAll(pinchPoints(l.o, task_.open_m), l.region);
+  if (l.t - phase_t0_ < kSettleS || !l.fresh) return;
+  if (misregistered(l.region, l.seen, kMisregSettleM) && l.t > reregister_wait_) {
+    reregister(l.t, kSettleS, l.out);
+    phase_t0_ = l.t;  // settle again
+    return;
+  }
+  pulses_ = 0;
+  pulse_end_s_ = -1;
+  enter(Phase::Height, l.t);
+}
+
+void WatchingOperator::onPush(const Look& l) {
+  if (!l.fresh) return;
+  const auto want = unit(l.to_goal);
+  const double cross = push_dir_[0] * want[1] - push_dir_[1] * want[0];
+  const double turn_rad = std::atan2(cross, push_dir_[0] * want[0] + push_dir_[1] * want[1]);
+  // Near the goal a small sideways offset is a large angle: only far from it does a
+  // turned direction mean the object got away from the fingers.
+  if (l.remaining <= task_.stop_m || (std::abs(turn_rad) > kTurnLimitRad && l.remaining > kTurnCheckM)) {
+    enter(Phase::Release, l.t);
+    return;
+  }
+  // Steer toward the goal, but keep the hand's line of fingers near where it began.
+  const double a = std::clamp(turn_rad, -kSteerRad, kSteerRad);
+  const std::array<double, 2> d{push_dir_[0] * std::cos(a) - push_dir_[1] * std::sin(a),
+                                push_dir_[0] * std::sin(a) + push_dir_[1] * std::cos(a)};
+  speed_m_s_ = std::min(task_.speed_m_s, std::max(0.01, 2.0 * l.remaining));
+  pressAll(slidePoints(l.o, d, std::min(task_.lead_m, l.remaining)), l.region);
+  if (l.t - progress_t_ > kProgressWindowS) {
+    if (progress_ref_ - l.remaining < kProgressMinM) {
+      enter(Phase::Release, l.t);
+      return;
     }
-    case Phase::Height: {  // tilt pulses until the fingertips are at the grasp (push) height
-      if (fresh) pressAll(push ? slidePoints(o, push_dir_, -task_.approach_m) : pinchPoints(o, task_.open_m), region);
-      if (t < pulse_end_s_) break;
+    progress_ref_ = l.remaining;
+    progress_t_ = l.t;
+  }
+}
+
+// Height: tilt pulses until the fingertips are at the grasp (push) height.
+void WatchingOperator::onHeight(const Look& l) {
+  if (l.fresh) pressAll(l.push ? slidePoints(l.o, push_dir_, -task_.approach_m) : pinchPoints(l.o, task_.open_m), l.region);
+  if (l.t < pulse_end_s_) return;
+  tilt_raw_ = 0;
+  if (l.t < pulse_end_s_ + kLookS || !l.fresh) return;
+  const double dz = task_.table_z_m + task_.grasp_z_m - tipHeight(l.seen);
+  // Fingertips resting on the table are as low as they get (the l.region stops at
+  // the table top, control_region.h z_min).
+  const bool floor = dz < 0 && tipHeight(l.seen) < task_.table_z_m + 0.012;
+  if (std::abs(dz) <= kHeightTolM || floor || pulses_ >= kMaxPulses) {
+    if (l.push) {
+      progress_ref_ = l.remaining;
+      progress_t_ = l.t + task_.approach_m / task_.speed_m_s;  // the fingers first reach the object
+      phase_retries_ = 0;
+      enter(Phase::Push, l.t);
+      return;
+    }
+    grip_yaw_ = l.o.yaw;  // the fingers close in the frame they have now
+    enter(Phase::Close, l.t);
+    pressAll(pinchPoints(l.o, -squeeze_m_), l.region);
+    speed_m_s_ = kCloseSpeed;
+    return;
+  }
+  tilt_raw_ = dz > 0 ? kTiltRad : -kTiltRad;
+  pulse_end_s_ = l.t + std::max(0.08, std::abs(dz) / kFeltTiltSpeed);
+  ++pulses_;
+}
+
+void WatchingOperator::onClose(const Look& l) {
+  if (l.t - phase_t0_ < (task_.open_m + squeeze_m_) / kCloseSpeed + 0.4 || !l.fresh) return;
+  grip_tip_z_ = tipHeight(l.seen);
+  grip_obj_z_ = l.o.z;
+  if (l.slide) {  // a pinch l.slide drags along the table: no lift
+    beginCarry(l.t, l.o, l.seen);
+    return;
+  }
+  tilt_raw_ = kTiltRad;
+  enter(Phase::Lift, l.t);
+}
+
+void WatchingOperator::onLift(const Look& l) {
+  if (!l.fresh) return;
+  const double rise_o = l.o.z - grip_obj_z_, rise_t = tipHeight(l.seen) - grip_tip_z_;
+  if (rise_o >= task_.lift_m) {
+    tilt_raw_ = 0;
+    beginCarry(l.t, l.o, l.seen);
+  } else if (rise_t - rise_o > kSlipM || l.t - phase_t0_ > 5.0) {  // slipped: open, lower, grip deeper
+    tilt_raw_ = 0;
+    if (!retry(l.t)) return;
+    squeeze_m_ += task_.squeeze_step_m;
+    speed_m_s_ = kCloseSpeed;
+    pressAll(pinchPoints(l.o, task_.open_m), l.region);
+    pulses_ = 0;
+    pulse_end_s_ = l.t + 0.6;  // let the fingers open before judging the height
+    enter(Phase::Height, l.t);
+  }
+}
+
+void WatchingOperator::onCarry(const Look& l) {
+  if (!l.fresh) return;
+  if (!l.slide && l.o.z - rest_z_ < kDropM) {  // dropped: let go and start again where it lies
+    enter(Phase::Release, l.t);
+    return;
+  }
+  // A dragged object no longer sits where it sat among the fingertips: it slid or
+  // rolled l.out of the grip (the carry's targets follow the object l.seen, so a hand
+  // that carried on would run away from it). Open, withdraw, let go and start
+  // again. (A lifted object that slips falls: the drop check above. Its origin, at
+  // its base, swings as it turns in the pinch, which this check would take for a
+  // slip: on the pill-bottle pick-and-place it cost 7 of its 100 tuning seeds.)
+  if (l.slide) {
+    const auto now = offsetAmongTips(l.o, l.seen);
+    if (std::hypot(now[0] - grip_offset_[0], now[1] - grip_offset_[1]) > kLostM) {
       tilt_raw_ = 0;
-      if (t < pulse_end_s_ + kLookS || !fresh) break;
-      const double dz = task_.table_z_m + task_.grasp_z_m - tipHeight(seen);
-      // Fingertips resting on the table are as low as they get (the region stops at
-      // the table top, control_region.h z_min).
-      const bool floor = dz < 0 && tipHeight(seen) < task_.table_z_m + 0.012;
-      if (std::abs(dz) <= kHeightTolM || floor || pulses_ >= kMaxPulses) {
-        if (push) {
-          progress_ref_ = remaining;
-          progress_t_ = t + task_.approach_m / task_.speed_m_s;  // the fingers first reach the object
-          phase_retries_ = 0;
-          enter(Phase::Push, t);
-          break;
-        }
-        grip_yaw_ = o.yaw;  // the fingers close in the frame they have now
-        enter(Phase::Close, t);
-        pressAll(pinchPoints(o, -squeeze_m_), region);
-        speed_m_s_ = kCloseSpeed;
-        break;
-      }
-      tilt_raw_ = dz > 0 ? kTiltRad : -kTiltRad;
-      pulse_end_s_ = t + std::max(0.08, std::abs(dz) / kFeltTiltSpeed);
-      ++pulses_;
-      break;
+      openFromHere(l.region);
+      enter(Phase::Open, l.t);
+      return;
     }
-    case Phase::Close:
-      if (t - phase_t0_ < (task_.open_m + squeeze_m_) / kCloseSpeed + 0.4 || !fresh) break;
-      grip_tip_z_ = tipHeight(seen);
-      grip_obj_z_ = o.z;
-      if (slide) {  // a pinch slide drags along the table: no lift
-        beginCarry(t, o, seen);
-        break;
-      }
-      tilt_raw_ = kTiltRad;
-      enter(Phase::Lift, t);
-      break;
-    case Phase::Lift: {
-      if (!fresh) break;
-      const double rise_o = o.z - grip_obj_z_, rise_t = tipHeight(seen) - grip_tip_z_;
-      if (rise_o >= task_.lift_m) {
-        tilt_raw_ = 0;
-        beginCarry(t, o, seen);
-      } else if (rise_t - rise_o > kSlipM || t - phase_t0_ > 5.0) {  // slipped: open, lower, grip deeper
-        tilt_raw_ = 0;
-        if (!retry(t)) break;
-        squeeze_m_ += task_.squeeze_step_m;
-        speed_m_s_ = kCloseSpeed;
-        pressAll(pinchPoints(o, task_.open_m), region);
-        pulses_ = 0;
-        pulse_end_s_ = t + 0.6;  // let the fingers open before judging the height
-        enter(Phase::Height, t);
-      }
-      break;
+  }
+  if (l.remaining <= task_.stop_m) {
+    if (near_since_ < 0) near_since_ = l.t;
+    if (l.t - near_since_ >= 0.3 && l.slide) {
+      openFromHere(l.region);
+      enter(Phase::Open, l.t);
+      return;
     }
-    case Phase::Carry: {
-      if (!fresh) break;
-      if (!slide && o.z - rest_z_ < kDropM) {  // dropped: let go and start again where it lies
-        enter(Phase::Release, t);
-        break;
-      }
-      // A dragged object no longer sits where it sat among the fingertips: it slid or
-      // rolled out of the grip (the carry's targets follow the object seen, so a hand
-      // that carried on would run away from it). Open, withdraw, let go and start
-      // again. (A lifted object that slips falls: the drop check above. Its origin, at
-      // its base, swings as it turns in the pinch, which this check would take for a
-      // slip: on the pill-bottle pick-and-place it cost 7 of its 100 tuning seeds.)
-      if (slide) {
-        const auto now = offsetAmongTips(o, seen);
-        if (std::hypot(now[0] - grip_offset_[0], now[1] - grip_offset_[1]) > kLostM) {
-          tilt_raw_ = 0;
-          openFromHere(region);
-          enter(Phase::Open, t);
-          break;
-        }
-      }
-      if (remaining <= task_.stop_m) {
-        if (near_since_ < 0) near_since_ = t;
-        if (t - near_since_ >= 0.3 && slide) {
-          openFromHere(region);
-          enter(Phase::Open, t);
-          break;
-        }
-        if (t - near_since_ >= 0.3) {
-          tilt_raw_ = -kTiltRad;
-          lower_last_z_ = o.z;
-          enter(Phase::Lower, t);
-          break;
-        }
-      } else {
-        near_since_ = -1;
-      }
-      speed_m_s_ = std::min(task_.speed_m_s, std::max(0.01, 1.5 * remaining));
-      std::map<std::string, std::array<double, 2>> targets;
-      for (const auto& [name, f] : fingers_) {
-        const auto w = touch::padToWorld(region, f.u, f.v);
-        targets[name] = {w[0] + to_goal[0], w[1] + to_goal[1]};
-      }
-      pressAll(targets, region);
-      break;
+    if (l.t - near_since_ >= 0.3) {
+      tilt_raw_ = -kTiltRad;
+      lower_last_z_ = l.o.z;
+      enter(Phase::Lower, l.t);
+      return;
     }
-    case Phase::Lower: {
-      if (!fresh) break;
-      // Down when near its resting height, or when it stops sinking near it (it stands
-      // on the table, perhaps leaning on a finger).
-      const bool stopped = lower_last_z_ - o.z < 0.0005 && o.z - rest_z_ < kUprightM;
-      lower_last_z_ = o.z;
-      if (o.z - rest_z_ <= kSetDownM || stopped || t - phase_t0_ > 4.0) {
-        tilt_raw_ = 0;
-        openFromHere(region);
-        enter(Phase::Open, t);
-      }
-      break;
-    }
-    case Phase::Open:  // then up and away before letting go: lifted touches curl the
-                       // fingers to their rest posture, which would sweep the object
-      if (t - phase_t0_ >= (task_.open_m + squeeze_m_) / kCloseSpeed + 0.2) {
-        tilt_raw_ = kTiltRad;
-        enter(Phase::Withdraw, t);
-      }
-      break;
-    case Phase::Withdraw:
-      if (region.center[2] >= task_.table_z_m + task_.clear_z_m || t - phase_t0_ > 4.0) enter(Phase::Release, t);
-      break;
-    case Phase::Release:
-      liftAll();
-      tilt_raw_ = 0;
-      enter(Phase::Check, t);
-      break;
-    case Phase::Check: {
-      if (t - phase_t0_ < kReleaseWaitS || !fresh) break;
-      const bool upright = push || std::abs(o.z - rest_z_) < kUprightM;
-      if (remaining <= task_.done_m && upright) {
-        enter(Phase::Done, t);
-        break;
-      }
-      if (!retry(t)) break;
-      // Start again from above: a region near the table would bring the fingers down
-      // sideways into the object.
-      if (region.center[2] < task_.table_z_m + task_.clear_z_m) {
-        tilt_raw_ = kTiltRad;
-        enter(Phase::Rise, t);
-      } else {
-        enter(Phase::Place, t);
-      }
-      break;
-    }
-    case Phase::Rise:
-      if (region.center[2] >= task_.table_z_m + task_.clear_z_m || t - phase_t0_ > 4.0) {
-        tilt_raw_ = 0;
-        enter(Phase::Place, t + 0.3);
-      }
-      break;
-    case Phase::Done:
-      break;
+  } else {
+    near_since_ = -1;
+  }
+  speed_m_s_ = std::min(task_.speed_m_s, std::max(0.01, 1.5 * l.remaining));
+  std::map<std::string, std::array<double, 2>> targets;
+  for (const auto& [name, f] : fingers_) {
+    const auto w = touch::padToWorld(l.region, f.u, f.v);
+    targets[name] = {w[0] + l.to_goal[0], w[1] + l.to_goal[1]};
+  }
+  pressAll(targets, l.region);
+}
+
+void WatchingOperator::onLower(const Look& l) {
+  if (!l.fresh) return;
+  // Down when near its resting height, or when it stops sinking near it (it stands
+  // on the table, perhaps leaning on a finger).
+  const bool stopped = lower_last_z_ - l.o.z < 0.0005 && l.o.z - rest_z_ < kUprightM;
+  lower_last_z_ = l.o.z;
+  if (l.o.z - rest_z_ <= kSetDownM || stopped || l.t - phase_t0_ > 4.0) {
+    tilt_raw_ = 0;
+    openFromHere(l.region);
+    enter(Phase::Open, l.t);
+  }
+}
+
+// Open (the fingers open from where they are), then up and away before letting go:
+// lifted touches curl the fingers to their rest posture, which would sweep the object.
+void WatchingOperator::onOpen(const Look& l) {
+  if (l.t - phase_t0_ >= (task_.open_m + squeeze_m_) / kCloseSpeed + 0.2) {
+    tilt_raw_ = kTiltRad;
+    enter(Phase::Withdraw, l.t);
+  }
+}
+
+void WatchingOperator::onWithdraw(const Look& l) {
+  if (l.region.center[2] >= task_.table_z_m + task_.clear_z_m || l.t - phase_t0_ > 4.0) enter(Phase::Release, l.t);
+}
+
+void WatchingOperator::onRelease(const Look& l) {
+  liftAll();
+  tilt_raw_ = 0;
+  enter(Phase::Check, l.t);
+}
+
+void WatchingOperator::onCheck(const Look& l) {
+  if (l.t - phase_t0_ < kReleaseWaitS || !l.fresh) return;
+  const bool upright = l.push || std::abs(l.o.z - rest_z_) < kUprightM;
+  if (l.remaining <= task_.done_m && upright) {
+    enter(Phase::Done, l.t);
+    return;
+  }
+  if (!retry(l.t)) return;
+  // Start again from above: a l.region near the table would bring the fingers down
+  // sideways into the object.
+  if (l.region.center[2] < task_.table_z_m + task_.clear_z_m) {
+    tilt_raw_ = kTiltRad;
+    enter(Phase::Rise, l.t);
+  } else {
+    enter(Phase::Place, l.t);
+  }
+}
+
+void WatchingOperator::onRise(const Look& l) {
+  if (l.region.center[2] >= task_.table_z_m + task_.clear_z_m || l.t - phase_t0_ > 4.0) {
+    tilt_raw_ = 0;
+    enter(Phase::Place, l.t + 0.3);
   }
 }
 

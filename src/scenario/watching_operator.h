@@ -50,6 +50,36 @@ class WatchingOperator {
   };
 
   void decide(double t, const touch::Region& region, const Observation& seen, std::vector<OperatorEvent>& out);
+  // What one decision works from: the pad sample's time, the region on the screen, what
+  // is seen (o: the task's object; fresh: a new observation since the last decision),
+  // the seen object's xy offset to the goal (world m) and its length, the task's kind.
+  struct Look {
+    double t;
+    const touch::Region& region;
+    const Observation& seen;
+    const SeenPose& o;
+    bool fresh;
+    std::array<double, 2> to_goal;
+    double remaining;
+    bool slide, push;  // a slide; a push slide (fingers behind the object)
+    std::vector<OperatorEvent>& out;
+  };
+  // One function a phase (decide dispatches on phase_): each acts and may enter another.
+  void onWait(const Look& l);
+  void onCenter(const Look& l);
+  void onPlace(const Look& l);
+  void onSettle(const Look& l);
+  void onHeight(const Look& l);
+  void onPush(const Look& l);
+  void onClose(const Look& l);
+  void onLift(const Look& l);
+  void onCarry(const Look& l);
+  void onLower(const Look& l);
+  void onOpen(const Look& l);
+  void onWithdraw(const Look& l);
+  void onRelease(const Look& l);
+  void onCheck(const Look& l);
+  void onRise(const Look& l);
   void moveFingers(const touch::Region& region);
   void pressAll(const std::map<std::string, std::array<double, 2>>& world, const touch::Region& region);
   void liftAll() { fingers_.clear(); }
