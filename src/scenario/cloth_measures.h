@@ -25,6 +25,13 @@ struct ClothCounters {
   int edits_refused = 0;       // cut or stitch swipes refused
 };
 
+// Where cloth c lies, as a person watching the screen would place it (the watching
+// operator's view of a towel, teleop_session.cpp): {x, y, z, yaw}: the centroid of its
+// particles (world, m) and the xy angle of its middle row from its first to its last
+// particle (rad; 0 for a grid laid along +x, as the towel is at the start). NaNs when
+// cloth c does not exist.
+std::array<double, 4> clothPose(const cloth::ClothWorld& w, int c);
+
 // The criterion's cloth measure now; NaN when it does not apply (a missing cloth).
 // Throws std::logic_error for a measure that is not a cloth measure of the registry
 // (measure_registry.h): a caller's mistake, never the scenario file's.

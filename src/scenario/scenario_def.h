@@ -129,6 +129,10 @@ struct Criterion {
   std::string name;                // label in results (default: measure)
 };
 
+// The name under which a teleop scene's towel is a task's and a hidden draw's object,
+// and what the watching operator sees of it (its centroid and middle row's turn).
+inline constexpr const char* kTowelObject = "towel";
+
 // ---- hidden conditions (issue 12) ----
 // What a slide or pick-and-place task draws from the seed and never tells the
 // operator: where the object starts, its mass and friction, the fingertips' friction,
@@ -137,7 +141,7 @@ struct Criterion {
 // (start_x, start_y, start_yaw_deg, goal_x, goal_y) for the scene and the criteria,
 // and in ScenarioDef::hidden for the runner; results record them.
 struct HiddenDef {
-  std::string object;                         // the task's object (a scene object)
+  std::string object;                         // the task's object (a scene object, or kTowelObject)
   std::array<double, 2> start{0, 0};          // nominal start, world xy, m
   double start_yaw_deg = 0;                   // nominal heading
   double start_xy_m = 0.02;                   // start drawn within +-this on x and y

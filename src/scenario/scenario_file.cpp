@@ -106,6 +106,13 @@ std::string objectName(const Ctx& c, const YAML::Node& n) {
   return s;
 }
 
+// What a task or a hidden draw is about: an object (as objectName; no model is named
+// towel, so no object can be) or the scene's towel (kTowelObject).
+std::string taskObjectName(const Ctx& c, const YAML::Node& n) {
+  if (n.IsScalar() && n.Scalar() == kTowelObject) return kTowelObject;
+  return objectName(c, n);
+}
+
 const YAML::Node& need(const Ctx& c, const YAML::Node& parent, const YAML::Node& n, const std::string& key) {
   if (!n.IsDefined()) fail(c, parent, "missing required key '" + key + "'");
   return n;
@@ -437,7 +444,7 @@ HiddenDef readHidden(const Reader& r, const Ctx& c, const YAML::Node& n) {
   checkKeys(c, n, {"object", "start", "start_yaw_deg", "start_xy", "heading_deg", "goal_distance",
                    "goal_heading_deg", "reach", "mass_scale", "friction_scale", "tip_friction", "errant_every"});
   HiddenDef h;
-  h.object = objectName(c / "object", need(c, n, n["object"], "object"));
+  h.object = taskObjectName(c / "object", need(c, n, n["object"], "object"));
   h.start = r.vecIn<2>(c / "start", need(c, n, n["start"], "start"), -kWorld_m, kWorld_m);
   if (n["start_yaw_deg"]) h.start_yaw_deg = r.numIn(c / "start_yaw_deg", n["start_yaw_deg"], -360, 360);
   if (n["start_xy"]) h.start_xy_m = r.numIn(c / "start_xy", n["start_xy"], 0, 1);
@@ -521,7 +528,7 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
   TaskDef t;
   t.kind = string(c / "kind", need(c, n, n["kind"], "kind"));
   if (t.kind != "slide" && t.kind != "pick_place") fail(c / "kind", n["kind"], "must be slide or pick_place");
-  t.object = objectName(c / "object", need(c, n, n["object"], "object"));
+  t.object = taskObjectName(c / "object", need(c, n, n["object"], "object"));
   if (t.kind == "slide") t.grasp_z_m = 0;  // slides push at the table unless told
   if (n["grip"]) {
     t.grip = string(c / "grip", n["grip"]);
@@ -583,6 +590,15 @@ TaskDef readTask(const Reader& r, const Ctx& c, const YAML::Node& n) {
     if (n["observe"]["delay_s"]) t.observe.delay_s = r.numIn(co / "delay_s", n["observe"]["delay_s"], 0, 10);
   }
   return t;
+}
+
+// A task's or hidden draw's object: a scene object by name, or the towel (kTowelObject,
+// what the watching operator sees of it: teleop_session.cpp observe).
+bool hasTaskObject(const ScenarioDef& d, const std::string& name) {
+  if (name == kTowelObject) return d.scene.towel.has_value();
+  for (const auto& o : d.scene.objects)
+    if (o.name == name) return true;
+  return false;
 }
 
 }  // namespace
@@ -782,14 +798,18 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
     if (d.app != "teleop") fail(c / "task", root["task"], "a watching operator's task is for app: teleop");
     if (root["operator"] || root["track"]) fail(c / "task", root["task"], "give task or operator (or track), not both");
     d.task = readTask(r, c / "task", root["task"]);
-    bool found = false;
-    for (const auto& o : d.scene.objects) found = found || o.name == d.task->object;
-    if (!found) fail(c / "task" / "object", root["task"]["object"], "no object '" + d.task->object + "' in the scene");
+    if (!hasTaskObject(d, d.task->object))
+      fail(c / "task" / "object", root["task"]["object"], "no object '" + d.task->object + "' in the scene");
+    if (d.task->object == kTowelObject && d.task->kind != "slide")
+      fail(c / "task" / "object", root["task"]["object"], "the towel is a slide's object (kind: slide)");
   }
   if (d.hidden_def) {
-    bool found = false;
-    for (const auto& o : d.scene.objects) found = found || o.name == d.hidden_def->object;
-    if (!found) fail(c / "hidden" / "object", root["hidden"]["object"], "no object '" + d.hidden_def->object + "' in the scene");
+    if (!hasTaskObject(d, d.hidden_def->object))
+      fail(c / "hidden" / "object", root["hidden"]["object"], "no object '" + d.hidden_def->object + "' in the scene");
+    // The towel's hidden mass is its own; the friction draw has nothing to act on (a
+    // contact takes the larger of the towel's 0.3 and the geom's, and every geom's is
+    // larger than 0.3 times the largest draw).
+    if (d.hidden_def->object == kTowelObject) d.scene.towel->mass_kg *= d.hidden.mass_scale;
     if (root["operator"]) checkNotTold(c / "operator", root["operator"]);
     if (root["task"]) checkNotTold(c / "task", root["task"]);
   }

@@ -219,6 +219,12 @@ std::optional<scenario::Observation> TeleopSession::observe() const {
     const double* p = d->xpos + 3 * st.body;
     o.objects[name] = {p[0], p[1], p[2], yawOf(d, st.body)};
   }
+  // The towel as a person sees it: where it lies (its centroid) and how it is turned
+  // (its middle row), as the object kTowelObject (no object model has that name).
+  if (towel_) {
+    const auto p = scenario::clothPose(towel_->world(), 0);
+    o.objects[scenario::kTowelObject] = {p[0], p[1], p[2], p[3]};
+  }
   for (int f = 0; f < teleop::kFingers; ++f) {
     const double* tp = d->site_xpos + 3 * app_->ikModel().view.tip_site[static_cast<size_t>(f)];
     o.tips[static_cast<size_t>(f)] = {tp[0], tp[1], tp[2]};

@@ -11,8 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cloth/cloth_world.h"
 #include "scenario/app_setup.h"
+#include "scenario/cloth_measures.h"
 #include "session/run.h"
+#include "session/teleop_session.h"
 #include "scenario/observer.h"
 #include "scenario/scenario_file.h"
 #include "scenario/watching_operator.h"
@@ -502,4 +505,78 @@ TEST_CASE("hidden conditions: an errant touch drives a free finger for its durat
   INFO("errant touch at " << t0 << " s for " << def.hidden.errant_duration_s << " s");
   CHECK(during == before + 1);
   CHECK(after == before);
+}
+
+namespace {
+// A watched towel slide (grip: pin) with the towel as the hidden draw's object.
+std::string towelTask(const std::string& towel = "  towel: {center: [$start_x, $start_y], size: [0.3, 0.3], particles: [24, 24], mass: 0.1}\n",
+                      const std::string& kind = "slide") {
+  return R"(name: towel_watch_test
+app: teleop
+time_limit: 5
+hidden:
+  object: towel
+  start: [0.90, -0.33]
+  goal_distance: 0.2
+  goal_heading_deg: [-20, 20]
+scene:
+  robot: true
+  table: true
+)" + towel + R"(  region: {center: [0.86, -0.33, 0.78]}
+task:
+  kind: )" + kind + R"(
+  grip: pin
+  object: towel
+  goal: [$goal_x, $goal_y]
+  grasp_center: [-0.11, 0]
+  fingers: {thumb: [-0.02, 0.035], index: [0.01, 0.018]}
+  grasp_z: 0.003
+success:
+  - {measure: centroid_error, goal: [$goal_x - $start_x, $goal_y - $start_y], max: 0.25}
+)";
+}
+}  // namespace
+
+TEST_CASE("watching operator: the towel is an object it sees, at its centroid and turned as its middle row",
+          "[scenario]") {
+  // The reader: the towel is a slide's object and a hidden draw's, in a scene with one.
+  CHECK(loadError(towelTask()).empty());
+  CHECK(loadError(towelTask("")).find("no object 'towel' in the scene") != std::string::npos);
+  std::string carry = towelTask(R"(  towel: {center: [$start_x, $start_y], size: [0.3, 0.3], particles: [24, 24], mass: 0.1}
+)", "pick_place");
+  carry.erase(carry.find("  grip: pin\n"), 12);
+  CHECK(loadError(carry).find("the towel is a slide's object") != std::string::npos);
+  const auto path = writeTemp(towelTask());
+  const ScenarioDef d = loadScenario(path, 3);
+  std::remove(path.c_str());
+  // Its hidden mass is the towel's own.
+  REQUIRE(d.scene.towel);
+  CHECK(d.hidden.mass_scale != 1.0);
+  CHECK(d.scene.towel->mass_kg == Approx(0.1 * d.hidden.mass_scale));
+  // Seen where it was laid: its centroid on the table (particle centres one radius
+  // above the top), its rows along +x.
+  session::TeleopSession s(d);
+  const std::optional<Observation> o = s.observe();
+  REQUIRE(o);
+  REQUIRE(o->objects.count(kTowelObject) == 1);
+  const SeenPose p = o->objects.at(kTowelObject);
+  CHECK(p.x == Approx(d.values.at("start_x")).margin(1e-5));
+  CHECK(p.y == Approx(d.values.at("start_y")).margin(1e-5));
+  CHECK(p.z == Approx(0.66 + 0.002).margin(1e-5));
+  CHECK(p.yaw == Approx(0).margin(1e-6));
+  // A grid turned 30 degrees about its centre is seen turned so, with the same centre.
+  cloth::ClothWorld w;
+  const float a = static_cast<float>(30 * M_PI / 180), L = 0.3f;
+  cloth::GridDef g;
+  g.cols = g.rows = 9;
+  g.edge_u = {L * std::cos(a), L * std::sin(a), 0};
+  g.edge_v = {-L * std::sin(a), L * std::cos(a), 0};
+  g.origin = {0.9f - 0.5f * (g.edge_u[0] + g.edge_v[0]), -0.3f - 0.5f * (g.edge_u[1] + g.edge_v[1]), 0.7f};
+  REQUIRE(cloth::addGridCloth(w, g).valid());
+  const auto q = clothPose(w, 0);
+  CHECK(q[0] == Approx(0.9).margin(1e-5));
+  CHECK(q[1] == Approx(-0.3).margin(1e-5));
+  CHECK(q[2] == Approx(0.7).margin(1e-5));
+  CHECK(q[3] == Approx(30 * M_PI / 180).margin(1e-5));
+  CHECK(std::isnan(clothPose(w, 1)[0]));  // no such cloth
 }
