@@ -18,11 +18,14 @@
 # seeds 0..99, five tips (no tilt) 1/20 of 0..19 (both on the wide region). At 3 mm
 # the capsules' lowest points lie 0-2 mm up, in the 4 mm towel, touching only it. The
 # window is narrow (seeds 0..19, this file): region z 0.662 0/20 (towel_follows
-# 0.25-0.46; on the wide region the tips sat 1.5-2.5 mm above their targets on seed 0
-# with no link on the table: not understood), 0.6625 15/20 (0.25-0.26), 0.663 and
-# 0.6635 20/20, 0.664 2/20 (towel_follows 0.28-0.40; 9 lose the towel at some moment:
-# squeezed 0). Two tips at 3 mm leave the towel behind (thumb and index, no tilt, wide
-# region: 0/20 of 0..19, towel_follows median 0.78): five carry it.
+# 0.25-0.46; on seed 0 the towel's contacts with the table fall from 490 to 284 by 3.5
+# s (particles leaving the table), where at 0.663 they stay near 440: read as the
+# towel rucking up under the fingers' push rather than sliding; the pinch-drag, which
+# pulls it, holds 19/20 at 0.662), 0.6625 15/20 (0.25-0.26), 0.663 and 0.6635 20/20,
+# 0.664 2/20 (towel_follows 0.28-0.40; 9 lose the towel at some moment: squeezed 0).
+# Two tips at 3 mm leave the towel behind (thumb and index, no tilt, wide region: 0/20
+# of 0..19, towel_follows median 0.78): five carry it. Touching down farther in does
+# not widen it: 3 cm farther, 16/20 at 0.663 and 15/20 at 0.662; 6 cm, 0/20 and 12/20.
 # The tilt before letting go: at z 0.6625 without it, the released thumb going to its
 # rest posture met the table with its middle link (seed 1, wide region, a 1.96 s stall
 # to the end). Issue 13 re-scripted it from five fingertips dragging towards the
