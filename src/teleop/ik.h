@@ -94,7 +94,8 @@ struct IkSettings {
   // An iteration whose every halved trial raises the tip error is solved once more
   // without the palm-roll level (ik_solve.cpp stageSolve): with the roll held at its
   // limit by level 0, that level's leakage made every trial fail, and the hand froze at
-  // full reach with no stall (test_ik_avoid). false: the solver before that fix.
+  // full reach with no stall (test_ik_avoid). false: no retry, so that freeze comes
+  // back (every trial still keeps the roll within its limit).
   bool retry_without_roll = true;
 
   // ---- level 0 and 3: contact constraints and avoidance (distances between the IK's
@@ -243,9 +244,11 @@ struct IkData {
                              // target lies inside the known world or beyond a link)
   int clamped = 0;           // variables clamped at a limit during the step
   int iterations_used = 0;
-  int refused = 0;           // iterations ended because every trial raised the tip error,
-                             // with and without the palm-roll level (the step keeps what
-                             // the earlier iterations gave; tips may stay off target)
+  int refused = 0;           // iterations that ended the step because every trial raised
+                             // the tip error or took the palm roll past its limit (with
+                             // the palm-roll level and, where level 0 held the roll,
+                             // without it): the step keeps what the earlier iterations
+                             // gave, and the tips may stay off target
   int roll_dropped = 0;      // iterations taken without the palm-roll level: with it every
                              // trial raised the tip error (ik_solve.cpp, stageSolve)
   int near_pairs = 0;        // pairs within the activation distance at the last solve

@@ -367,8 +367,9 @@ double boundScale(const IkData& d, const StepState& st) {
 // next control step starts from the same pose (a freeze at full reach, no stall). The
 // palm-roll level stays in every step it does not spoil. Every trial, with the level or
 // without, keeps the roll within its limit (or no further past it than at the start of
-// the iteration): without the level, level 0's damped hold alone let the palm roll to
-// 0.32 rad against the 0.3 limit at the edge of reach.
+// the iteration): level 0's hold alone is damped and predicts the roll linearly, and
+// at the edge of reach it let the palm roll to 0.32 rad against the 0.3 limit (with a
+// retry after every refused iteration) and to 0.306 rad (with the retry as it is).
 void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st) {
   // Trial points need only the active tips and the palm (the error and the roll); the
   // rest of the tree is computed where it is read (near pairs, the §3.4 check, outputs).
@@ -399,10 +400,12 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
     const double roll_s = d.R[static_cast<size_t>(k.palm_node)](2, 0);  // sin(roll)
     if (worst < s.tol_m && std::abs(roll_s) < s.roll_tol_rad) break;
     d.iterations_used = it + 1;
-    bool accepted = false, bounded = true;
+    bool accepted = false, bounded = true, refused = false;
     bool roll_held = false;
+    const int clamped0 = d.clamped;
     for (const bool with_roll : {true, false}) {
       if (!with_roll && !(s.retry_without_roll && roll_held)) break;
+      d.clamped = clamped0;  // a retry's clamps replace the refused solve's
       bool pushed = false;
       solveOnce(k, d, s, st, roll_s, worst < s.tol_m, with_roll, &pushed, &roll_held);
       d.constrained = d.constrained || pushed;
@@ -412,20 +415,17 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
         break;
       }
       // No trial may take the roll past its limit, nor further past it: solveOnce's
-      // level-0 hold is damped and predicts the roll linearly, so on its own it let the
-      // palm reach 0.306 rad against the 0.3 limit at the edge of reach.
+      // level-0 hold is damped and predicts the roll linearly (see above).
       accepted = tryStep(scale, pushed, std::max(std::abs(roll_s), roll_lim_s));
       if (accepted) {
         if (!with_roll) ++d.roll_dropped;
         break;
       }
+      refused = true;
       ikForwardChains(k, d, st.q.data(), st.act_bits);  // the trials' cache, back to st.q
     }
-    if (!bounded) break;
-    if (!accepted) {
-      ++d.refused;
-      break;
-    }
+    if (refused && !accepted) ++d.refused;
+    if (!bounded || !accepted) break;
     st.q = qc;
     E = Ec;
     worst = worst_c;

@@ -255,12 +255,13 @@ TEST_CASE("a pinch held at full reach with the palm roll at its limit keeps foll
           "[ik][avoid]") {
   // The IK's own pose (27 variables) and the thumb and index targets 8.54 s into a
   // watching operator's screwdriver pick-and-place (seed 3), as the carry began: both
-  // wrist joints at their limits, the palm roll past its 0.3 rad limit (so level 0
-  // holds it), the targets 3 cm toward -y and 4.6 cm above the thumb. Then the targets
-  // move on toward -y at the carry's 0.1 m/s. Without the retry (the solver before the
-  // fix) every trial step is refused (the palm-roll level, whose row level 0 already
-  // held, leaks a full-speed move against the tips), so the pose never changes and the
-  // error grows without a stall: only the refused iterations report it.
+  // wrist joints at their limits, the palm roll 0.22 rad, the targets 3 cm toward -y
+  // and 4.6 cm above the thumb. Following them brings the roll to its 0.3 rad limit
+  // within the first step, where level 0 holds it. Then the targets move on toward -y
+  // at the carry's 0.1 m/s. Without the retry every later trial step is refused (the
+  // palm-roll level, whose row level 0 already holds, leaks a full-speed move against
+  // the tips), so the pose stops changing and the error grows without a stall: only
+  // the refused iterations report it.
   Context c = makeContext();
   IkData& d = *c.ikd;
   const bool retry = GENERATE(true, false);
@@ -274,6 +275,8 @@ TEST_CASE("a pinch held at full reach with the palm roll at its limit keeps foll
   IkSettings s;
   s.retry_without_roll = retry;
   const Vars q0 = d.q;
+  ikForward(*c.ik, d, d.q.data());
+  const double roll_start = std::abs(ikPalmRoll(*c.ik, d));
   double worst_late = 0, roll_max = 0, roll_first = 0;
   int dropped = 0, refused_steps = 0;
   for (int step = 0; step < 100; ++step) {  // 2 s at 50 Hz: the targets travel 0.2 m
@@ -290,15 +293,16 @@ TEST_CASE("a pinch held at full reach with the palm roll at its limit keeps foll
     if (step >= 50) worst_late = std::max(worst_late, d.error_m);
   }
   INFO("the arm moved " << maxAbsDiff(d.q, q0, 0, kArmVars) << " rad; worst tip error over the last second "
-                        << worst_late << " m; palm roll " << roll_first << " rad after the first step, at most "
+                        << worst_late << " m; palm roll " << roll_start << " rad at the start, " << roll_first
+                        << " rad after the first step, at most "
                         << roll_max << " rad; " << dropped << " iterations without the palm-roll level; "
                         << refused_steps << " of 100 steps ended refused");
   if (retry) {
     CHECK(maxAbsDiff(d.q, q0, 0, kArmVars) > 0.05);
     CHECK(worst_late < 0.03);
     CHECK(dropped > 0);  // the retry is what moved it
-    // The roll, past its limit at the start, is not taken further past it.
-    CHECK(roll_max <= std::max(roll_first, s.roll_limit_rad) + 1e-3);
+    // The roll, within its limit at the start, is never taken past it.
+    CHECK(roll_max <= std::max(roll_start, s.roll_limit_rad) + 1e-9);
   } else {
     // The freeze as it was: no stall, yet after its first step the hand does not
     // follow; the refused iterations are what report it.
