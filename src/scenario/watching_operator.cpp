@@ -268,7 +268,7 @@ void WatchingOperator::onCenter(const Look& l) {
   // Bring the work onto the pad first, by edge scrolling with one finger (§3.5.3):
   // scroll toward the middle of the box round the object and the fingers' touch-down
   // points until every one of those lies well inside the pad. The finger moves in
-  // the l.region's plane: the scene's l.region starts above the object.
+  // the region's plane: the scene's region starts above the object.
   auto down = l.push ? slidePoints(l.o, unit(l.to_goal), -task_.approach_m) : pinchPoints(l.o, task_.open_m);
   down["__object"] = {l.o.x, l.o.y};
   std::array<double, 2> lo{1e9, 1e9}, hi{-1e9, -1e9};
@@ -285,8 +285,8 @@ void WatchingOperator::onCenter(const Look& l) {
       return;
     }
     if (!retry(l.t)) return;
-    // Down near where the thumb is l.seen (the first touch drives the thumb, §3.3.1),
-    // so it rises to the l.region's plane instead of sweeping across the scene; but
+    // Down near where the thumb is seen (the first touch drives the thumb, §3.3.1),
+    // so it rises to the region's plane instead of sweeping across the scene; but
     // well inside the pad, so that only the drag reaches the edge margin.
     const auto q = touch::worldToPad(l.region, l.seen.tips[0][0], l.seen.tips[0][1]);
     const auto at = touch::padToWorld(l.region, std::clamp(q[0], 0.25, 0.75), std::clamp(q[1], 0.25, 0.75));
@@ -296,7 +296,7 @@ void WatchingOperator::onCenter(const Look& l) {
     return;
   }
   // Drag toward the edge the work lies beyond (the finger stops at the hold line and
-  // dwells there while the l.region scrolls); lift once it is on the pad.
+  // dwells there while the region scrolls); lift once it is on the pad.
   // Also stop once the work's middle has passed the pad's (the box may not fit).
   const bool passed = du * center_dir_[0] + dv * center_dir_[1] <= 0;
   if (((centred || passed) && l.fresh) || l.t - phase_t0_ > kCenterTimeoutS) {
@@ -368,7 +368,7 @@ void WatchingOperator::onHeight(const Look& l) {
   tilt_raw_ = 0;
   if (l.t < pulse_end_s_ + kLookS || !l.fresh) return;
   const double dz = task_.table_z_m + task_.grasp_z_m - tipHeight(l.seen);
-  // Fingertips resting on the table are as low as they get (the l.region stops at
+  // Fingertips resting on the table are as low as they get (the region stops at
   // the table top, control_region.h z_min).
   const bool floor = dz < 0 && tipHeight(l.seen) < task_.table_z_m + 0.012;
   if (std::abs(dz) <= kHeightTolM || floor || pulses_ >= kMaxPulses) {
@@ -394,7 +394,7 @@ void WatchingOperator::onClose(const Look& l) {
   if (l.t - phase_t0_ < (task_.open_m + squeeze_m_) / kCloseSpeed + 0.4 || !l.fresh) return;
   grip_tip_z_ = tipHeight(l.seen);
   grip_obj_z_ = l.o.z;
-  if (l.slide) {  // a pinch l.slide drags along the table: no lift
+  if (l.slide) {  // a pinch slide drags along the table: no lift
     beginCarry(l.t, l.o, l.seen);
     return;
   }
@@ -427,7 +427,7 @@ void WatchingOperator::onCarry(const Look& l) {
     return;
   }
   // A dragged object no longer sits where it sat among the fingertips: it slid or
-  // rolled l.out of the grip (the carry's targets follow the object l.seen, so a hand
+  // rolled out of the grip (the carry's targets follow the object seen, so a hand
   // that carried on would run away from it). Open, withdraw, let go and start
   // again. (A lifted object that slips falls: the drop check above. Its origin, at
   // its base, swings as it turns in the pinch, which this check would take for a
@@ -506,7 +506,7 @@ void WatchingOperator::onCheck(const Look& l) {
     return;
   }
   if (!retry(l.t)) return;
-  // Start again from above: a l.region near the table would bring the fingers down
+  // Start again from above: a region near the table would bring the fingers down
   // sideways into the object.
   if (l.region.center[2] < task_.table_z_m + task_.clear_z_m) {
     tilt_raw_ = kTiltRad;
