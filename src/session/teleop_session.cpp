@@ -71,18 +71,28 @@ void TeleopSession::start() {
     objects_[o.name] = st;
   }
   // The goals drawn: a square of the tolerance around each object goal, 1 mm above the
-  // surface under it (a ray down from 2 m that passes through the object itself; the
-  // object's origin height would float the square where the origin is not at the
-  // object's base, as the spongy ball's centre). With nothing under it: the object's
-  // start height.
+  // fixed surface under it (a ray down from 2 m through the object itself and anything
+  // that moves, such as the arm; the object's origin height would float the square
+  // where the origin is not at the object's base, as the spongy ball's centre). With
+  // nothing fixed under it: the object's start height.
   goals_.clear();
   for (const scenario::Criterion& c : def_.criteria)
     if (c.measure == "object_goal_distance" && objects_.count(c.object)) {
       const ObjectStart& st = objects_.at(c.object);
-      const mjtNum from[3] = {c.goal[0], c.goal[1], 2.0}, down[3] = {0, 0, -1};
-      int hit_geom = -1;
-      const mjtNum depth = mj_ray(m, app_->data(), from, down, nullptr, 1, st.body, &hit_geom);
-      const double z = hit_geom >= 0 ? from[2] - depth + 0.001 : st.pos[2];
+      mjtNum from[3] = {c.goal[0], c.goal[1], 2.0};
+      const mjtNum down[3] = {0, 0, -1};
+      double z = st.pos[2];
+      for (int cast = 0; cast < 16; ++cast) {  // past each moving geom the ray meets
+        int hit_geom = -1;
+        const mjtNum depth = mj_ray(m, app_->data(), from, down, nullptr, 1, st.body, &hit_geom);
+        if (hit_geom < 0) break;
+        from[2] -= depth;
+        if (m->body_weldid[m->geom_bodyid[hit_geom]] == 0) {  // welded to the world: fixed
+          z = from[2] + 0.001;
+          break;
+        }
+        from[2] -= 1e-4;
+      }
       goals_.push_back({{c.goal[0], c.goal[1], z}, c.max.value_or(0.02), c.max.value_or(0.02), {0.2f, 1.0f, 0.4f, 1.0f}});
     }
   tracker_ = {};
