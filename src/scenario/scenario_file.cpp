@@ -465,6 +465,15 @@ HiddenDef readHidden(const Reader& r, const Ctx& c, const YAML::Node& n) {
     if (k < 0 || k > 1000000) fail(c / "errant_every", n["errant_every"], "must be in 0..1000000 (0: no errant touch)");
     h.errant_every = static_cast<int>(k);
   }
+  // The towel is laid along +x and has no friction of its own to scale (a contact takes
+  // the larger of the two materials'): a draw of either would be recorded but act on
+  // nothing, so a file may not ask for one, and the heading drawn is 0.
+  if (h.object == kTowelObject) {
+    for (const char* k : {"start_yaw_deg", "heading_deg", "friction_scale"})
+      if (n[k]) fail(c / k, n[k], std::string(k) + " does not apply to the towel (it is laid along +x; its friction is not drawn)");
+    h.heading_deg = 0;
+    h.friction_scale = {1, 1};
+  }
   return h;
 }
 
@@ -806,10 +815,13 @@ ScenarioDef loadScenario(const std::string& path, std::optional<long> seed, cons
   if (d.hidden_def) {
     if (!hasTaskObject(d, d.hidden_def->object))
       fail(c / "hidden" / "object", root["hidden"]["object"], "no object '" + d.hidden_def->object + "' in the scene");
-    // The towel's hidden mass is its own; the friction draw has nothing to act on (a
-    // contact takes the larger of the towel's 0.3 and the geom's, and every geom's is
-    // larger than 0.3 times the largest draw).
-    if (d.hidden_def->object == kTowelObject) d.scene.towel->mass_kg *= d.hidden.mass_scale;
+    // The towel's hidden mass is its own (readHidden: it draws no heading or friction).
+    if (d.hidden_def->object == kTowelObject) {
+      d.scene.towel->mass_kg *= d.hidden.mass_scale;
+      if (!(d.scene.towel->mass_kg >= 1e-6 && d.scene.towel->mass_kg <= 1e3))
+        fail(c / "hidden" / "mass_scale", root["hidden"]["mass_scale"] ? root["hidden"]["mass_scale"] : root["hidden"],
+             "the towel's mass times the drawn scale must stay in 1e-6..1e3 kg");
+    }
     if (root["operator"]) checkNotTold(c / "operator", root["operator"]);
     if (root["task"]) checkNotTold(c / "task", root["task"]);
   }

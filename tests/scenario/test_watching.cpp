@@ -546,6 +546,20 @@ TEST_CASE("watching operator: the towel is an object it sees, at its centroid an
 )", "pick_place");
   carry.erase(carry.find("  grip: pin\n"), 12);
   CHECK(loadError(carry).find("the towel is a slide's object") != std::string::npos);
+  // A draw that would act on nothing is refused: the towel has no heading and no
+  // friction of its own; a mass scale may not take it out of the towel's range.
+  for (const char* key : {"  heading_deg: 10\n", "  start_yaw_deg: 5\n", "  friction_scale: [0.8, 1.2]\n"}) {
+    std::string t = towelTask();
+    t.insert(t.find("hidden:\n") + 8, key);
+    INFO(key);
+    CHECK(loadError(t).find("does not apply to the towel") != std::string::npos);
+  }
+  {
+    std::string t = towelTask();
+    t.insert(t.find("hidden:\n") + 8, "  mass_scale: [90, 100]\n");
+    t.replace(t.find("mass: 0.1"), 9, "mass: 900");
+    CHECK(loadError(t).find("must stay in 1e-6..1e3 kg") != std::string::npos);
+  }
   const auto path = writeTemp(towelTask());
   const ScenarioDef d = loadScenario(path, 3);
   std::remove(path.c_str());
