@@ -14,8 +14,10 @@
 # stays on the table, standing: a dragged bottle that tips raises its base's centre);
 # finished = the operator let go and was done in time; longest_stall_s <= 0.5; finite.
 # Budget: the thesis's 20 s.
-# Tuned on seeds 0..59: 39/60. Most failures: the bottle tips in the drag (its base
-# catches on the table) and falls when let go. Not yet at issue 12's 90%.
+# Tuned on seeds 0..59: 39/60 (0..99 on the final code: 63/100); reported on seeds
+# 100..199 in docs/scenarios.md (64/100). Of those 36 failures, 15 tip as the hand
+# comes down (the palm comes down over the cap), 13 in the drag (the base catches on
+# the table), 8 as the fingers open or the hand withdraws. Not yet at issue 12's 90%.
 name: teleop_slide_pill_bottle_watched
 app: teleop
 description: A watching operator drags a pill bottle 0.2 m along the table in a thumb-index pinch.
