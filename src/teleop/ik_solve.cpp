@@ -360,8 +360,10 @@ double boundScale(const IkData& d, const StepState& st) {
 // ---- stage 2: the linearised solves. Each step is scaled into the velocity bounds and
 // halved until it does not raise the tip error, unless it pushes a pair that is already
 // too close apart (its targets then lie in the known world, or beyond a link). A step
-// whose every halving raises the tip error is solved once more without the palm-roll
-// level: while level 0 holds the roll at its limit, what the roll row keeps after level
+// whose every halving raises the tip error, from a solve in which level 0 held the roll,
+// is solved once more without the palm-roll level (a retry after any refused step
+// changed pick_place_cup's release and lifted the cup). While level 0 holds the roll at
+// its limit, what the roll row keeps after level
 // 0's damped projection is leakage, and its near-undamped solve can turn that into a
 // move at the velocity bound against the tips; every trial is then refused, and the
 // next control step starts from the same pose (a freeze at full reach, no stall). The
