@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloth/stretch_limit.h"
 
 namespace sticky::cloth {
 
@@ -36,27 +37,6 @@ float restDistance(const ClothModel& m, int a, int b) {
   const float* q = &m.rest_x[3 * static_cast<size_t>(b)];
   const float dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
   return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-// The one-sided projection of stretch_limit.cpp, on a coarse pair whose allowed
-// length is len_max: if longer, both ends move along the line by their weights
-// until it is len_max.
-void limitPair(float* x, const float* w, int i, int j, float len_max) {
-  float* pi = x + 3 * static_cast<size_t>(i);
-  float* pj = x + 3 * static_cast<size_t>(j);
-  const float dx = pj[0] - pi[0], dy = pj[1] - pi[1], dz = pj[2] - pi[2];
-  const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const float wi = w[i], wj = w[j];
-  const float denom = len * (wi + wj);
-  const float over = len - len_max;
-  if (!(over > 0.0f) || !(denom > 1e-20f)) return;
-  const float s = over / denom, si = s * wi, sj = s * wj;
-  pi[0] += si * dx;
-  pi[1] += si * dy;
-  pi[2] += si * dz;
-  pj[0] -= sj * dx;
-  pj[1] -= sj * dy;
-  pj[2] -= sj * dz;
 }
 
 // One family's sweep: levels top..1, passes each, interpolation after each.

@@ -7,19 +7,15 @@
 
 namespace sticky::cloth {
 
-namespace {
-
-// The same operations as kernels::limitRangePlanes, on interleaved positions.
-void limitOne(const ClothModel& m, ClothState& st, int c, float grow) {
-  const int i = m.ci[c], j = m.cj[c];
-  float* pi = &st.x[3 * static_cast<size_t>(i)];
-  float* pj = &st.x[3 * static_cast<size_t>(j)];
+void limitPair(float* x, const float* w, int i, int j, float len_max, bool live) {
+  float* pi = x + 3 * static_cast<size_t>(i);
+  float* pj = x + 3 * static_cast<size_t>(j);
   const float dx = pj[0] - pi[0], dy = pj[1] - pi[1], dz = pj[2] - pi[2];
   const float len = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const float wi = st.w[i], wj = st.w[j];
+  const float wi = w[i], wj = w[j];
   const float denom = len * (wi + wj);
-  const float over = len - m.rest[c] * grow;
-  const float s = denom > 1e-20f && st.k_live[c] > 0.0f ? (over > 0.0f ? over : 0.0f) / denom : 0.0f;
+  const float over = len - len_max;
+  const float s = denom > 1e-20f && live ? (over > 0.0f ? over : 0.0f) / denom : 0.0f;
   const float si = s * wi, sj = s * wj;
   pi[0] += si * dx;
   pi[1] += si * dy;
@@ -28,8 +24,6 @@ void limitOne(const ClothModel& m, ClothState& st, int c, float grow) {
   pj[1] -= sj * dy;
   pj[2] -= sj * dz;
 }
-
-}  // namespace
 
 void limitStretch(const ClothModel& model, ClothState& state, ProjectionPlan& plan, float limit, int max_passes,
                   int width) {
@@ -41,7 +35,8 @@ void limitStretch(const ClothModel& model, ClothState& state, ProjectionPlan& pl
                        plan.batch_stretch.size() + 1 == batch.size();
   if (lanes < 8 || !batched) {
     for (int pass = 0; pass < max_passes; ++pass)
-      for (std::int32_t c : plan.stretch) limitOne(model, state, c, grow);
+      for (std::int32_t c : plan.stretch)
+        limitPair(state.x.data(), state.w.data(), model.ci[c], model.cj[c], model.rest[c] * grow, state.k_live[c] > 0.0f);
     return;
   }
   const int n = model.particles(), m = model.constraints(), stride = plan.stride;

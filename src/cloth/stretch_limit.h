@@ -20,4 +20,11 @@ namespace sticky::cloth {
 void limitStretch(const ClothModel& model, ClothState& state, ProjectionPlan& plan, float limit, int max_passes,
                   int width = 0);
 
+// One pair of that limit on interleaved positions x (3 floats a particle) with inverse
+// masses w: if |x_j - x_i| > len_max, both ends move along the line by their weights
+// until it is len_max; a pair that is not live (torn) does not move. The same
+// operations as kernels::limitRangePlanes, lane for lane (the hierarchy's coarse pairs
+// use it too, stretch_hierarchy.h).
+void limitPair(float* x, const float* w, int i, int j, float len_max, bool live = true);
+
 }  // namespace sticky::cloth
