@@ -331,17 +331,26 @@ TEST_CASE("hold-and-jerk at 128x128: the hierarchical strain limit at 1 x 2 hold
   CHECK(hl.end_p90 < 0.045);
 }
 
-TEST_CASE("the hierarchical strain limit is deterministic, at every SIMD width", "[cloth][hierarchy][determinism]") {
+namespace {
+// The 32 x 32 hold-and-jerk state's hash under settings s at every SIMD width this CPU
+// runs, CHECKed equal across them; returns it.
+std::uint64_t hashAtEveryWidth(const StepSettings& settings) {
   std::uint64_t want = 0;
   for (int width : {1, 4, 8, 16}) {
     if (width > widestSupportedWidth()) continue;
-    StepSettings s = tethersAndHierarchicalLimit();
+    StepSettings s = settings;
     s.simd_width = width;
     const HoldAndJerk run(32, s);
     INFO("width " << width);
     if (want == 0) want = stateHash(run.world.state);
     CHECK(stateHash(run.world.state) == want);
   }
+  return want;
+}
+}  // namespace
+
+TEST_CASE("the hierarchical strain limit is deterministic, at every SIMD width", "[cloth][hierarchy][determinism]") {
+  const std::uint64_t want = hashAtEveryWidth(tethersAndHierarchicalLimit());
   const HoldAndJerk again(32, tethersAndHierarchicalLimit());
   CHECK(stateHash(again.world.state) == want);
   // And the coarse levels do something: not the plain limit's state.
@@ -351,16 +360,7 @@ TEST_CASE("the hierarchical strain limit is deterministic, at every SIMD width",
 }
 
 TEST_CASE("anchor tethers and strain limiting are deterministic, at every SIMD width", "[cloth][tethers][determinism]") {
-  std::uint64_t want = 0;
-  for (int width : {1, 4, 8, 16}) {
-    if (width > widestSupportedWidth()) continue;
-    StepSettings s = tethersAndLimit();
-    s.simd_width = width;
-    const HoldAndJerk run(32, s);
-    INFO("width " << width);
-    if (want == 0) want = stateHash(run.world.state);
-    CHECK(stateHash(run.world.state) == want);
-  }
+  const std::uint64_t want = hashAtEveryWidth(tethersAndLimit());
   const HoldAndJerk again(32, tethersAndLimit());
   CHECK(stateHash(again.world.state) == want);
 }
