@@ -97,12 +97,26 @@ struct IkSettings {
   // full reach with no stall (test_ik_avoid). false: no retry, so that freeze comes
   // back (every trial still keeps the roll within its limit).
   bool retry_without_roll = true;
+  // An iteration still refused, after a solve in which level 0 held a pair just inside
+  // its minimum distance (held at its distance: an equality, which also forbids moving
+  // it apart), is solved once more with such pairs joining level 0 only if the step
+  // would take them deeper. With the thumb wedged under the palm near the table, the
+  // holds blocked the lift that would free it, and the hand froze for 18 s with 61% of
+  // its iterations refused (a screwdriver pick-and-place, test_ik_avoid). Only after a
+  // refusal: as the rule for every solve it failed other cases (src/teleop/README.md).
+  // Fingertip pairs on the known world are never released. false: no such retry.
+  bool retry_release_held = true;
 
   // ---- level 0 and 3: contact constraints and avoidance (distances between the IK's
   // simple shapes: capsules, boxes, spheres, planes; see ik_geometry.h)
   bool avoidance = true;          // levels 0 and 3 on (off: the pre-wave solver's tasks)
   double avoid_activation_m = 0.02;  // level 3 acts on pairs closer than this
   double avoid_min_m = 0.0005;    // level 0 keeps a forbidden-capable pair this far apart
+  bool avoid_witnesses = true;    // a link on the known world keeps, besides its closest
+                                  // point, its segment ends or box corners within the
+                                  // activation distance as pairs of their own (false: the
+                                  // closest point only, about which it could turn into the
+                                  // table; ik_geometry.h proxWitnesses)
   double tip_press_m = 0.0;       // level 0 lets a fingertip go this deep into a known
                                   // surface (0: it settles on the surface)
   double avoid_speed_m = 0.002;   // level 3 (a velocity damper): the approach a pair may
@@ -206,7 +220,7 @@ struct IkModel {
 IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world = {});
 
 constexpr int kMaxRows = 3 * kFingers;
-constexpr int kMaxNear = 40;                     // near pairs kept per solve (closest first)
+constexpr int kMaxNear = 64;                     // near pairs kept per solve (closest first)
 using MatJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kVars>;
 using MatA = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kMaxRows>;
 using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxNear, kVars>;
@@ -219,6 +233,9 @@ using RowRef = Eigen::Ref<Eigen::Matrix<double, 1, Eigen::Dynamic>, 0, Eigen::In
 // A pair within the activation distance at the current linearisation point.
 struct NearPair {
   int pair = -1;                                 // index into IkModel::prox_pairs
+  int witness = -1;                              // -1: the pair's closest points; k >= 0:
+                                                 // its k-th core end or box corner
+                                                 // (proxWitnesses)
   double dist = 0;                               // signed distance, m (< 0: overlap)
   double min_dist = 0;                           // level 0 keeps it at least this far
   Eigen::Vector3d pa, pb;                        // closest points on a and b, world
@@ -251,6 +268,9 @@ struct IkData {
                              // gave, and the tips may stay off target
   int roll_dropped = 0;      // iterations taken without the palm-roll level: with it every
                              // trial raised the tip error (ik_solve.cpp, stageSolve)
+  int held_released = 0;     // iterations taken with level 0's holds of pairs just inside
+                             // their minimum released (joining only if the step would
+                             // take them deeper): with the holds every trial failed
   int near_pairs = 0;        // pairs within the activation distance at the last solve
   double lambda_m = 0;       // damping of the last fingertip solve
   // ---- kinematics cache (world frame), per node

@@ -1,6 +1,7 @@
 // The IK's collision world: the §3.4 check on MuJoCo's scratch data, the conservative
 // prefilter that skips it, and the near pairs that feed the avoidance task.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "teleop/ik.h"
@@ -77,6 +78,8 @@ bool ikMayCollide(const IkModel& k, IkData& d, const double* vars, double margin
 }
 
 constexpr double kCullSlack_m = 1e-9;
+// A witness this close to the closest point adds nothing the closest point's row holds.
+constexpr double kWitnessApart_m = 1e-3;
 
 int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
   shapePoses(k, d);
@@ -105,24 +108,40 @@ int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
     }
     const ProxClosest c = proxClosest(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b]);
     if (c.dist >= s.avoid_activation_m) continue;
-    NearPair np;
-    np.pair = p;
-    np.dist = c.dist;
-    np.min_dist = pr.surface ? -s.tip_press_m : s.avoid_min_m;
-    np.pa = c.pa;
-    np.pb = c.pb;
-    np.n = c.n;
-    if (n < kMaxNear) {
-      d.near[static_cast<size_t>(n++)] = np;
-      continue;
-    }
-    if (farthest < 0)
-      farthest = static_cast<int>(std::max_element(d.near.begin(), d.near.end(), [](const NearPair& x, const NearPair& y) {
-                                    return x.dist < y.dist;
-                                  }) - d.near.begin());
-    if (np.dist < d.near[static_cast<size_t>(farthest)].dist) {
-      d.near[static_cast<size_t>(farthest)] = np;
-      farthest = -1;
+    const double min_dist = pr.surface ? -s.tip_press_m : s.avoid_min_m;
+    auto keep = [&](const ProxClosest& w, int witness) {
+      NearPair np;
+      np.pair = p;
+      np.witness = witness;
+      np.dist = w.dist;
+      np.min_dist = min_dist;
+      np.pa = w.pa;
+      np.pb = w.pb;
+      np.n = w.n;
+      if (n < kMaxNear) {
+        d.near[static_cast<size_t>(n++)] = np;
+        return;
+      }
+      if (farthest < 0)
+        farthest = static_cast<int>(std::max_element(d.near.begin(), d.near.end(), [](const NearPair& x, const NearPair& y) {
+                                      return x.dist < y.dist;
+                                    }) - d.near.begin());
+      if (np.dist < d.near[static_cast<size_t>(farthest)].dist) {
+        d.near[static_cast<size_t>(farthest)] = np;
+        farthest = -1;
+      }
+    };
+    keep(c, -1);
+    // A link resting on the known world (a segment or box on a box or plane) also keeps
+    // its other ends or corners within the activation distance, so that it cannot turn
+    // about its closest point into the surface (ik_geometry.h, proxWitnesses).
+    if (!pr.surface && s.avoid_witnesses) {
+      std::array<ProxClosest, kMaxWitnesses> wit;
+      const int nw = proxWitnesses(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b], wit);
+      for (int w = 0; w < nw; ++w) {
+        const ProxClosest& x = wit[static_cast<size_t>(w)];
+        if (x.dist < s.avoid_activation_m && (x.pa - c.pa).squaredNorm() > kWitnessApart_m * kWitnessApart_m) keep(x, w);
+      }
     }
   }
   d.near_pairs = n;

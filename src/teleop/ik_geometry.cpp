@@ -269,6 +269,37 @@ double proxFaceBound(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, const Pr
   return lb;
 }
 
+int proxWitnesses(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, const ProxGeom& B, const Vec3& pb,
+                  const Mat3& Rb, std::array<ProxClosest, kMaxWitnesses>& out) {
+  if ((A.kind != ProxGeom::kSegment && A.kind != ProxGeom::kBox) ||
+      (B.kind != ProxGeom::kBox && B.kind != ProxGeom::kPlane))
+    return 0;
+  std::array<Vec3, 8> pts;
+  int np = 0;
+  if (A.kind == ProxGeom::kSegment) {
+    coreEnds(A, pa, Ra, pts[0], pts[1]);
+    np = 2;
+  } else {
+    pts = boxCorners(A, pa, Ra);
+    np = 8;
+  }
+  const Vec3 n_plane = Rb.col(2);
+  for (int i = 0; i < np; ++i) {
+    const Vec3& c = pts[static_cast<size_t>(i)];
+    ProxClosest& r = out[static_cast<size_t>(i)];
+    if (B.kind == ProxGeom::kPlane) {
+      const double h = n_plane.dot(c - pb);
+      r.n = n_plane;
+      r.pb = c - h * n_plane;
+      r.dist = h - A.radius;
+    } else {
+      r.dist = pointBoxClosest(c, B, pb, Rb, r.pb, r.n) - A.radius;
+    }
+    r.pa = c - A.radius * r.n;
+  }
+  return np;
+}
+
 ProxClosest proxClosest(const ProxGeom& A, const Vec3& pa, const Mat3& Ra, const ProxGeom& B, const Vec3& pb,
                         const Mat3& Rb) {
   if (B.kind == ProxGeom::kPlane) return planeClosest(A, pa, Ra, pb, Rb.col(2));

@@ -9,6 +9,8 @@
 //    hand meets: a palm or phalanx corner over the table, a phalanx on the palm.
 #pragma once
 
+#include <array>
+
 #include <Eigen/Dense>
 
 #include "teleop/ik.h"
@@ -33,6 +35,16 @@ double proxLowerBound(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen:
 // A few dot products, no search.
 double proxFaceBound(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
                      const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb);
+
+// The points of A that can rest on B besides the closest: a segment's two core ends or a
+// box's eight corners, each with its closest point on B, its normal and distance (A a
+// segment or box, B a box or plane; else none). One witness lets A turn about it: a
+// forearm lying 0.45-1.0 mm above the table, held at its lower end by level 0, swung its
+// other end 3.3 mm into the table in one step (ik_collision.cpp keeps those within the
+// activation distance as near pairs of their own). Returns how many were written.
+constexpr int kMaxWitnesses = 8;
+int proxWitnesses(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra, const ProxGeom& B,
+                  const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb, std::array<ProxClosest, kMaxWitnesses>& out);
 
 // Closest points of A and B (A is never a plane).
 ProxClosest proxClosest(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,

@@ -134,6 +134,9 @@ void buildRows(const IkModel& k, IkData& d, const IkSettings& s, const StepState
 }
 
 constexpr double kPushTol_m = 2.5e-4;
+// A pair inside its minimum that the step would take deeper by more than this joins
+// level 0 (SolveMode::release_held); rows are exact to ~1e-16, so this is rounding room.
+constexpr double kDeeper_m = 1e-9;
 
 // Level 3 is a velocity damper (Faverjon & Tournassoud 1987): a pair in the activation
 // band may approach at most this much per control step, avoid_speed_m at the band's
@@ -146,14 +149,24 @@ double allowedApproach(const IkSettings& s, double dist, double min_dist) {
   return s.avoid_speed_m * u;
 }
 
+// How one linearised solve treats its levels (stageSolve tries them in turn).
+struct SolveMode {
+  bool with_roll = true;     // level 2, the palm roll, on
+  bool release_held = false; // a pair just inside its minimum (within kPushTol_m) joins
+                             // level 0 only if the step would take it deeper, not
+                             // from the start: held there, it is an equality that also
+                             // forbids moving it apart
+};
+
 // ---- stage 2, one linearised solve at st.q (ikForward done): d.dq over all variables.
 // Rounds: solve the levels over the free variables; a variable that would cross a limit
 // is clamped there and leaves the solve; a near pair the step would bring below its
-// minimum distance joins level 0; repeat until neither happens. *pushed: a pair was
-// below its minimum before the step, so the step must push it out even at the cost of
-// the tip error.
+// minimum distance (or, one inside it, deeper) joins level 0; repeat until neither
+// happens. *pushed: a pair was deeper than kPushTol_m inside its minimum before the
+// step, so the step must push it out even at the cost of the tip error. *roll_held,
+// *shallow_held: level 0 held the roll at its limit, a pair just inside its minimum.
 void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, double roll_s, bool tips_met,
-               bool with_roll, bool* pushed, bool* roll_held) {
+               SolveMode mode, bool* pushed, bool* roll_held, bool* shallow_held) {
   const Eigen::Index m = 3 * st.nact;
   std::array<bool, kVars> lock = d.fixed;
   for (size_t i = 0; i < kVars; ++i) {
@@ -173,7 +186,8 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
   double roll_to = std::copysign(roll_lim_s, roll_s);  // the limit it is held at
   for (int i = 0; i < nn; ++i) {
     const NearPair& np = d.near[static_cast<size_t>(i)];
-    if (np.dist < np.min_dist) hard[static_cast<size_t>(i)] = true;
+    const bool released = mode.release_held && !k.prox_pairs[static_cast<size_t>(np.pair)].surface;
+    if (np.dist < (released ? np.min_dist - kPushTol_m : np.min_dist)) hard[static_cast<size_t>(i)] = true;
     // Deeper than half a millimetre inside its minimum: the step must push it out even
     // if the tips lose (shallower, it is only held, and the tips' monotone rule stays:
     // else the push and the tips alternate, a chatter at the edge of reach).
@@ -243,8 +257,8 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     // Level 2: palm roll (eq. 3.5) in the damped nullspace of the tips, as eq. 3.5 reads
     // with the damped J+ (near a singularity the roll takes what the tips gave up: the
     // palm stays level at full stretch); the tiny damping only guards a vanishing row.
-    // Without it (with_roll false) only level 0 keeps the roll within its limit.
-    if (with_roll) {
+    // Without it (mode.with_roll false) only level 0 keeps the roll within its limit.
+    if (mode.with_roll) {
       Eigen::Matrix<double, 1, 1> x2;
       x2(0) = x2dot - d.J2.dot(d.dq);
       before = d.dq_free;
@@ -266,7 +280,7 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
       int ns = 0;
       for (int i = 0; i < nn; ++i) {
         const NearPair& np = d.near[static_cast<size_t>(i)];
-        if (hard[static_cast<size_t>(i)] || k.prox_pairs[static_cast<size_t>(np.pair)].surface) continue;
+        if (hard[static_cast<size_t>(i)] || k.prox_pairs[static_cast<size_t>(np.pair)].surface || np.witness >= 0) continue;
         const double rate = scale * (d.Anear.row(i).dot(d.dq) + d.Afree.row(i).dot(d.dq_free));
         if (rate < -allowedApproach(s, np.dist, np.min_dist)) damp[static_cast<size_t>(i)] = true, ++ns;
       }
@@ -316,7 +330,8 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
       }
     }
     // Pairs the step of levels 0-3, as it will be executed (scaled into the velocity
-    // bounds), would bring below their minimum distance join level 0.
+    // bounds), would bring below their minimum distance (or, already inside it, deeper)
+    // join level 0.
     VecV total = d.dq;  // clamped moves plus the free variables' step of levels 0-3
     for (int c = 0; c < nf; ++c) total(d.free_vars[static_cast<size_t>(c)]) += dq_tasks(c);
     double scale = 1.0;
@@ -328,7 +343,8 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
       if (hard[static_cast<size_t>(i)]) continue;
       const NearPair& np = d.near[static_cast<size_t>(i)];
       const double moved = d.Anear.row(i).dot(d.dq) + d.Afree.row(i).dot(dq_tasks);
-      if (np.dist + scale * moved < np.min_dist) hard[static_cast<size_t>(i)] = again = true;
+      const double floor = mode.release_held && np.dist < np.min_dist ? np.dist - kDeeper_m : np.min_dist;
+      if (np.dist + scale * moved < floor) hard[static_cast<size_t>(i)] = again = true;
     }
     const double roll_next = roll_s + scale * (d.J2.dot(d.dq) + d.J2free.dot(dq_tasks));
     if (!roll_hard && std::abs(roll_next) > roll_lim_s) {
@@ -342,6 +358,13 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     // A clamped variable's move stays in d.dq; the free ones are solved again.
   }
   *roll_held = roll_hard;
+  *shallow_held = false;
+  for (int i = 0; i < nn; ++i) {
+    const NearPair& np = d.near[static_cast<size_t>(i)];
+    if (hard[static_cast<size_t>(i)] && !k.prox_pairs[static_cast<size_t>(np.pair)].surface && np.dist < np.min_dist &&
+        np.dist >= np.min_dist - kPushTol_m)
+      *shallow_held = true;
+  }
 }
 
 // Largest uniform scale in [0, 1] that keeps every variable within its velocity bound
@@ -403,13 +426,19 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
     if (worst < s.tol_m && std::abs(roll_s) < s.roll_tol_rad) break;
     d.iterations_used = it + 1;
     bool accepted = false, bounded = true, refused = false;
-    bool roll_held = false;
+    bool roll_held = false, shallow_held = false;
     const int clamped0 = d.clamped;
-    for (const bool with_roll : {true, false}) {
-      if (!with_roll && !(s.retry_without_roll && roll_held)) break;
+    // The solve, then its retries: without the palm-roll level, then with the shallow
+    // holds released (each only after a refusal whose solve had the cause it removes).
+    constexpr SolveMode kModes[] = {{true, false}, {false, false}, {true, true}};
+    for (const SolveMode& mode : kModes) {
+      if (!mode.with_roll && !(s.retry_without_roll && roll_held)) continue;
+      if (mode.release_held && !(s.retry_release_held && shallow_held)) continue;
       d.clamped = clamped0;  // a retry's clamps replace the refused solve's
-      bool pushed = false;
-      solveOnce(k, d, s, st, roll_s, worst < s.tol_m, with_roll, &pushed, &roll_held);
+      bool pushed = false, roll_now = false, shallow_now = false;
+      solveOnce(k, d, s, st, roll_s, worst < s.tol_m, mode, &pushed, &roll_now, &shallow_now);
+      roll_held = roll_held || roll_now;
+      shallow_held = shallow_held || shallow_now;
       d.constrained = d.constrained || pushed;
       const double scale = boundScale(d, st);
       if (scale <= 0) {
@@ -420,7 +449,8 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
       // level-0 hold is damped and predicts the roll linearly (see above).
       accepted = tryStep(scale, pushed, std::max(std::abs(roll_s), roll_lim_s));
       if (accepted) {
-        if (!with_roll) ++d.roll_dropped;
+        if (!mode.with_roll) ++d.roll_dropped;
+        if (mode.release_held) ++d.held_released;
         break;
       }
       refused = true;
@@ -513,6 +543,7 @@ void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const Fingers& h
   d.iterations_used = 0;
   d.refused = 0;
   d.roll_dropped = 0;
+  d.held_released = 0;
   StepState st;
   for (size_t f = 0; f < kFingers; ++f) {
     st.act[f] = d.active[f] && finite3(d.target[f]) && !hold[f];

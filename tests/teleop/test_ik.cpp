@@ -552,8 +552,8 @@ TEST_CASE("near-pair distance rows agree with finite differences of the distance
       ikForward(*c.ik, d, q1.data());
       ikNearPairs(*c.ik, d, s);
       for (int j = 0; j < d.near_pairs; ++j)
-        if (d.near[static_cast<size_t>(j)].pair == np.pair) {
-          INFO("trial " << trial << " pair " << np.pair << " dist " << np.dist);
+        if (d.near[static_cast<size_t>(j)].pair == np.pair && d.near[static_cast<size_t>(j)].witness == np.witness) {
+          INFO("trial " << trial << " pair " << np.pair << " witness " << np.witness << " dist " << np.dist);
           CHECK(d.near[static_cast<size_t>(j)].dist - np.dist == Approx(pred).margin(1e-8));
           ++checked;
         }
@@ -599,7 +599,7 @@ TEST_CASE("near pairs: the cheap culls never drop a pair the full search finds",
       ++near_total;
       bool listed = false;
       for (int i = 0; i < n; ++i)
-        if (d.near[static_cast<size_t>(i)].pair == static_cast<int>(p)) {
+        if (d.near[static_cast<size_t>(i)].pair == static_cast<int>(p) && d.near[static_cast<size_t>(i)].witness < 0) {
           listed = true;
           CHECK(d.near[static_cast<size_t>(i)].dist == full.dist);
         }

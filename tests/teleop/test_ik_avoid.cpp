@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "mujoco_fixture.h"
 
@@ -40,6 +41,16 @@ Vars randomVars(std::mt19937& rng, const IkModel& k, double spread_arm, double s
     q[i] = std::min(k.hi[i] - 0.02, std::max(k.lo[i] + 0.02, q[i] + s * u(rng)));
   }
   return q;
+}
+
+// A pinch recorded from a scenario: the IK's pose, and the thumb and index targets
+// (the only active fingers).
+void startPinch(IkData& d, const Vars& q, const Eigen::Vector3d& thumb, const Eigen::Vector3d& index) {
+  d.q = q;
+  d.active.fill(false);
+  d.active[0] = d.active[1] = true;
+  d.target[0] = thumb;
+  d.target[1] = index;
 }
 
 double maxAbsDiff(const Vars& a, const Vars& b, size_t from, size_t to) {
@@ -266,12 +277,12 @@ TEST_CASE("a pinch held at full reach with the palm roll at its limit keeps foll
   IkData& d = *c.ikd;
   const bool retry = GENERATE(true, false);
   INFO("retry_without_roll " << retry);
-  d.q = {0.7876, 0.5491, -0.5157, -1.2054, -0.8174, -0.2596, 0.0992, 0.1745, -0.6981,
-         0.7772, 0.0000, 0.2094, 0.3851, 1.5708, -0.3491, -0.2618, 1.5708, 0.0000,
-         0.4500, 0.2000, 0.0000, 0.4500, 0.2000, 0.0000, 0.0000, 0.4500, 0.2000};
-  d.active.fill(false);
-  d.active[0] = d.active[1] = true;
   const Eigen::Vector3d thumb0(0.94416, -0.32740, 0.788), index0(0.97418, -0.31968, 0.788);
+  startPinch(d,
+             {0.7876, 0.5491, -0.5157, -1.2054, -0.8174, -0.2596, 0.0992, 0.1745, -0.6981,
+              0.7772, 0.0000, 0.2094, 0.3851, 1.5708, -0.3491, -0.2618, 1.5708, 0.0000,
+              0.4500, 0.2000, 0.0000, 0.4500, 0.2000, 0.0000, 0.0000, 0.4500, 0.2000},
+             thumb0, index0);
   IkSettings s;
   s.retry_without_roll = retry;
   const Vars q0 = d.q;
@@ -308,6 +319,125 @@ TEST_CASE("a pinch held at full reach with the palm roll at its limit keeps foll
     // follow; the refused iterations are what report it.
     CHECK(worst_late > 0.1);
     CHECK(refused_steps > 90);
+  }
+}
+
+TEST_CASE("a thumb wedged under the palm at the table lifts free when level 0's holds are released",
+          "[ik][avoid]") {
+  // The IK's own pose and the thumb and index targets 22 s into a watching operator's
+  // screwdriver pick-and-place (seed 14), as the lift after the grasp began: the thumb
+  // tip under the palm (0.36 mm from it and 0.42 mm from the index knuckle), the thumb
+  // hub and middle phalanx 0.27-0.42 mm above the table, the little fingertip 0.2 mm
+  // into it; all just inside their minimum distance (0.5 mm; 0 for a tip on the table).
+  // The targets sit 5 cm above the tips. Level 0 holds each such pair at its distance,
+  // an equality that also forbids the lift that would free it, so every trial fails;
+  // without the retry the hand never moves again, with no stall.
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  const bool retry = GENERATE(true, false);
+  INFO("retry_release_held " << retry);
+  startPinch(d,
+             {0.598753, 1.919900, -0.330122, -0.199228, -0.396618, 1.131019, 0.620226, -0.523599, -0.698132,
+              0.745981, 0.886809, -0.209440, 0.290555, 1.562644, 0.349066, -0.261799, 1.570800, 0.0,
+              0.45, 0.2, 0.0, 0.45, 0.2, 0.0, 0.0, 0.45, 0.2},
+             Eigen::Vector3d(0.980617, -0.271332, 0.727), Eigen::Vector3d(0.985415, -0.289717, 0.727));
+  IkSettings s;
+  s.retry_release_held = retry;
+  const Vars q0 = d.q;
+  ikForward(*c.ik, d, d.q.data());
+  const double e0 = std::max((d.target[0] - d.tip[0]).norm(), (d.target[1] - d.tip[1]).norm());
+  REQUIRE(e0 > 0.04);
+  int released = 0, refused_steps = 0;
+  double closest_inside = 0;  // deepest any pair goes inside its minimum after a step, m
+  for (int step = 0; step < 50; ++step) {  // 1 s at 50 Hz
+    ikStep(*c.ik, d, s);
+    REQUIRE(std::isfinite(d.error_m));
+    CHECK_FALSE(d.stalled);
+    released += d.held_released;
+    refused_steps += d.refused > 0 ? 1 : 0;
+    CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
+    ikForward(*c.ik, d, d.q.data());
+    const int nn = ikNearPairs(*c.ik, d, s);
+    for (int i = 0; i < nn; ++i)
+      closest_inside = std::min(closest_inside, d.near[static_cast<size_t>(i)].dist - d.near[static_cast<size_t>(i)].min_dist);
+  }
+  INFO("error " << e0 << " m at the start, " << d.error_m << " m after 1 s; " << released
+                << " iterations with the holds released; " << refused_steps << " of 50 steps ended refused; "
+                << "deepest inside a minimum " << closest_inside << " m");
+  if (retry) {
+    CHECK(d.error_m < 1e-4);
+    CHECK(released > 0);  // the retry is what freed it
+    CHECK(refused_steps <= 2);
+    // Released, a pair inside its minimum joins level 0 as soon as the step would take
+    // it deeper: none goes deeper than the start's 0.23 mm.
+    CHECK(closest_inside > -2.5e-4);
+  } else {
+    CHECK(d.error_m > 0.04);
+    CHECK(refused_steps == 50);
+    CHECK(maxAbsDiff(d.q, q0, 0, kVars) < 1e-12);  // frozen
+  }
+}
+
+TEST_CASE("a forearm lying along the table top does not turn about its closest point into it", "[ik][avoid]") {
+  // The IK's pose and the thumb and index targets 17.6 s into a watching operator's
+  // screwdriver pick-and-place (seed 14, with the retry above): the forearm's capsule
+  // lies along the table top, its core's ends 0.45 and 1.0 mm above it (its minimum
+  // distance is 0.5 mm). With the closest point alone, level 0 holds the lower end and
+  // the step turns the forearm about it: the other end goes 2.3 mm into the table, the
+  // §3.4 check refuses the step, and the hand stalled for 12.9 s. With both ends as
+  // pairs of their own (IkSettings::avoid_witnesses) neither end goes in.
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  const bool witnesses = GENERATE(true, false);
+  INFO("avoid_witnesses " << witnesses);
+  startPinch(d,
+             {0.827609, 1.705646, -0.066084, -0.484829, -0.736396, 1.388976, 0.626493, -0.339209, -0.383238,
+              0.009920, 1.075941, -0.006742, 0.189480, 0.733646, 0.156934, 1.352087, 0.411160, 0.0,
+              0.45, 0.2, 0.0, 0.45, 0.2, 0.0, 0.0, 0.45, 0.2},
+             Eigen::Vector3d(0.968163, -0.274182, 0.671), Eigen::Vector3d(0.975505, -0.291706, 0.671));
+  IkSettings s;
+  s.avoid_witnesses = witnesses;
+  const int forearm = mj_name2id(c.m.get(), mjOBJ_GEOM, "rh_forearm");
+  const int table_top = mj_name2id(c.m.get(), mjOBJ_GEOM, "table_top");
+  const int table = mj_name2id(c.m.get(), mjOBJ_SITE, "table_center");
+  const double top_z = c.d->site_xpos[3 * table + 2];
+  const ProxGeom* g = nullptr;
+  for (const ProxGeom& x : c.ik->prox)
+    if (x.geom == forearm) g = &x;
+  REQUIRE(g != nullptr);
+  REQUIRE(g->kind == ProxGeom::kSegment);
+  // Heights of the forearm capsule's two core ends above the table top, less its radius.
+  auto ends = [&]() {
+    ikForward(*c.ik, d, d.q.data());
+    const size_t n = static_cast<size_t>(g->node);
+    const Eigen::Vector3d mid = d.p[n] + d.R[n] * g->pos_local;
+    const Eigen::Vector3d axis = (d.R[n] * g->rot_local).col(2);
+    const double h0 = mid.z() - g->half_len * axis.z() - g->radius - top_z;
+    const double h1 = mid.z() + g->half_len * axis.z() - g->radius - top_z;
+    return std::make_pair(std::min(h0, h1), std::max(h0, h1));
+  };
+  const auto start = ends();
+  REQUIRE(start.first > 4e-4);
+  REQUIRE(start.second < 1.1e-3);
+  const double e0 = std::max((d.target[0] - d.tip[0]).norm(), (d.target[1] - d.tip[1]).norm());
+  int stalled = 0;
+  double lowest = start.first;
+  for (int step = 0; step < 25; ++step) {  // 0.5 s
+    ikStep(*c.ik, d, s);
+    stalled += d.stalled ? 1 : 0;
+    lowest = std::min(lowest, ends().first);
+  }
+  INFO("ends " << start.first << " and " << start.second << " m above the top at the start; lowest end "
+               << lowest << " m; " << stalled << " of 25 steps stalled; error " << e0 << " -> " << d.error_m << " m");
+  if (witnesses) {
+    CHECK(stalled == 0);
+    CHECK(lowest > 2.5e-4);  // held within level 0's tolerance of its 0.5 mm minimum
+    CHECK(d.error_m < 0.5 * e0);
+    CHECK(deepestInto(c, *c.ik, d.q, table_top) == 0.0);
+  } else {
+    // Refused from the first step: the thesis's rule, and the hand never moves.
+    CHECK(stalled == 25);
+    CHECK(d.error_m == Approx(e0).margin(1e-9));
   }
 }
 
