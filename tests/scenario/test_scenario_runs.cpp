@@ -137,6 +137,44 @@ TEST_CASE("runs: teleop trace tips are MuJoCo's sites for the trace's qpos in th
   std::remove(o.save_scene_path.c_str());
 }
 
+TEST_CASE("runs: teleop trace lines mark the refused IK steps that refused_fraction counts", "[scenario][teleop]") {
+  // fold_towel seed 0 has refused steps (its fingertips press toward targets under the
+  // table top). Each trace line with ik_refused is one of them; the results' fraction and
+  // longest run are those of the marked lines.
+  ScenarioDef def = loadScenario(kDir + "teleop/fold_towel.yaml", 0);
+  Criterion longest_refused;
+  longest_refused.measure = "longest_refused_s";
+  longest_refused.max = 1e9;
+  longest_refused.name = "longest_refused_s";
+  def.criteria.push_back(longest_refused);
+  RunOptions o;
+  o.trace_path = "test_refused_trace.jsonl";
+  const RunResult r = runScenario(def, o);
+  std::ifstream in(o.trace_path);
+  std::string line;
+  REQUIRE(std::getline(in, line));  // the header
+  int lines = 0, marked = 0, run = 0, longest = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    ++lines;
+    if (j.contains("ik_refused")) {
+      CHECK(j["ik_refused"].get<int>() >= 1);
+      ++marked;
+      longest = std::max(longest, ++run);
+    } else {
+      run = 0;
+    }
+  }
+  std::remove(o.trace_path.c_str());
+  REQUIRE(r.refused_fraction.has_value());
+  REQUIRE(marked > 0);
+  CHECK(*r.refused_fraction == Approx(static_cast<double>(marked) / lines));
+  const auto c = std::find_if(r.criteria.begin(), r.criteria.end(),
+                              [](const CriterionResult& x) { return x.name == "longest_refused_s"; });
+  REQUIRE(c != r.criteria.end());
+  CHECK(c->value == Approx(longest * 0.02));
+}
+
 TEST_CASE("runs: a cloth scenario's saved scene is its backdrop, with the camera, and says so", "[scenario][cloth]") {
   const ScenarioDef def = loadScenario(kDir + "cloth/drape.yaml");
   RunOptions o;
