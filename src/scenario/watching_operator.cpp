@@ -73,9 +73,9 @@ void WatchingOperator::enter(Phase p, double t) {
   phase_t0_ = t;
 }
 
-bool WatchingOperator::retry(double t) {
+bool WatchingOperator::retry(double t, int& count) {
   ++corrections_;
-  if (++phase_retries_ > task_.retries) {
+  if (++count > task_.retries) {
     gave_up_ = true;
     liftAll();
     tilt_raw_ = 0;
@@ -505,7 +505,7 @@ void WatchingOperator::onCheck(const Look& l) {
     enter(Phase::Done, l.t);
     return;
   }
-  if (!retry(l.t)) return;
+  if (!retry(l.t, restarts_)) return;
   // Start again from above: a region near the table would bring the fingers down
   // sideways into the object.
   if (l.region.center[2] < task_.table_z_m + task_.clear_z_m) {

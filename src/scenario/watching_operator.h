@@ -87,7 +87,10 @@ class WatchingOperator {
   void reregister(double t, double wait_s, std::vector<OperatorEvent>& out);
   void enter(Phase p, double t);
   void beginCarry(double t, const SeenPose& o, const Observation& seen);  // notes the grip, then carries
-  bool retry(double t);  // counts a correction; false (and Done) when none is left
+  // Counts a correction against `count` (a phase's, by default); false (and Done) when
+  // none is left.
+  bool retry(double t, int& count);
+  bool retry(double t) { return retry(t, phase_retries_); }
   // Slide: contact points turned to push along d (unit, world xy).
   std::map<std::string, std::array<double, 2>> slidePoints(const SeenPose& o, std::array<double, 2> d,
                                                            double along) const;
@@ -106,7 +109,10 @@ class WatchingOperator {
   long sample_ = 0;
   Phase phase_ = Phase::Wait;
   double phase_t0_ = 0;
-  int phase_retries_ = 0;
+  int phase_retries_ = 0;   // this phase's corrections (reset as the next phase begins)
+  int restarts_ = 0;        // the check's corrections: attempts begun again after letting
+                            // go away from the goal (never reset: each attempt passes
+                            // through the phases that reset phase_retries_)
   int corrections_ = 0, reregistrations_ = 0;
   bool gave_up_ = false;
   std::map<std::string, Finger> fingers_;

@@ -594,3 +594,23 @@ TEST_CASE("watching operator: the towel is an object it sees, at its centroid an
   CHECK(q[3] == Approx(30 * M_PI / 180).margin(1e-5));
   CHECK(std::isnan(clothPose(w, 1)[0]));  // no such cloth
 }
+
+TEST_CASE("watching operator: attempts begun again after a check away from the goal are bounded too",
+          "[scenario]") {
+  // The check after letting go starts the task again from above when the object lies
+  // farther than done_m from the goal. Each new attempt passes through the phases that
+  // reset a phase's count of corrections, so the check keeps its own: with done_m
+  // beyond reach (0.01 mm) the operator gives up after `retries` new attempts, long
+  // before the time limit.
+  ScenarioDef def = loadScenario(std::string(STICKY_SOURCE_DIR) + "/scenarios/teleop/slide_pill_bottle_watched.yaml", 0);
+  REQUIRE(def.task.has_value());
+  def.task->done_m = 1e-5;
+  def.task->retries = 2;
+  def.time_limit_s = 120;
+  const RunResult r = runScenario(def, RunOptions{});
+  INFO("corrections " << r.operator_stats.at("corrections") << ", done at " << r.operator_stats.at("done_s")
+                      << " s, sim " << r.sim_time_s << " s");
+  CHECK(r.operator_stats.at("gave_up") == 1.0);
+  CHECK(r.operator_stats.at("corrections") >= 3);  // two attempts begun again, the third refused
+  CHECK(r.sim_time_s < 100);
+}
