@@ -380,6 +380,39 @@ double boundScale(const IkData& d, const StepState& st) {
   return scale;
 }
 
+// The near pairs where an iteration starts, by (pair, witness): what a trial step is
+// checked against (nearDeepened).
+struct StartPairs {
+  int n = 0;
+  std::array<int, kMaxNear> pair{}, witness{};
+  std::array<double, kMaxNear> dist{};
+};
+
+// Whether the trial step to qc takes some near pair more than kPushTol_m below its
+// minimum and more than kPushTol_m deeper than at the iteration's start (by the IK's
+// own distances; computes the whole tree at qc). The retry with level 0's holds
+// released needs it: its pairs join level 0 one solve round after another, while the
+// variables clamped in the rounds before keep their moves, and its landings (a pair
+// brought to its minimum) and holds on one chain can conflict; level 0 then meets them
+// halfway. On a watched screwdriver pick-and-place (seed 21) its accepted steps drove
+// the thumb's middle phalanx 2.6 mm into the palm and its tip 3.8 mm into the ring
+// finger, which the §3.4 check refused: 3.4 s stalled, where the plain refusal had
+// kept the hand still but clear.
+bool nearDeepened(const IkModel& k, IkData& d, const IkSettings& s, const Vars& qc, const StartPairs& start) {
+  ikForward(k, d, qc.data());
+  const int n = ikNearPairs(k, d, s);
+  for (int i = 0; i < n; ++i) {
+    const NearPair& np = d.near[static_cast<size_t>(i)];
+    if (np.dist >= np.min_dist - kPushTol_m) continue;
+    double d0 = s.avoid_activation_m;  // not near at the start: it came from further
+    for (int j = 0; j < start.n; ++j)
+      if (start.pair[static_cast<size_t>(j)] == np.pair && start.witness[static_cast<size_t>(j)] == np.witness)
+        d0 = start.dist[static_cast<size_t>(j)];
+    if (np.dist < d0 - kPushTol_m) return true;
+  }
+  return false;
+}
+
 // ---- stage 2: the linearised solves. Each step is scaled into the velocity bounds and
 // halved until it does not raise the tip error, unless it pushes a pair that is already
 // too close apart (its targets then lie in the known world, or beyond a link). A step
@@ -404,9 +437,10 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
   Vars qc{};
   double Ec = E, worst_c = worst;
   // Halves the step in d.dq (scaled into the bounds by `scale`) until it does not raise
-  // the tip error and keeps |sin(palm roll)| within roll_cap; true with qc, Ec and
-  // worst_c set to the accepted trial.
-  auto tryStep = [&](double scale, bool pushed, double roll_cap) {
+  // the tip error, keeps |sin(palm roll)| within roll_cap and (with start, the near
+  // pairs at st.q) takes no pair deeper (nearDeepened); true with qc, Ec and worst_c set
+  // to the accepted trial.
+  auto tryStep = [&](double scale, bool pushed, double roll_cap, const StartPairs* start) {
     for (int h = 0; h <= s.max_halvings; ++h) {
       for (size_t i = 0; i < kVars; ++i) {
         qc[i] = st.q[i] + scale * d.dq(static_cast<Eigen::Index>(i));
@@ -415,7 +449,7 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
       ikForwardChains(k, d, qc.data(), st.act_bits);
       Ec = tipErrorSq(d, st.act, &worst_c);
       const bool roll_ok = std::abs(d.R[static_cast<size_t>(k.palm_node)](2, 0)) <= roll_cap;
-      if (roll_ok && (Ec <= E || st.nact == 0 || pushed)) return true;
+      if (roll_ok && (Ec <= E || st.nact == 0 || pushed) && !(start && nearDeepened(k, d, s, qc, *start))) return true;
       scale *= 0.5;
     }
     return false;
@@ -437,6 +471,18 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
       d.clamped = clamped0;  // a retry's clamps replace the refused solve's
       bool pushed = false, roll_now = false, shallow_now = false;
       solveOnce(k, d, s, st, roll_s, worst < s.tol_m, mode, &pushed, &roll_now, &shallow_now);
+      // The released retry's trials are checked against the near pairs at st.q
+      // (buildRows left them in d.near).
+      StartPairs start;
+      if (mode.release_held) {
+        start.n = d.near_pairs;
+        for (int i = 0; i < start.n; ++i) {
+          const NearPair& np = d.near[static_cast<size_t>(i)];
+          start.pair[static_cast<size_t>(i)] = np.pair;
+          start.witness[static_cast<size_t>(i)] = np.witness;
+          start.dist[static_cast<size_t>(i)] = np.dist;
+        }
+      }
       roll_held = roll_held || roll_now;
       shallow_held = shallow_held || shallow_now;
       d.constrained = d.constrained || pushed;
@@ -447,7 +493,7 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
       }
       // No trial may take the roll past its limit, nor further past it: solveOnce's
       // level-0 hold is damped and predicts the roll linearly (see above).
-      accepted = tryStep(scale, pushed, std::max(std::abs(roll_s), roll_lim_s));
+      accepted = tryStep(scale, pushed, std::max(std::abs(roll_s), roll_lim_s), mode.release_held ? &start : nullptr);
       if (accepted) {
         if (!mode.with_roll) ++d.roll_dropped;
         if (mode.release_held) ++d.held_released;

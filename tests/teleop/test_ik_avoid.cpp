@@ -441,6 +441,37 @@ TEST_CASE("a forearm lying along the table top does not turn about its closest p
   }
 }
 
+TEST_CASE("the retry with the holds released never takes the thumb into the palm", "[ik][avoid]") {
+  // The IK's pose and targets 19.9 s into a watching operator's screwdriver
+  // pick-and-place (seed 21), as the hand withdrew: the thumb's middle phalanx 0.5 mm
+  // from the palm, its tip 0.5 mm from the middle and ring fingers' proximal phalanges,
+  // the targets 5 cm away. Every plain solve is refused. The retry's unchecked steps
+  // drove the thumb 2.6 mm into the palm and 3.8 mm into the ring finger, so the §3.4
+  // check refused the step: a stall (3.4 s in that run). Checked against the IK's own
+  // distances (ik_solve.cpp nearDeepened), the hand stays clear and does not stall.
+  // (It stays still too: no step from here lowers the tip error; the note says so.)
+  Context c = makeContext();
+  IkData& d = *c.ikd;
+  startPinch(d,
+             {1.100591, 0.009634, -0.218394, -1.626124, -1.213805, 0.418649, 1.386715, -0.230227, -0.496525,
+              0.983563, 1.022040, 0.209440, 0.698132, -0.223836, -0.219212, 0.597766, 0.0, 0.0,
+              0.45, 0.2, 0.0, 0.45, 0.2, 0.0, 0.0, 0.45, 0.2},
+             Eigen::Vector3d(0.765782, -0.679255, 0.71), Eigen::Vector3d(0.853175, -0.654553, 0.71));
+  const IkSettings s;
+  ikForward(*c.ik, d, d.q.data());
+  const double e0 = std::max((d.target[0] - d.tip[0]).norm(), (d.target[1] - d.tip[1]).norm());
+  REQUIRE(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
+  int stalled = 0;
+  for (int step = 0; step < 50; ++step) {
+    ikStep(*c.ik, d, s);
+    stalled += d.stalled ? 1 : 0;
+    CHECK(ikForbiddenContacts(*c.ik, d, d.q.data(), d.cand_contacts) == 0);
+  }
+  INFO("error " << e0 << " -> " << d.error_m << " m; " << stalled << " of 50 steps stalled");
+  CHECK(stalled == 0);
+  CHECK(d.error_m <= e0 + 1e-9);
+}
+
 TEST_CASE("a reachable target is met with no refused iteration", "[ik][avoid]") {
   Context c = makeContext();
   IkData& d = *c.ikd;
