@@ -192,7 +192,9 @@ operator:
 success:
   - {measure: finite, min: 1}
 )";
-  const ScenarioDef d = loadScenario(writeTemp(text));
+  const std::string path = writeTemp(text);
+  const ScenarioDef d = loadScenario(path);
+  std::remove(path.c_str());
   REQUIRE(d.steps.size() == 3);
   const Step& down = d.steps[0];
   const Step& close = d.steps[1];
@@ -219,5 +221,4 @@ success:
   CHECK(on.points.at("a")[0] == Approx(0.05));
   CHECK(on.points.at("b")[0] == Approx(-0.05));
   CHECK(on.points.at("b")[1] == Approx(0).margin(1e-12));
-  std::remove("test_scenario_tmp.yaml");
 }
