@@ -99,12 +99,11 @@ struct IkSettings {
   bool retry_without_roll = true;
   // An iteration still refused, after a solve in which level 0 held a pair just inside
   // its minimum distance (held at its distance: an equality, which also forbids moving
-  // it apart), is solved once more with such pairs joining level 0 only if the step
-  // would take them deeper. With the thumb wedged under the palm near the table, the
-  // holds blocked the lift that would free it, and the hand froze for 18 s with 61% of
-  // its iterations refused (a screwdriver pick-and-place, test_ik_avoid). Only after a
-  // refusal: as the rule for every solve it failed other cases (src/teleop/README.md).
-  // Fingertip pairs on the known world are never released. false: no such retry.
+  // it apart), is solved once more with such pairs (not fingertips on the known world)
+  // joining level 0 only if the step would take them deeper; its trials must take no
+  // pair over 0.25 mm deeper (ik_solve.cpp nearDeepened). Only after such a refusal: as
+  // the rule for every solve it failed other cases (src/teleop/README.md). false: no
+  // such retry, and a thumb wedged under the palm stays frozen (test_ik_avoid).
   bool retry_release_held = true;
 
   // ---- level 0 and 3: contact constraints and avoidance (distances between the IK's
@@ -112,11 +111,12 @@ struct IkSettings {
   bool avoidance = true;          // levels 0 and 3 on (off: the pre-wave solver's tasks)
   double avoid_activation_m = 0.02;  // level 3 acts on pairs closer than this
   double avoid_min_m = 0.0005;    // level 0 keeps a forbidden-capable pair this far apart
-  bool avoid_witnesses = true;    // a link on the known world keeps, besides its closest
-                                  // point, its segment ends or box corners within the
-                                  // activation distance as pairs of their own (false: the
-                                  // closest point only, about which it could turn into the
-                                  // table; ik_geometry.h proxWitnesses)
+  bool avoid_witnesses = true;    // a segment or box link against a box or plane (the
+                                  // table, floor, pedestal, torso, palm, little finger's
+                                  // metacarpal) keeps, besides its closest point, its core's
+                                  // ends or corners within the activation distance as pairs
+                                  // of their own (false: the closest point only, about
+                                  // which it can turn into the other; proxWitnesses)
   double tip_press_m = 0.0;       // level 0 lets a fingertip go this deep into a known
                                   // surface (0: it settles on the surface)
   double avoid_speed_m = 0.002;   // level 3 (a velocity damper): the approach a pair may
@@ -221,9 +221,11 @@ IkModel makeIkModel(const mjModel* m, const IkWorldSpec& world = {});
 
 constexpr int kMaxRows = 3 * kFingers;
 constexpr int kMaxNear = 64;                     // near pairs kept per solve (closest first)
+constexpr int kMaxLevelRows = kMaxNear + 1;      // rows of a level: level 0 holds every near
+                                                 // pair and the palm roll
 using MatJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kVars>;
 using MatA = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kMaxRows>;
-using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxNear, kVars>;
+using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxLevelRows, kVars>;
 using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxRows, 1>;
 using VecV = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kVars, 1>;
 using RowV = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kVars>;
@@ -261,17 +263,21 @@ struct IkData {
                              // target lies inside the known world or beyond a link)
   int clamped = 0;           // variables clamped at a limit during the step
   int iterations_used = 0;
-  int refused = 0;           // iterations that ended the step because every trial raised
-                             // the tip error or took the palm roll past its limit (with
-                             // the palm-roll level and, where level 0 held the roll,
-                             // without it): the step keeps what the earlier iterations
-                             // gave, and the tips may stay off target
+  int refused = 0;           // 1 if an iteration ended the step because every trial of
+                             // every solve tried (with the palm-roll level; without it,
+                             // where level 0 held the roll; with the holds released,
+                             // where level 0 held a shallow pair) raised the tip error,
+                             // took the palm roll past its limit or (released) a pair
+                             // deeper: the step keeps what the earlier iterations gave,
+                             // and the tips may stay off target; else 0
   int roll_dropped = 0;      // iterations taken without the palm-roll level: with it every
                              // trial raised the tip error (ik_solve.cpp, stageSolve)
   int held_released = 0;     // iterations taken with level 0's holds of pairs just inside
                              // their minimum released (joining only if the step would
                              // take them deeper): with the holds every trial failed
-  int near_pairs = 0;        // pairs within the activation distance at the last solve
+  int release_tries = 0;     // solves with the holds released (taken or refused)
+  int near_pairs = 0;        // pairs within the activation distance at the last solve (or
+                             // the last trial the released retry checked)
   double lambda_m = 0;       // damping of the last fingertip solve
   // ---- kinematics cache (world frame), per node
   std::vector<Eigen::Vector3d> p;
@@ -298,7 +304,7 @@ struct IkData {
   std::array<int, kVars> free_vars{};
   std::array<bool, kVars> fixed{};
   std::array<NearPair, kMaxNear> near{};
-  PriorityStack<kMaxNear, kVars> stack;          // the levels of the current solve
+  PriorityStack<kMaxLevelRows, kVars> stack;          // the levels of the current solve
   // ---- collision scratch
   mj::DataPtr scratch;                               // data of model.check_model
   struct Contact { int g1, g2; double dist; };

@@ -132,9 +132,10 @@ int ikNearPairs(const IkModel& k, IkData& d, const IkSettings& s) {
       }
     };
     keep(c, -1);
-    // A link resting on the known world (a segment or box on a box or plane) also keeps
-    // its other ends or corners within the activation distance, so that it cannot turn
-    // about its closest point into the surface (ik_geometry.h, proxWitnesses).
+    // A segment or box link against a box or plane (the known world's pieces, the palm,
+    // the little finger's metacarpal) also keeps its other core ends or corners within
+    // the activation distance, so that it cannot turn about its closest point into the
+    // other (ik_geometry.h, proxWitnesses).
     if (!pr.surface && s.avoid_witnesses) {
       std::array<ProxClosest, kMaxWitnesses> wit;
       const int nw = proxWitnesses(A, d.prox_pos[a], d.prox_rot[a], B, d.prox_pos[b], d.prox_rot[b], wit);

@@ -36,12 +36,13 @@ double proxLowerBound(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen:
 double proxFaceBound(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra,
                      const ProxGeom& B, const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb);
 
-// The points of A that can rest on B besides the closest: a segment's two core ends or a
-// box's eight corners, each with its closest point on B, its normal and distance (A a
-// segment or box, B a box or plane; else none). One witness lets A turn about it: a
-// forearm lying 0.45-1.0 mm above the table, held at its lower end by level 0, swung its
-// other end 3.3 mm into the table in one step (ik_collision.cpp keeps those within the
-// activation distance as near pairs of their own). Returns how many were written.
+// The points of A that can rest on B: a segment's two core ends or a box's eight
+// corners, each with its closest point on B, its normal (from B towards A) and its
+// distance less A's radius (A a segment or box, B a box or plane; else none). Returns
+// how many were written. ikNearPairs keeps those within the activation distance and
+// apart from the closest point as near pairs of their own: held by its closest point
+// alone, A can turn about it into B (a forearm lying along the table, held at its lower
+// end, swung the other end down 3.3 mm, 2.3 mm into the table, in one step).
 constexpr int kMaxWitnesses = 8;
 int proxWitnesses(const ProxGeom& A, const Eigen::Vector3d& pa, const Eigen::Matrix3d& Ra, const ProxGeom& B,
                   const Eigen::Vector3d& pb, const Eigen::Matrix3d& Rb, std::array<ProxClosest, kMaxWitnesses>& out);

@@ -188,7 +188,7 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     const NearPair& np = d.near[static_cast<size_t>(i)];
     const bool released = mode.release_held && !k.prox_pairs[static_cast<size_t>(np.pair)].surface;
     if (np.dist < (released ? np.min_dist - kPushTol_m : np.min_dist)) hard[static_cast<size_t>(i)] = true;
-    // Deeper than half a millimetre inside its minimum: the step must push it out even
+    // Deeper than kPushTol_m inside its minimum: the step must push it out even
     // if the tips lose (shallower, it is only held, and the tips' monotone rule stays:
     // else the push and the tips alternate, a chatter at the edge of reach).
     if (np.dist < np.min_dist - kPushTol_m) *pushed = true;
@@ -210,7 +210,7 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
     }
     // Rates left after the moves already fixed this solve (clamped variables).
     d.dq_free.setZero(nf);
-    PriorityStack<kMaxNear, kVars>& stack = d.stack;
+    PriorityStack<kMaxLevelRows, kVars>& stack = d.stack;
     stack.reset(nf);
     // Level 0: pairs held at their minimum distance.
     {
@@ -218,7 +218,7 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
       for (int i = 0; i < nn; ++i) nh += hard[static_cast<size_t>(i)] ? 1 : 0;
       if (nh > 0) {
         MatN H(nh, nf);
-        PriorityStack<kMaxNear, kVars>::VecS x(nh);
+        PriorityStack<kMaxLevelRows, kVars>::VecS x(nh);
         int r = 0;
         if (roll_hard) {
           H.row(r) = d.J2free;
@@ -286,7 +286,7 @@ void solveOnce(const IkModel& k, IkData& d, const IkSettings& s, StepState& st, 
       }
       if (ns > 0) {
         MatN S(ns, nf);
-        PriorityStack<kMaxNear, kVars>::VecS x(ns);
+        PriorityStack<kMaxLevelRows, kVars>::VecS x(ns);
         int r = 0;
         for (int i = 0; i < nn; ++i) {
           if (!damp[static_cast<size_t>(i)]) continue;
@@ -381,34 +381,37 @@ double boundScale(const IkData& d, const StepState& st) {
 }
 
 // The near pairs where an iteration starts, by (pair, witness): what a trial step is
-// checked against (nearDeepened).
+// checked against (nearDeepened). Entries [0, n) are set.
 struct StartPairs {
   int n = 0;
-  std::array<int, kMaxNear> pair{}, witness{};
-  std::array<double, kMaxNear> dist{};
+  std::array<int, kMaxNear> pair, witness;
+  std::array<double, kMaxNear> dist;
 };
 
 // Whether the trial step to qc takes some near pair more than kPushTol_m below its
-// minimum and more than kPushTol_m deeper than at the iteration's start (by the IK's
-// own distances; computes the whole tree at qc). The retry with level 0's holds
-// released needs it: its pairs join level 0 one solve round after another, while the
-// variables clamped in the rounds before keep their moves, and its landings (a pair
-// brought to its minimum) and holds on one chain can conflict; level 0 then meets them
-// halfway. On a watched screwdriver pick-and-place (seed 21) its accepted steps drove
-// the thumb's middle phalanx 2.6 mm into the palm and its tip 3.8 mm into the ring
-// finger, which the §3.4 check refused: 3.4 s stalled, where the plain refusal had
-// kept the hand still but clear.
+// minimum and more than kPushTol_m deeper than at the iteration's start, by the IK's
+// own distances (computes the whole tree and the near pairs at qc, into d). A point
+// not listed at the start (a witness then within ik_collision.cpp's kWitnessApart_m of
+// the closest point)
+// is compared with its pair's closest point there, never nearer; a pair not listed
+// came from beyond the activation distance. The retry with level 0's holds released
+// needs the check: its pairs join level 0 one round after another while earlier
+// rounds' clamped variables keep their moves, and landings and holds on one chain can
+// conflict, which level 0's damped solve meets halfway (src/teleop/README.md).
 bool nearDeepened(const IkModel& k, IkData& d, const IkSettings& s, const Vars& qc, const StartPairs& start) {
   ikForward(k, d, qc.data());
   const int n = ikNearPairs(k, d, s);
   for (int i = 0; i < n; ++i) {
     const NearPair& np = d.near[static_cast<size_t>(i)];
     if (np.dist >= np.min_dist - kPushTol_m) continue;
-    double d0 = s.avoid_activation_m;  // not near at the start: it came from further
-    for (int j = 0; j < start.n; ++j)
-      if (start.pair[static_cast<size_t>(j)] == np.pair && start.witness[static_cast<size_t>(j)] == np.witness)
-        d0 = start.dist[static_cast<size_t>(j)];
-    if (np.dist < d0 - kPushTol_m) return true;
+    double start_dist = s.avoid_activation_m, start_closest = s.avoid_activation_m;
+    bool listed = false;
+    for (int j = 0; j < start.n; ++j) {
+      if (start.pair[static_cast<size_t>(j)] != np.pair) continue;
+      if (start.witness[static_cast<size_t>(j)] == np.witness) start_dist = start.dist[static_cast<size_t>(j)], listed = true;
+      if (start.witness[static_cast<size_t>(j)] < 0) start_closest = start.dist[static_cast<size_t>(j)];
+    }
+    if (np.dist < (listed ? start_dist : start_closest) - kPushTol_m) return true;
   }
   return false;
 }
@@ -428,6 +431,9 @@ bool nearDeepened(const IkModel& k, IkData& d, const IkSettings& s, const Vars& 
 // the iteration): level 0's hold alone is damped and predicts the roll linearly, and
 // at the edge of reach it let the palm roll to 0.32 rad against the 0.3 limit (with a
 // retry after every refused iteration) and to 0.306 rad (with the retry as it is).
+// A step still refused, from a solve in which level 0 held a link pair just inside its
+// minimum, is solved once more with such holds released (SolveMode::release_held), its
+// trials checked by nearDeepened.
 void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st) {
   // Trial points need only the active tips and the palm (the error and the roll); the
   // rest of the tree is computed where it is read (near pairs, the §3.4 check, outputs).
@@ -475,6 +481,7 @@ void stageSolve(const IkModel& k, IkData& d, const IkSettings& s, StepState& st)
       // (buildRows left them in d.near).
       StartPairs start;
       if (mode.release_held) {
+        ++d.release_tries;
         start.n = d.near_pairs;
         for (int i = 0; i < start.n; ++i) {
           const NearPair& np = d.near[static_cast<size_t>(i)];
@@ -590,6 +597,7 @@ void stepImpl(const IkModel& k, IkData& d, const IkSettings& s, const Fingers& h
   d.refused = 0;
   d.roll_dropped = 0;
   d.held_released = 0;
+  d.release_tries = 0;
   StepState st;
   for (size_t f = 0; f < kFingers; ++f) {
     st.act[f] = d.active[f] && finite3(d.target[f]) && !hold[f];

@@ -37,7 +37,7 @@ using namespace sticky::teleop;
 using sticky::teleop::test::Context;
 using sticky::teleop::test::makeContext;
 
-TEST_CASE("ikStep allocates nothing (solve, avoidance, clamping, collision check, stalls)", "[ik][alloc]") {
+TEST_CASE("ikStep allocates nothing (solve, avoidance, clamping, collision check, stalls, retries)", "[ik][alloc]") {
 #ifndef STICKY_COUNT_MALLOC
   WARN("allocation counting is off under AddressSanitizer");
   return;
@@ -75,10 +75,25 @@ TEST_CASE("ikStep allocates nothing (solve, avoidance, clamping, collision check
     near = std::max(near, d.near_pairs);
     clamped += d.clamped;
   }
+  // The retry with level 0's holds released and its checked trials: the wedged thumb
+  // of test_ik_avoid, thumb and index targets 5 cm above.
+  d.q = {0.598753, 1.919900, -0.330122, -0.199228, -0.396618, 1.131019, 0.620226, -0.523599, -0.698132,
+         0.745981, 0.886809, -0.209440, 0.290555, 1.562644, 0.349066, -0.261799, 1.570800, 0.0,
+         0.45, 0.2, 0.0, 0.45, 0.2, 0.0, 0.0, 0.45, 0.2};
+  d.active.fill(false);
+  d.active[0] = d.active[1] = true;
+  d.target[0] = Eigen::Vector3d(0.980617, -0.271332, 0.727);
+  d.target[1] = Eigen::Vector3d(0.985415, -0.289717, 0.727);
+  int release_tries = 0;
+  for (int step = 0; step < 10; ++step) {
+    ikStep(*c.ik, d, s);
+    release_tries += d.release_tries;
+  }
   after = g_mallocs.load();
   CHECK(stalled);      // the collision fallbacks ran too
   CHECK(constrained);  // level 0 held a pair
   CHECK(near > 0);     // the avoidance rows were built
+  CHECK(release_tries > 0);
   CHECK(after - before == 0);
 #endif
 }
