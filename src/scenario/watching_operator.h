@@ -37,6 +37,8 @@ class WatchingOperator {
   bool gaveUp() const { return gave_up_; }
   const char* phaseName() const;
   int corrections() const { return corrections_; }      // re-placements and re-grasps
+  int failedChecks() const { return restarts_; }        // checks after letting go that found
+                                                        // the object away from the goal
   int reregistrations() const { return reregistrations_; }
 
  private:

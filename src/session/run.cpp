@@ -199,7 +199,8 @@ RunResult runScenario(const ScenarioDef& def, const RunOptions& opt, Session& se
   }
   if (watcher)
     r.operator_stats = {{"corrections", watcher->corrections()}, {"reregistrations", watcher->reregistrations()},
-                        {"gave_up", watcher->gaveUp() ? 1.0 : 0.0}, {"done_s", watcher_done_s}};
+                        {"gave_up", watcher->gaveUp() ? 1.0 : 0.0}, {"done_s", watcher_done_s},
+                        {"failed_checks", watcher->failedChecks()}};
   r.step_wall_s = step_wall_s;
   return r;
 }

@@ -120,7 +120,7 @@ std::string TeleopApp::traceLine() const {
     for (const auto& [a, b] : stallBodyPairs(m_, ik)) pairs.push_back({a, b});
     j["stall_pairs"] = pairs;
   }
-  if (ik.refused > 0) j["ik_refused"] = ik.refused;  // the step left its targets unmet (refused_fraction)
+  if (ik.refused > 0) j["ik_refused"] = true;  // the step left its targets unmet (refused_fraction)
   const auto& r = region_.region;
   j["region"] = {{"center", {r.center[0], r.center[1], r.center[2]}}, {"half", {r.half_x, r.half_y}}};
   return j.dump();

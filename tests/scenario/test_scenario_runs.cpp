@@ -154,11 +154,14 @@ TEST_CASE("runs: teleop trace lines mark the refused IK steps that refused_fract
   std::string line;
   REQUIRE(std::getline(in, line));  // the header
   int lines = 0, marked = 0, run = 0, longest = 0;
+  double t_first = 0, dt = 0;  // the control step, from the trace's first two lines
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
+    if (lines == 0) t_first = j["t"].get<double>();
+    if (lines == 1) dt = j["t"].get<double>() - t_first;
     ++lines;
     if (j.contains("ik_refused")) {
-      CHECK(j["ik_refused"].get<int>() >= 1);
+      CHECK(j["ik_refused"] == true);
       ++marked;
       longest = std::max(longest, ++run);
     } else {
@@ -172,7 +175,8 @@ TEST_CASE("runs: teleop trace lines mark the refused IK steps that refused_fract
   const auto c = std::find_if(r.criteria.begin(), r.criteria.end(),
                               [](const CriterionResult& x) { return x.name == "longest_refused_s"; });
   REQUIRE(c != r.criteria.end());
-  CHECK(c->value == Approx(longest * 0.02));
+  REQUIRE(dt > 0);
+  CHECK(c->value == Approx(longest * dt));
 }
 
 TEST_CASE("runs: a cloth scenario's saved scene is its backdrop, with the camera, and says so", "[scenario][cloth]") {

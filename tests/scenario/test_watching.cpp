@@ -611,6 +611,7 @@ TEST_CASE("watching operator: attempts begun again after a check away from the g
   INFO("corrections " << r.operator_stats.at("corrections") << ", done at " << r.operator_stats.at("done_s")
                       << " s, sim " << r.sim_time_s << " s");
   CHECK(r.operator_stats.at("gave_up") == 1.0);
-  CHECK(r.operator_stats.at("corrections") >= 3);  // two attempts begun again, the third refused
+  // It gave up at the check: two attempts begun again, the third refused.
+  CHECK(r.operator_stats.at("failed_checks") == 3);
   CHECK(r.sim_time_s < 100);
 }
