@@ -34,12 +34,8 @@ double wrapPi(double a) {
 std::array<double, 4> clothPose(const cloth::ClothWorld& w, int c) {
   if (c < 0 || c >= static_cast<int>(w.cloths.size()) || w.cloths[static_cast<size_t>(c)].n_particles <= 0)
     return {std::nan(""), std::nan(""), std::nan(""), std::nan("")};
-  const cloth::ClothInfo& ci = w.cloths[static_cast<size_t>(c)];
-  double sum[3] = {0, 0, 0};
-  for (int i = ci.first_particle; i < ci.first_particle + ci.n_particles; ++i)
-    for (int k = 0; k < 3; ++k) sum[k] += w.state.x[3 * static_cast<size_t>(i) + static_cast<size_t>(k)];
-  const double n = ci.n_particles;
-  return {sum[0] / n, sum[1] / n, sum[2] / n, rowAngle(w, c)};
+  const auto p = cloth::centroid(w.model, w.state, {c});
+  return {p[0], p[1], p[2], rowAngle(w, c)};
 }
 
 double clothMeasure(const Criterion& k, const cloth::ClothWorld& w, const ClothBaseline& base,
