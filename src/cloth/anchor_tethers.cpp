@@ -9,23 +9,6 @@ namespace sticky::cloth {
 
 namespace {
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-  h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  return h;
-}
-
-// A hash of what the tethers depend on: the particle count, which rest positions are
-// known, and every (particle, anchor slot, slot generation) hold. Never 0.
-std::uint64_t heldSignature(const ClothModel& model, const AnchorSet& anchors) {
-  std::uint64_t h = mix(0x51ed270b27c4f3a1ull, static_cast<std::uint64_t>(model.particles()));
-  h = mix(h, model.rest_x.size());
-  for (const StickEntry& e : anchors.entries) {
-    h = mix(h, static_cast<std::uint64_t>(e.particle));
-    h = mix(h, (static_cast<std::uint64_t>(e.slot) << 32) | anchors.slots[e.slot].generation);
-  }
-  return h == 0 ? 1 : h;
-}
-
 bool hasRest(const ClothModel& model, int i) {
   return 3 * i + 2 < static_cast<int>(model.rest_x.size()) && std::isfinite(model.rest_x[3 * i]);
 }
@@ -52,7 +35,7 @@ void ensureAnchorTetherScratch(AnchorTethers& t, int n_particles) {
 void updateAnchorTethers(const ClothModel& model, const ClothState& state, const AnchorSet& anchors,
                          AnchorTethers& t) {
   const int n = model.particles();
-  const std::uint64_t sig = heldSignature(model, anchors);
+  const std::uint64_t sig = heldSetSignature(model, anchors);
   if (sig == t.built_for && t.n_particles == n) return;
   if (t.n_particles != n) ensureAnchorTetherScratch(t, n);  // a world grown without the hook
   t.built_for = sig;

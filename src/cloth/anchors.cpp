@@ -221,4 +221,21 @@ float maxFingerMotion(const AnchorSet& set) {
   return m;
 }
 
+namespace {
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h;
+}
+}  // namespace
+
+std::uint64_t heldSetSignature(const ClothModel& model, const AnchorSet& set) {
+  std::uint64_t h = mix(0x51ed270b27c4f3a1ull, static_cast<std::uint64_t>(model.particles()));
+  h = mix(h, model.rest_x.size());
+  for (const StickEntry& e : set.entries) {
+    h = mix(h, static_cast<std::uint64_t>(e.particle));
+    h = mix(h, (static_cast<std::uint64_t>(e.slot) << 32) | set.slots[e.slot].generation);
+  }
+  return h == 0 ? 1 : h;
+}
+
 }  // namespace sticky::cloth

@@ -116,4 +116,9 @@ bool finishAnchorFrame(AnchorSet& set);
 // Largest finger displacement over the current frame, metres.
 float maxFingerMotion(const AnchorSet& set);
 
+// A hash of what structures built from the held set depend on (anchor tethers, hold
+// patches): the particle count, the size of the rest shape (ClothModel::rest_x) and
+// every (particle, anchor slot, slot generation) hold. Never 0. O(entries).
+std::uint64_t heldSetSignature(const ClothModel& model, const AnchorSet& set);
+
 }  // namespace sticky::cloth
