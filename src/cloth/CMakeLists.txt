@@ -11,6 +11,7 @@ add_library(sticky_cloth STATIC
   colliders.cpp
   constraints.cpp
   creation.cpp
+  hold_patch.cpp
   cut.cpp
   integrate.cpp
   measures.cpp

@@ -162,6 +162,7 @@ ClothId addGridCloth(ClothWorld& world, const GridDef& def, double h_s) {
   world.tear_scratch.reserve(static_cast<size_t>(m.constraints()));
   ensureAnchorScratch(world.anchors, m.particles());
   ensureAnchorTetherScratch(world.anchor_tethers, m.particles());
+  ensureHoldPatchScratch(world.hold_patch, m.constraints());
   buildProjectionPlan(m, world.projection);
   world.anchors.entries.reserve(static_cast<size_t>(m.particles()) * 2);
   // Seed the initial velocity. The world's other cloths keep their velocity: seeding

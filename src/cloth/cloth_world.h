@@ -12,6 +12,7 @@
 #include "cloth/cloth_model.h"
 #include "cloth/cloth_state.h"
 #include "cloth/colliders.h"
+#include "cloth/hold_patch.h"
 #include "cloth/projection_plan.h"
 #include "cloth/repulsion.h"
 #include "cloth/stretch_hierarchy.h"
@@ -73,6 +74,7 @@ struct ClothWorld {
   ProjectionPlan projection;               // wide-kernel plan of the batches, planes scratch
   RepulsionGrid repulsion;                 // hash grid of the particle-particle repulsion (if enabled)
   StretchHierarchy stretch_hierarchy;      // coarse levels of the grid cloths (only once the option is on)
+  HoldPatch hold_patch;                    // stretch constraints near held particles (if enabled)
   int next_layer = 0;
 };
 

@@ -7,6 +7,7 @@
 #include "cloth/anchors.h"
 #include "cloth/colliders.h"
 #include "cloth/constraints.h"
+#include "cloth/hold_patch.h"
 #include "cloth/integrate.h"
 #include "cloth/repulsion.h"
 #include "cloth/stretch_hierarchy.h"
@@ -41,6 +42,8 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
   // The hierarchical strain limit's coarse levels: built the first frame it is on (and
   // for cloths added since), never while it is off.
   if (settings.stretch_limit > 0 && settings.stretch_limit_levels > 0) ensureStretchHierarchy(world);
+  const bool hold_patch = settings.stretch_limit > 0 && settings.stretch_limit_hold_radius_m > 0;
+  if (hold_patch) updateHoldPatch(model, world.anchors, settings.stretch_limit_hold_radius_m, world.hold_patch);
   for (int sub = 0; sub < n; ++sub) {
     // 1. integrate
     integrateVerlet(model, state, settings.gravity, settings.air_drag, h);
@@ -68,10 +71,14 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
          ++sweep) {
       limitStretchCoarse(model, state, world.stretch_hierarchy, settings.stretch_limit,
                          std::clamp(settings.stretch_limit_levels, 0, 64),
-                         std::clamp(settings.stretch_limit_coarse_passes, 0, 1000));
+                         std::clamp(settings.stretch_limit_coarse_passes, 0, 1000),
+                         std::clamp(settings.stretch_limit_coarse_scale, 0.0f, 1.0f));
       limitStretch(model, state, world.projection, settings.stretch_limit,
                    std::clamp(settings.stretch_limit_passes, 0, 1000), settings.simd_width);
     }
+    if (hold_patch)
+      limitHoldPatch(model, state, world.hold_patch, settings.stretch_limit,
+                     std::clamp(settings.stretch_limit_hold_passes, 0, 1000));
     // 4. collide: with repulsion, particle pairs, then the scene's shapes, once more
     //    after the tethers and limits
     if (repel)

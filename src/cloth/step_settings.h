@@ -52,6 +52,17 @@ struct StepSettings {
   int stretch_limit_coarse_passes = 2;
   // Sweeps a substep (each: the coarse levels if on, then stretch_limit_passes passes).
   int stretch_limit_sweeps = 1;
+  // The coarse levels limit to (1 + stretch_limit_coarse_scale · stretch_limit) times
+  // their path length; 1 = the fine limit (the hierarchy as built). Below 1 they also
+  // see stretch that a grid-scale zigzag hides from a chord: a column whose particles
+  // alternate sideways has links 10-17% long under chords within 4%
+  // (stretch_hierarchy.h). Only with stretch_limit_levels > 0.
+  float stretch_limit_coarse_scale = 1.0f;
+  // Hold patches (hold_patch.h): with stretch_limit > 0 and this > 0, after each
+  // substep's sweeps the stretch constraints within this rest distance (m) of a held
+  // particle get stretch_limit_hold_passes passes more. 0 = off.
+  float stretch_limit_hold_radius_m = 0.0f;
+  int stretch_limit_hold_passes = 16;
   // Particle-particle repulsion (repulsion.h, thesis ch. 4): pairs closer than this
   // (m, the cloth's thickness) are pushed apart to it, within a cloth and between
   // cloths, so layers rest one on another and a cloth can hang on a line of

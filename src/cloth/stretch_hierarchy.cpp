@@ -111,12 +111,12 @@ void appendGridToStretchHierarchy(const ClothModel& m, int first, int rows, int 
 }
 
 void limitStretchCoarse(const ClothModel& model, ClothState& state, StretchHierarchy& h, float limit, int levels,
-                        int passes) {
+                        int passes, float coarse_scale) {
   if (levels <= 0 || !(limit > 0) || state.tears > 0 || h.end_particle > model.particles() ||
       h.x_start.size() != 3 * static_cast<size_t>(h.end_particle))
     return;
   for (const std::vector<StretchLevel>& family : h.family)
-    sweepFamily(family, levels, passes, 1.0f + limit, state.x.data(), state.w.data(), h.x_start.data(),
+    sweepFamily(family, levels, passes, 1.0f + coarse_scale * limit, state.x.data(), state.w.data(), h.x_start.data(),
                 h.x_start.size());
 }
 

@@ -71,11 +71,11 @@ void appendGridToStretchHierarchy(const ClothModel& model, int first, int rows, 
 
 // The coarse part of a sweep: for each family, levels min(levels, built) down to 1,
 // passes Gauss-Seidel passes each (scalar, in build order), interpolation to the next
-// finer level after each. Coarse constraints longer than (1 + limit) · path length
-// are shortened. The level-0 passes (limitStretch) are the caller's. Does nothing
+// finer level after each. Coarse constraints longer than (1 + coarse_scale · limit) ·
+// path length are shortened (coarse_scale 1: the fine limit's). The level-0 passes (limitStretch) are the caller's. Does nothing
 // once anything has torn. Scalar: the same at every simd width. O(n log n); allocates
 // nothing.
 void limitStretchCoarse(const ClothModel& model, ClothState& state, StretchHierarchy& h, float limit, int levels,
-                        int passes);
+                        int passes, float coarse_scale = 1.0f);
 
 }  // namespace sticky::cloth

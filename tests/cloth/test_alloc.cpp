@@ -56,6 +56,8 @@ TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, subste
   s.stretch_limit = 0.04f;
   s.stretch_limit_levels = 16;  // hierarchical (until the first tear switches it off)
   s.stretch_limit_sweeps = 2;
+  s.stretch_limit_coarse_scale = 0.25f;   // coarse levels stricter than the fine limit
+  s.stretch_limit_hold_radius_m = 0.06f;  // hold patches (built in the first frame)
   ensureStretchHierarchy(w);  // its coarse levels, which the first frame would build
   const long before = g_allocations.load();
   int torn = 0;
@@ -66,6 +68,7 @@ TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, subste
   }
   const long during = g_allocations.load() - before;
   CHECK(torn > 0);  // the tear stage did work
+  CHECK(!w.hold_patch.constraints.empty());  // and the hold patches
   CHECK(during == 0);
 }
 

@@ -8,6 +8,7 @@
 
 #include "cloth/anchor_tethers.h"
 #include "cloth/constraints.h"
+#include "cloth/hold_patch.h"
 #include "cloth/stretch_hierarchy.h"
 #include "cloth/stretch_limit.h"
 #include "cloth/tear.h"
@@ -90,6 +91,17 @@ StepSettings tethersAndHierarchicalLimit() {
   s.stretch_limit_levels = 16;
   s.stretch_limit_coarse_passes = 2;
   s.stretch_limit_sweeps = 2;
+  return s;
+}
+
+// The hierarchical limit with hold patches (the bench's "tethers+hlimit+holds"): the
+// coarse levels at a quarter of the limit and 16 passes more a substep over the stretch
+// constraints within 0.09 m of a held particle.
+StepSettings tethersHierarchicalLimitAndHolds() {
+  StepSettings s = tethersAndHierarchicalLimit();
+  s.stretch_limit_coarse_scale = 0.25f;
+  s.stretch_limit_hold_radius_m = 0.09f;
+  s.stretch_limit_hold_passes = 16;
   return s;
 }
 
@@ -363,4 +375,56 @@ TEST_CASE("anchor tethers and strain limiting are deterministic, at every SIMD w
   const std::uint64_t want = hashAtEveryWidth(tethersAndLimit());
   const HoldAndJerk again(32, tethersAndLimit());
   CHECK(stateHash(again.world.state) == want);
+}
+
+TEST_CASE("a hold patch is the stretch constraints with both ends within its radius of a held particle, rebuilt "
+          "when the held set changes",
+          "[cloth][holds]") {
+  ClothWorld w;
+  const ClothId id = addGridCloth(w, flatCloth(0, 0, 0.2, 0.2));  // 9 x 9, 25 mm apart
+  const auto corner = pos(w, gridParticle(w, id, 0, 0)), other = pos(w, gridParticle(w, id, 0, 8));
+  const AnchorId a = createAnchor(w.anchors, AnchorKind::Finger, corner, 1e-4f);
+  const AnchorId b = createAnchor(w.anchors, AnchorKind::Finger, other, 1e-4f);
+  REQUIRE(stickParticles(w.model, w.state, w.anchors, a, StickSelect::AllLayers) == 1);
+  // 2.5 spacings: the particles (r, c) with r^2 + c^2 <= 6.25 are (0, 0..2), (1, 0..2),
+  // (2, 0..1); the stretch links among them: 5 along rows, 5 along columns.
+  const float radius = 2.5f * static_cast<float>(kSpacingM);
+  HoldPatch& patch = w.hold_patch;
+  updateHoldPatch(w.model, w.anchors, radius, patch);
+  CHECK(patch.constraints.size() == 10);
+  for (std::int32_t c : patch.constraints) {
+    CHECK(w.model.type[c] == static_cast<std::uint8_t>(ConstraintType::Stretch));
+    for (int q : {w.model.ci[c], w.model.cj[c]})
+      CHECK(restDist(w, q, gridParticle(w, id, 0, 0)) <= radius + 1e-6);
+  }
+  REQUIRE(stickParticles(w.model, w.state, w.anchors, b, StickSelect::AllLayers) == 1);
+  updateHoldPatch(w.model, w.anchors, radius, patch);
+  CHECK(patch.constraints.size() == 20);  // the same around the other corner
+  releaseAnchor(w.model, w.state, w.anchors, a);
+  updateHoldPatch(w.model, w.anchors, radius, patch);
+  CHECK(patch.constraints.size() == 10);
+  updateHoldPatch(w.model, w.anchors, 0.0f, patch);
+  CHECK(patch.constraints.empty());
+}
+
+TEST_CASE("hold-and-jerk at 32x32: hold patches and coarse levels at a quarter of the limit hold a third closer "
+          "than the hierarchical limit alone",
+          "[cloth][holds]") {
+  const HoldAndJerk hl(32, tethersAndHierarchicalLimit());
+  const HoldAndJerk holds(32, tethersHierarchicalLimitAndHolds());
+  INFO("tethers+hlimit 1x2: peak " << hl.peak_stretch << " end " << hl.end_stretch);
+  INFO("tethers+hlimit+holds 1x2: peak " << holds.peak_stretch << " end " << holds.end_stretch);
+  CHECK(holds.finite);
+  // Measured: peak 0.054 against 0.081 (128 x 128 in the bench: 0.089 against 0.123).
+  CHECK(holds.peak_stretch < 0.065);
+  CHECK(holds.peak_stretch < 0.75 * hl.peak_stretch);
+  CHECK(holds.end_stretch < 0.05);
+}
+
+TEST_CASE("hold patches and scaled coarse levels are deterministic, at every SIMD width",
+          "[cloth][holds][determinism]") {
+  const std::uint64_t want = hashAtEveryWidth(tethersHierarchicalLimitAndHolds());
+  const HoldAndJerk again(32, tethersHierarchicalLimitAndHolds());
+  CHECK(stateHash(again.world.state) == want);
+  CHECK(stateHash(HoldAndJerk(32, tethersAndHierarchicalLimit()).world.state) != want);
 }
