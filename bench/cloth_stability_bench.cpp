@@ -20,7 +20,10 @@
 // "tethers+limit" also limits stretch to 4% (StepSettings::stretch_limit, 4 passes);
 // "tethers+hlimit" limits it hierarchically (StepSettings::stretch_limit_levels: every
 // coarse level of each column and row, 2 passes each, then 4 passes; 2 such sweeps a
-// substep).
+// substep); "tethers+hlimit+holds" is that with the coarse levels at a quarter of the
+// limit (StepSettings::stretch_limit_coarse_scale: a grid-scale zigzag hides link
+// stretch from their chords) and 16 passes more a substep over the stretch constraints
+// within 0.09 m (11 links at 128 x 128) of a held particle (stretch_limit_hold_radius_m).
 // The full sweep runs "gs" over the whole grid and the new methods over the settings
 // a frame budget allows, at 16 to 128 per side; "gs" at 128 only where it can hold.
 //
@@ -28,7 +31,9 @@
 // stretch fraction (|d| - r)/r over the stretch constraints at the end of the hold;
 // settings carries substeps, the method, the type set, stability (stable=yes/no and
 // the first failed criterion), the peak stretch, the peak stretch over the last 0.5 s
-// of the hold (after the jerk's waves), and the peak kinetic energy.
+// of the hold (after the jerk's waves), where the peak sat (peak_at=fF:(r,c)-(r,c): the
+// frame and the grid cells of the most stretched constraint then), and the peak
+// kinetic energy.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -70,13 +75,14 @@ const std::vector<TypeSet>& typeSets() {
 }
 
 // How the constraints are satisfied (see the header).
-enum class Method { Gs, Tethers, TethersLimit, TethersHLimit };
+enum class Method { Gs, Tethers, TethersLimit, TethersHLimit, TethersHLimitHolds };
 const char* methodName(Method m) {
   switch (m) {
     case Method::Gs: return "gs";
     case Method::Tethers: return "tethers";
     case Method::TethersLimit: return "tethers+limit";
     case Method::TethersHLimit: return "tethers+hlimit";
+    case Method::TethersHLimitHolds: return "tethers+hlimit+holds";
   }
   return "?";
 }
@@ -113,6 +119,28 @@ double farthest(const cloth::ClothWorld& w, const std::array<float, 3>& a, const
   return worst;
 }
 
+// The grid cells "(r,c)-(r,c)" of the most stretched stretch constraint of a world
+// holding one n x n grid cloth.
+std::string worstStretchCells(const cloth::ClothWorld& w, int n) {
+  int worst = -1;
+  double worst_e = -INFINITY;
+  for (int c = 0; c < w.model.constraints(); ++c) {
+    if (w.model.type[c] != static_cast<std::uint8_t>(cloth::ConstraintType::Stretch) || !(w.model.rest[c] > 0)) continue;
+    const float* a = &w.state.x[3 * static_cast<size_t>(w.model.ci[c])];
+    const float* b = &w.state.x[3 * static_cast<size_t>(w.model.cj[c])];
+    const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
+    const double e = std::sqrt(dx * dx + dy * dy + dz * dz) / w.model.rest[c];
+    if (e > worst_e) {
+      worst_e = e;
+      worst = c;
+    }
+  }
+  if (worst < 0) return "-";
+  const int i = w.model.ci[worst], j = w.model.cj[worst];
+  return "(" + std::to_string(i / n) + "," + std::to_string(i % n) + ")-(" + std::to_string(j / n) + "," +
+         std::to_string(j % n) + ")";
+}
+
 Row runSetting(const Setting& st) {
   cloth::ClothWorld world;
   cloth::GridDef def;
@@ -133,14 +161,20 @@ Row runSetting(const Setting& st) {
   s.max_substep_dt_s = kFrameS;
   s.tearing = false;
   s.anchor_tethers = st.method != Method::Gs;
-  if (st.method == Method::TethersLimit || st.method == Method::TethersHLimit) {
+  if (st.method == Method::TethersLimit || st.method == Method::TethersHLimit ||
+      st.method == Method::TethersHLimitHolds) {
     s.stretch_limit = 0.04f;
     s.stretch_limit_passes = 4;
   }
-  if (st.method == Method::TethersHLimit) {
+  if (st.method == Method::TethersHLimit || st.method == Method::TethersHLimitHolds) {
     s.stretch_limit_levels = 16;  // all of them
     s.stretch_limit_coarse_passes = 2;
     s.stretch_limit_sweeps = 2;
+  }
+  if (st.method == Method::TethersHLimitHolds) {
+    s.stretch_limit_coarse_scale = 0.25f;
+    s.stretch_limit_hold_radius_m = 0.09f * kSideM;
+    s.stretch_limit_hold_passes = 16;
   }
   // Fingers on the corners (0, 0) and (0, n-1): tiny radius, one particle each.
   auto corner = [&](int c) {
@@ -155,6 +189,7 @@ Row runSetting(const Setting& st) {
   const double diag = std::sqrt(2.0) * kSideM;
   const double ke_bound = kMassKg * 9.81 * diag + 0.5 * kMassKg * (3 * kJerkSpeed) * (3 * kJerkSpeed);
   double peak_stretch = 0, peak_ke = 0, late_stretch = 0;
+  std::string peak_at = "-";
   std::string why;
   std::vector<double> frame_us, frame_cpu_us;
   frame_us.reserve(kFrames);
@@ -172,7 +207,10 @@ Row runSetting(const Setting& st) {
     frame_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     const double stretch = cloth::stretchStats(world.model, world.state).max;
     const double ke = cloth::kineticEnergy(world.model, world.state);
-    if (std::isfinite(stretch)) peak_stretch = std::max(peak_stretch, stretch);
+    if (std::isfinite(stretch) && stretch > peak_stretch) {
+      peak_stretch = stretch;
+      peak_at = "f" + std::to_string(f) + ":" + worstStretchCells(world, st.n);
+    }
     if (std::isfinite(stretch) && f >= kFrames - 30) late_stretch = std::max(late_stretch, stretch);
     if (std::isfinite(ke)) peak_ke = std::max(peak_ke, ke);
     if (!why.empty()) continue;  // the first failed criterion is the verdict
@@ -201,7 +239,7 @@ Row runSetting(const Setting& st) {
                text::number("%g", k[0]) + "/" + (st.types->shear ? text::number("%g", k[1]) : "-") + "/" +
                (st.types->bend ? text::number("%g", k[2]) : "-") + " stable=" + (why.empty() ? "yes" : "no") +
                (why.empty() ? "" : " unstable_by=" + why) + " peak_stretch=" + text::number("%.4f", peak_stretch) +
-               " late_peak_stretch=" + text::number("%.4f", late_stretch) +
+               " late_peak_stretch=" + text::number("%.4f", late_stretch) + " peak_at=" + peak_at +
                " peak_ke_J=" + text::number("%.4f", peak_ke) +
                " cpu_us=" + text::number("%.1f", frame_cpu_us[frame_cpu_us.size() / 2]) +
                " constraints=" + std::to_string(world.model.constraints()) +
@@ -248,6 +286,7 @@ std::vector<Row> runClothStabilityBench(const SuiteOptions& opt) {
     for (const TypeSet& ts : typeSets()) {
       if (opt.quick && &ts != &typeSets()[3]) continue;
       for (int sub : h_subs) grid.push_back({n, 1, sub, &ts, Method::TethersHLimit});
+      for (int sub : h_subs) grid.push_back({n, 1, sub, &ts, Method::TethersHLimitHolds});
     }
   if (!opt.quick)
     for (const TypeSet& ts : typeSets())

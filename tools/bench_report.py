@@ -163,7 +163,8 @@ def stability_tables(rows):
           "of the hold and the median time of a frame (wall; cpu: the thread's CPU time, less",
           "sensitive to a loaded machine). Methods: gs = the thesis's Gauss-Seidel passes;",
           "[tethers] adds anchor tethers, [tethers+limit] also a 4% strain limit, [tethers+hlimit] the same limit",
-          "run first on coarse levels of each grid column and row. Stable = finite, no stretch constraint ever",
+          "run first on coarse levels of each grid column and row, [tethers+hlimit+holds] with those levels at a",
+          "quarter of the limit and extra passes near the held particles. Stable = finite, no stretch constraint ever",
           "past twice its rest length, kinetic energy and spread bounded (see docs/performance.md).", ""]
     def ms(us):
         return f"{us:.0f} us" if us < 1000 else f"{us / 1000:.1f} ms"
