@@ -23,7 +23,9 @@
 // substep); "tethers+hlimit+holds" is that with the coarse levels at a quarter of the
 // limit (StepSettings::stretch_limit_coarse_scale: a grid-scale zigzag hides link
 // stretch from their chords) and 16 passes more a substep over the stretch constraints
-// within 0.09 m (11 links at 128 x 128) of a held particle (stretch_limit_hold_radius_m).
+// within 0.09 m (11 links at 128 x 128) of a held particle (stretch_limit_hold_radius_m);
+// "+smooth" also straightens every line over 4 links in each sweep's coarse part
+// (stretch_limit_smooth_levels 2: a bending filter, the cloth stiff below 4 spacings).
 // The full sweep runs "gs" over the whole grid and the new methods over the settings
 // a frame budget allows, at 16 to 128 per side; "gs" at 128 only where it can hold.
 //
@@ -75,7 +77,7 @@ const std::vector<TypeSet>& typeSets() {
 }
 
 // How the constraints are satisfied (see the header).
-enum class Method { Gs, Tethers, TethersLimit, TethersHLimit, TethersHLimitHolds };
+enum class Method { Gs, Tethers, TethersLimit, TethersHLimit, TethersHLimitHolds, TethersHLimitHoldsSmooth };
 const char* methodName(Method m) {
   switch (m) {
     case Method::Gs: return "gs";
@@ -83,6 +85,7 @@ const char* methodName(Method m) {
     case Method::TethersLimit: return "tethers+limit";
     case Method::TethersHLimit: return "tethers+hlimit";
     case Method::TethersHLimitHolds: return "tethers+hlimit+holds";
+    case Method::TethersHLimitHoldsSmooth: return "tethers+hlimit+holds+smooth";
   }
   return "?";
 }
@@ -161,21 +164,22 @@ Row runSetting(const Setting& st) {
   s.max_substep_dt_s = kFrameS;
   s.tearing = false;
   s.anchor_tethers = st.method != Method::Gs;
-  if (st.method == Method::TethersLimit || st.method == Method::TethersHLimit ||
-      st.method == Method::TethersHLimitHolds) {
+  const bool holds = st.method == Method::TethersHLimitHolds || st.method == Method::TethersHLimitHoldsSmooth;
+  if (st.method == Method::TethersLimit || st.method == Method::TethersHLimit || holds) {
     s.stretch_limit = 0.04f;
     s.stretch_limit_passes = 4;
   }
-  if (st.method == Method::TethersHLimit || st.method == Method::TethersHLimitHolds) {
+  if (st.method == Method::TethersHLimit || holds) {
     s.stretch_limit_levels = 16;  // all of them
     s.stretch_limit_coarse_passes = 2;
     s.stretch_limit_sweeps = 2;
   }
-  if (st.method == Method::TethersHLimitHolds) {
+  if (holds) {
     s.stretch_limit_coarse_scale = 0.25f;
     s.stretch_limit_hold_radius_m = 0.09f * kSideM;
     s.stretch_limit_hold_passes = 16;
   }
+  if (st.method == Method::TethersHLimitHoldsSmooth) s.stretch_limit_smooth_levels = 2;
   // Fingers on the corners (0, 0) and (0, n-1): tiny radius, one particle each.
   auto corner = [&](int c) {
     const int i = cloth::gridParticle(world, id, 0, c);
@@ -287,6 +291,7 @@ std::vector<Row> runClothStabilityBench(const SuiteOptions& opt) {
       if (opt.quick && &ts != &typeSets()[3]) continue;
       for (int sub : h_subs) grid.push_back({n, 1, sub, &ts, Method::TethersHLimit});
       for (int sub : h_subs) grid.push_back({n, 1, sub, &ts, Method::TethersHLimitHolds});
+      for (int sub : h_subs) grid.push_back({n, 1, sub, &ts, Method::TethersHLimitHoldsSmooth});
     }
   if (!opt.quick)
     for (const TypeSet& ts : typeSets())

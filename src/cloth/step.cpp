@@ -72,7 +72,8 @@ StepReport stepWorld(ClothWorld& world, const StepSettings& settings, double dt_
       limitStretchCoarse(model, state, world.stretch_hierarchy, settings.stretch_limit,
                          std::clamp(settings.stretch_limit_levels, 0, 64),
                          std::clamp(settings.stretch_limit_coarse_passes, 0, 1000),
-                         std::clamp(settings.stretch_limit_coarse_scale, 0.0f, 1.0f));
+                         std::clamp(settings.stretch_limit_coarse_scale, 0.0f, 1.0f),
+                         std::clamp(settings.stretch_limit_smooth_levels, 0, 64));
       limitStretch(model, state, world.projection, settings.stretch_limit,
                    std::clamp(settings.stretch_limit_passes, 0, 1000), settings.simd_width);
     }

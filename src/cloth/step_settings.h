@@ -58,6 +58,14 @@ struct StepSettings {
   // alternate sideways has links 10-17% long under chords within 4%
   // (stretch_hierarchy.h). Only with stretch_limit_levels > 0.
   float stretch_limit_coarse_scale = 1.0f;
+  // Straightening in the coarse levels 1 to this (with stretch_limit_levels > 0): each
+  // particle a level does not keep is put on the straight line between its two kept
+  // neighbours instead of following their displacements, so every line is straight
+  // over 2^this fine links after each sweep's coarse part (the fine passes and the next
+  // substep bend it again). It removes the grid-scale zigzag that the coarse chords
+  // cannot see, but it is a bending filter: the cloth is stiff at wavelengths of up to
+  // 2^this spacings (2 at 128 x 128: 31 mm). 0 = off.
+  int stretch_limit_smooth_levels = 0;
   // Hold patches (hold_patch.h): with stretch_limit > 0 and this > 0, after each
   // substep's sweeps the stretch constraints within this rest distance (m) of a held
   // particle get stretch_limit_hold_passes passes more. 0 = off.

@@ -39,9 +39,11 @@ float restDistance(const ClothModel& m, int a, int b) {
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-// One family's sweep: levels top..1, passes each, interpolation after each.
-void sweepFamily(const std::vector<StretchLevel>& family, int top, int passes, float grow, float* x, const float* w,
-                 float* x0, size_t n3) {
+// One family's sweep: levels top..1, passes each, interpolation after each; at levels
+// <= smooth, the particles the level does not keep are put on the line between the two
+// kept around them instead.
+void sweepFamily(const std::vector<StretchLevel>& family, int top, int passes, float grow, int smooth, float* x,
+                 const float* w, float* x0, size_t n3) {
   std::copy(x, x + n3, x0);
   for (int k = std::min(top, static_cast<int>(family.size())); k >= 1; --k) {
     const StretchLevel& L = family[static_cast<size_t>(k - 1)];
@@ -55,7 +57,10 @@ void sweepFamily(const std::vector<StretchLevel>& family, int top, int passes, f
       if (!(w[L.fine[f]] > 0)) continue;
       const size_t a = 3 * static_cast<size_t>(L.from[2 * f]), b = 3 * static_cast<size_t>(L.from[2 * f + 1]);
       const float wa = L.weight[2 * f], wb = L.weight[2 * f + 1];
-      for (int e = 0; e < 3; ++e) x[p + e] += wa * (x[a + e] - x0[a + e]) + wb * (x[b + e] - x0[b + e]);
+      if (k <= smooth)
+        for (int e = 0; e < 3; ++e) x[p + e] = wa * x[a + e] + wb * x[b + e];
+      else
+        for (int e = 0; e < 3; ++e) x[p + e] += wa * (x[a + e] - x0[a + e]) + wb * (x[b + e] - x0[b + e]);
     }
   }
 }
@@ -111,12 +116,12 @@ void appendGridToStretchHierarchy(const ClothModel& m, int first, int rows, int 
 }
 
 void limitStretchCoarse(const ClothModel& model, ClothState& state, StretchHierarchy& h, float limit, int levels,
-                        int passes, float coarse_scale) {
+                        int passes, float coarse_scale, int smooth_levels) {
   if (levels <= 0 || !(limit > 0) || state.tears > 0 || h.end_particle > model.particles() ||
       h.x_start.size() != 3 * static_cast<size_t>(h.end_particle))
     return;
   for (const std::vector<StretchLevel>& family : h.family)
-    sweepFamily(family, levels, passes, 1.0f + coarse_scale * limit, state.x.data(), state.w.data(), h.x_start.data(),
+    sweepFamily(family, levels, passes, 1.0f + coarse_scale * limit, smooth_levels, state.x.data(), state.w.data(), h.x_start.data(),
                 h.x_start.size());
 }
 

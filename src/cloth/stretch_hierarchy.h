@@ -72,10 +72,13 @@ void appendGridToStretchHierarchy(const ClothModel& model, int first, int rows, 
 // The coarse part of a sweep: for each family, levels min(levels, built) down to 1,
 // passes Gauss-Seidel passes each (scalar, in build order), interpolation to the next
 // finer level after each. Coarse constraints longer than (1 + coarse_scale · limit) ·
-// path length are shortened (coarse_scale 1: the fine limit's). The level-0 passes (limitStretch) are the caller's. Does nothing
+// path length are shortened (coarse_scale 1: the fine limit's). At levels 1 to
+// smooth_levels a particle the level does not keep is put at the interpolation of the
+// two kept particles' positions, not moved by their displacements: the line is made
+// straight over 2^smooth_levels fine links (a bending filter: see StepSettings). The level-0 passes (limitStretch) are the caller's. Does nothing
 // once anything has torn. Scalar: the same at every simd width. O(n log n); allocates
 // nothing.
 void limitStretchCoarse(const ClothModel& model, ClothState& state, StretchHierarchy& h, float limit, int levels,
-                        int passes, float coarse_scale = 1.0f);
+                        int passes, float coarse_scale = 1.0f, int smooth_levels = 0);
 
 }  // namespace sticky::cloth

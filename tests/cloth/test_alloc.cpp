@@ -58,6 +58,7 @@ TEST_CASE("stepping allocates nothing (fingers, pins, colliders, tearing, subste
   s.stretch_limit_sweeps = 2;
   s.stretch_limit_coarse_scale = 0.25f;   // coarse levels stricter than the fine limit
   s.stretch_limit_hold_radius_m = 0.06f;  // hold patches (built in the first frame)
+  s.stretch_limit_smooth_levels = 2;      // and the coarse levels' straightening
   ensureStretchHierarchy(w);  // its coarse levels, which the first frame would build
   const long before = g_allocations.load();
   int torn = 0;

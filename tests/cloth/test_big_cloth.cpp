@@ -428,3 +428,39 @@ TEST_CASE("hold patches and scaled coarse levels are deterministic, at every SIM
   CHECK(stateHash(again.world.state) == want);
   CHECK(stateHash(HoldAndJerk(32, tethersAndHierarchicalLimit()).world.state) != want);
 }
+
+TEST_CASE("straightening in the first coarse level puts every particle it does not keep midway between the two "
+          "it keeps",
+          "[cloth][hierarchy]") {
+  ClothWorld w;
+  GridDef d = flatCloth(0, 0, 0.025, 0.2);  // 2 columns x 9 rows: only the columns have levels
+  const ClothId id = addGridCloth(w, d);
+  ensureStretchHierarchy(w);
+  REQUIRE(w.stretch_hierarchy.family[1].empty());
+  for (int r = 1; r < 9; r += 2)  // a zigzag: odd rows 5 mm sideways
+    for (int c = 0; c < 2; ++c) w.state.x[3 * gridParticle(w, id, r, c) + 2] += 0.005f;
+  // A limit nothing exceeds: only the straightening moves particles.
+  limitStretchCoarse(w.model, w.state, w.stretch_hierarchy, 1.0f, 16, 2, 1.0f, 1);
+  for (int r = 1; r < 9; r += 2)
+    for (int c = 0; c < 2; ++c) {
+      const auto p = pos(w, gridParticle(w, id, r, c)), a = pos(w, gridParticle(w, id, r - 1, c)),
+                 b = pos(w, gridParticle(w, id, r + 1, c));
+      for (int k = 0; k < 3; ++k) CHECK(std::fabs(p[k] - 0.5 * (a[k] + b[k])) < kFloatOneOpM);
+    }
+  // Without it the zigzag stays (no constraint is over its limit).
+  ClothWorld w2;
+  const ClothId id2 = addGridCloth(w2, d);
+  ensureStretchHierarchy(w2);
+  w2.state.x[3 * gridParticle(w2, id2, 1, 0) + 2] += 0.005f;
+  const float z = w2.state.x[3 * gridParticle(w2, id2, 1, 0) + 2];
+  limitStretchCoarse(w2.model, w2.state, w2.stretch_hierarchy, 1.0f, 16, 2, 1.0f, 0);
+  CHECK(w2.state.x[3 * gridParticle(w2, id2, 1, 0) + 2] == z);
+}
+
+TEST_CASE("straightening in the coarse levels is deterministic, at every SIMD width", "[cloth][holds][determinism]") {
+  StepSettings s = tethersHierarchicalLimitAndHolds();
+  s.stretch_limit_smooth_levels = 2;
+  const std::uint64_t want = hashAtEveryWidth(s);
+  CHECK(stateHash(HoldAndJerk(32, s).world.state) == want);
+  CHECK(stateHash(HoldAndJerk(32, tethersHierarchicalLimitAndHolds()).world.state) != want);
+}
