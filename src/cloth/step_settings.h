@@ -55,7 +55,7 @@ struct StepSettings {
   // The coarse levels limit to (1 + stretch_limit_coarse_scale · stretch_limit) times
   // their path length; 1 = the fine limit (the hierarchy as built). Below 1 they also
   // see stretch that a grid-scale zigzag hides from a chord: a column whose particles
-  // alternate sideways has links 10-17% long under chords within 4%
+  // alternate sideways has links 11-17% long under chords within 4%
   // (stretch_hierarchy.h). Only with stretch_limit_levels > 0.
   float stretch_limit_coarse_scale = 1.0f;
   // Straightening in the coarse levels 1 to this (with stretch_limit_levels > 0): each
