@@ -1,69 +1,68 @@
-# Cup pick-and-place over 0.4 m with the four-finger power grasp on its opening
-# (thesis §3.6: pick-and-place of a cup over 0.4 m, grasped as in fig. 3.12). Grasp and
-# lift as in cup_power_grasp.yaml, then carry the cup 0.4 m towards the robot and to
-# its right (start x 1.03-1.06, y -0.33..-0.27, heading 205-220 degrees from +x drawn
-# from the seed), tilt down to set it on the table and release (fingers up). Carrying
-# towards -y from x ~ 1 (the first version) lost the rim grasp on 13 of 20 seeds at
-# 0.25-0.3 m: the arm reaches its limit near y = -0.6; this heading keeps start and
-# goal where the arm reaches comfortably (goal x >= 0.68; closer, the wrist meets the
-# pedestal).
-# Criteria: carried = cup height gain, worst over the carry (8.2-12.1 s), >= 3 cm;
-# at_goal = cup's xy distance from the goal at the end <= 0.04 m; upright = height
-# gain at the end within +-1 cm; longest_stall_s <= 1 s; finite state.
-# Release: after the set-down the four tips move in to 0.3 of their grasp radius (off
-# the walls) in 0.5 s, then lift. Released from the walls directly, the cup leaned on
-# the fingers left in its opening and ended 1.0-1.7 cm up on 3 of 20 seeds.
-# Measured with the default IK (the thesis's known world and stall rule, avoidance):
-# 19/20 seeds 0..19, where the release was tuned (seed 13 fails: the cup is carried
-# only 0.6 cm up), and 20/20 seeds 100..119, not tuned on; no stalled step on either.
+# Cup pick-and-place over 0.4 m (thesis §3.6), done the thesis's way (issue 12): the
+# control region is the pad's size (19.7 x 14.8 cm), so the carry edge-scrolls it
+# (§3.5.3), and height comes from tilt (eq. 3.6-3.7). The four-finger power grasp of
+# fig. 3.12 stays in cup_power_grasp.yaml; this file replaces the fixed script it had
+# before (a rim grasp on a wide region, tuned on the exact start: 19/20 of 0..19).
+# The watching operator (task:, src/scenario/watching_operator.h) sees the cup and the
+# fingertips at 10 Hz, 150 ms late. It scrolls the region over the cup with one finger,
+# puts thumb and index down on either side in the air (2 cm outside the wall), tilts
+# down until the fingertips are 7 cm above the table (2.4 cm below the rim, above the
+# cup's centre of mass), closes 12 mm inside the wall, tilts up until the cup has risen
+# 5 cm, carries it to the goal (edge scrolling past the pad's edge), tilts down until it
+# stands, opens each finger outward, tilts up and away, lets go, and checks; a slip
+# re-grasps 3 mm deeper, a miss starts again.
+# Why this start (0.93, -0.20): the pill bottle's start (0.93, -0.29) puts the cup's
+# wall round the fingertips of the robot's start pose (they rest at x 0.87-0.90, 2.6 cm
+# above the table, y -0.28..-0.38): the fingers start inside the hollow cup and lift or
+# knock it as the hand first moves (there, 20/40 of seeds 0..39 passed, and all 13
+# failures of a five-finger grasp began in the first 0.6 s).
+# The goal's reach box keeps the cup's wall 3 cm inside the table's edge, as the pill
+# bottle's keeps its wall (x 0.75..1.07, y -0.73..-0.05; the table top ends at x 1.15
+# and y -0.80): with the bottle's box, 4 of the 5 goals beyond x 1.09 on seeds 0..99
+# (five-finger grasp) ended with the cup knocked off the table as the hand withdrew.
+# Grasps tried from this start, seeds 0..99: thumb and index 99/100 (this file), four
+# fingers 95/100, five fingers 96/100 (that one, reported first, also passed 98/100
+# of 100..199).
+# Hidden conditions (never told to the operator): the start within +-2 cm (the cup is
+# round: its heading does nothing), a goal 0.4 m away in any direction that keeps it in
+# that box, cup mass x0.7..1.4 and friction x0.7..1.3, fingertip friction 0.8..1.2, and
+# an errant touch on one seed in five.
+# Criteria: at_goal = the cup's xy distance from the goal at the end <= 4 cm; upright =
+# its height within +-1 cm of where it started (standing, not lying or held);
+# finished = the operator let go and was done in time; longest_stall_s <= 0.5;
+# finite. The budget is the thesis's 40 s.
+# Tuned on seeds 0..99: 99/100 (seed 5, an errant-touch seed: the cup drops out of the
+# pinch 0.2 m into the carry, lands leaning, and three re-grasps do not lift it);
+# seeds 100..199: 100/100 (docs/scenarios.md).
 name: teleop_pick_place_cup
 app: teleop
-description: Four-finger rim grasp lifts a cup, carries it 0.4 m and sets it down.
-random:
-  cx: [1.03, 1.06]
-  cy: [-0.33, -0.27]
-  a: [205, 220]
-time_limit: 17.5
+description: A watching operator pinches a cup, lifts it by tilt, carries it 0.4 m with edge scrolling and sets it down.
+time_limit: 40
+hidden:
+  object: cup
+  start: [0.93, -0.20]
+  goal_distance: 0.4
+  goal_heading_deg: [-180, 180]
+  reach: {x: [0.75, 1.07], y: [-0.73, -0.05]}
 scene:
   robot: true
   table: true
   objects:
-    - {name: cup, pos: [$cx, $cy, 0.66]}
-  region: {center: [0.85, -0.35, 0.69], half: [0.4, 0.45],
-           half_reason: "scripted before issue 12 for a wide region: its fixed carry does not edge-scroll (not yet re-scripted for the pad-sized region)"}
-operator:
-  - down: {thumb: [$cx - 0.17, $cy + 0.05]}
-  - down: {index: [$cx - 0.095, $cy + 0.028]}
-  - down: {middle: [$cx - 0.09, $cy]}
-  - down: {ring: [$cx - 0.095, $cy - 0.028]}
-  - wait: 0.3
-  - tilt: {pitch_deg: 18, duration: 0.2}
-  - wait: 1.8
-  - tilt: {pitch_deg: 0, duration: 0.2}
-  - move: {to: {thumb: [$cx - 0.06, $cy + 0.02], index: [$cx + 0.05, $cy + 0.04], middle: [$cx + 0.062, $cy], ring: [$cx + 0.05, $cy - 0.04]}, duration: 2.0}
-  - tilt: {pitch_deg: -18, duration: 0.2}
-  - wait: 0.8
-  - tilt: {pitch_deg: 0, duration: 0.2}
-  - move: {to: {thumb: [$cx - 0.032, $cy + 0.005], index: [$cx + 0.023, $cy + 0.023], middle: [$cx + 0.032, $cy], ring: [$cx + 0.023, $cy - 0.023]}, duration: 1.0}
-  - tilt: {pitch_deg: 18, duration: 0.2}
-  - wait: 1.0
-  - tilt: {pitch_deg: 0, duration: 0.2}
-  - move: {to: {thumb: [$cx + 0.4 * cos(deg($a)) - 0.032, $cy + 0.4 * sin(deg($a)) + 0.005],
-                index: [$cx + 0.4 * cos(deg($a)) + 0.023, $cy + 0.4 * sin(deg($a)) + 0.023],
-                middle: [$cx + 0.4 * cos(deg($a)) + 0.032, $cy + 0.4 * sin(deg($a))],
-                ring: [$cx + 0.4 * cos(deg($a)) + 0.023, $cy + 0.4 * sin(deg($a)) - 0.023]}, duration: 4.0}
-  - tilt: {pitch_deg: -18, duration: 0.2}
-  - wait: 1.0
-  - tilt: {pitch_deg: 0, duration: 0.2}
-  - move: {to: {thumb: [$cx + 0.4 * cos(deg($a)) - 0.0096, $cy + 0.4 * sin(deg($a)) + 0.0015], index: [$cx + 0.4 * cos(deg($a)) + 0.0069, $cy + 0.4 * sin(deg($a)) + 0.0069],
-                middle: [$cx + 0.4 * cos(deg($a)) + 0.0096, $cy + 0.4 * sin(deg($a))], ring: [$cx + 0.4 * cos(deg($a)) + 0.0069, $cy + 0.4 * sin(deg($a)) - 0.0069]}, duration: 0.5}
-  - up: [thumb, index, middle, ring]
-  - wait: 1.5
+    - {name: cup, pos: [$start_x, $start_y, 0.66]}
+  region: {center: [0.92, -0.30, 0.78]}
+task:
+  kind: pick_place
+  object: cup
+  goal: [$goal_x, $goal_y]
+  fingers: {thumb: [0, 0.04], index: [0, -0.04]}
+  grasp_z: 0.07
+  squeeze: 0.012
+  open: 0.02
 success:
-  - {name: carried, measure: object_rise, object: cup, during: [8.2, 12.1], min: 0.03}
-  - {name: at_goal, measure: object_goal_distance, object: cup, goal: [$cx + 0.4 * cos(deg($a)), $cy + 0.4 * sin(deg($a))], max: 0.04}
+  - {name: at_goal, measure: object_goal_distance, object: cup, goal: [$goal_x, $goal_y], max: 0.04}
   - {name: upright_low, measure: object_rise, object: cup, min: -0.01}
   - {name: upright_high, measure: object_rise, object: cup, max: 0.01}
-  - {measure: longest_stall_s, max: 1.0}
+  - {name: finished, measure: operator_done, min: 1}
+  - {measure: longest_stall_s, max: 0.5}
   - {measure: finite, min: 1}
-camera: {lookat: [0.88, -0.40, 0.72], distance: 0.9, azimuth: 160, elevation: -25}
+camera: {lookat: [0.93, -0.40, 0.70], distance: 1.1, azimuth: 160, elevation: -40}
