@@ -42,6 +42,11 @@ struct SuiteOptions {
 std::string rowWords(const Row& r);
 // True if every word of `only` is one of the space-separated words of `words`.
 bool matchesOnly(const std::vector<std::string>& only, const std::string& words);
+// For a suite's choice before a run, when `words` are only some of the row's words:
+// true unless a word of `only` whose key (the part before '=') is the key of one of
+// `words` is not itself one of them. Words with other keys (known only after the run,
+// such as stable=yes) are left to matchesOnly on the finished row.
+bool mayMatchOnly(const std::vector<std::string>& only, const std::string& words);
 
 using SuiteFn = std::function<std::vector<Row>(const SuiteOptions&)>;
 

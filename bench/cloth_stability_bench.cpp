@@ -302,7 +302,7 @@ std::vector<Row> runClothStabilityBench(const SuiteOptions& opt) {
     const std::string words = "size=" + std::to_string(st.n) + " iterations=" + std::to_string(st.iterations) +
                               " substeps=" + std::to_string(st.substeps) + " method=" + methodName(st.method) +
                               " types=" + st.types->name;
-    if (matchesOnly(opt.only, words)) rows.push_back(runSetting(st));
+    if (mayMatchOnly(opt.only, words)) rows.push_back(runSetting(st));  // the rest after the run
   }
   return rows;
 }

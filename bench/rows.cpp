@@ -89,15 +89,38 @@ std::string rowWords(const Row& r) {
   return "size=" + std::to_string(r.size) + " iterations=" + std::to_string(r.iterations) + " " + r.settings;
 }
 
+namespace {
+
+// Whether `words` (space-separated) has `want` as a word, and whether it has a word
+// with want's key (the part up to and including '='; the whole word if it has none).
+struct WordSearch {
+  bool found = false, key_found = false;
+};
+WordSearch findWord(const std::string& words, const std::string& want) {
+  const size_t eq = want.find('=');
+  const size_t key_len = eq == std::string::npos ? want.size() : eq + 1;
+  WordSearch r;
+  for (size_t at = 0; !r.found && at < words.size();) {
+    const size_t end = std::min(words.find(' ', at), words.size());
+    r.found = words.compare(at, end - at, want) == 0;
+    r.key_found = r.key_found || (end - at >= key_len && words.compare(at, key_len, want, 0, key_len) == 0);
+    at = end + 1;
+  }
+  return r;
+}
+
+}  // namespace
+
 bool matchesOnly(const std::vector<std::string>& only, const std::string& words) {
+  for (const std::string& want : only)
+    if (!findWord(words, want).found) return false;
+  return true;
+}
+
+bool mayMatchOnly(const std::vector<std::string>& only, const std::string& words) {
   for (const std::string& want : only) {
-    bool found = false;
-    for (size_t at = 0; !found && at < words.size();) {
-      const size_t end = std::min(words.find(' ', at), words.size());
-      found = words.compare(at, end - at, want) == 0;
-      at = end + 1;
-    }
-    if (!found) return false;
+    const WordSearch w = findWord(words, want);
+    if (w.key_found && !w.found) return false;
   }
   return true;
 }

@@ -47,6 +47,8 @@ int runBench(const BenchOptions& o) {
     std::fflush(table);
     rows.insert(rows.end(), r.begin(), r.end());
   }
+  if (!o.suite_options.only.empty() && rows.empty())
+    std::fprintf(stderr, "sticky bench: no row carries every word of --only\n");
   if (!o.json_path.empty()) bench::writeJsonArray(o.json_path, rows);
   if (!o.jsonl_path.empty()) bench::writeJsonLines(o.jsonl_path, rows);
   if (!o.csv_path.empty()) bench::writeCsv(o.csv_path, rows);
@@ -67,8 +69,17 @@ Runner addBench(CLI::App& app) {
   app.add_flag("--quick", o->suite_options.quick, "a short run (as in CI)");
   app.add_option("--only", o->suite_options.only,
                  "keep only rows carrying every one of these key=value words, comma-separated "
-                 "(e.g. size=128,method=gs,substeps=8); cloth-stability runs only those")
-      ->delimiter(',');
+                 "(e.g. size=128,method=gs,substeps=8); cloth-stability runs only the settings its "
+                 "size, iterations, substeps, method and types words allow; a word not of the form key=value is refused")
+      ->delimiter(',')
+      ->check(CLI::Validator(
+          [](std::string& w) -> std::string {
+            const size_t eq = w.find('=');
+            if (eq == std::string::npos || eq == 0 || eq + 1 == w.size() || w.find(' ') != std::string::npos)
+              return "'" + w + "' is not a key=value word (e.g. size=128)";
+            return "";
+          },
+          "KEY=VALUE"));
   return [o] { return runBench(*o); };
 }
 

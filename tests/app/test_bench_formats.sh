@@ -39,4 +39,26 @@ if not isinstance(json.load(open("stdout.json")), list):
 if "suite" not in open("stderr.txt").read():
     fail("the table did not go to stderr")
 PY
-echo "test_bench_formats: JSON array, JSON lines and full-precision CSV agree"
+# --only: words known before a run choose cloth-stability's settings; a word known only
+# after it (stable=yes) still keeps the rows that carry it, instead of none; a word
+# that is not key=value is refused (exit 2); a filter that keeps nothing says so.
+"$sticky" bench cloth-stability --quick --only size=16,substeps=4,stable=yes --jsonl only.jsonl > /dev/null 2>&1
+python3 - <<'PY'
+import json, sys
+rows = [json.loads(l) for l in open("only.jsonl")]
+if not rows:
+    sys.exit("FAIL: --only with a word known after the run kept no row")
+for r in rows:
+    w = r["settings"].split()
+    if r["size"] != 16 or "substeps=4" not in w or "stable=yes" not in w:
+        sys.exit("FAIL: --only kept a row without its words: %s" % r["settings"])
+PY
+set +e
+"$sticky" bench cloth-stability --quick --only size=16,bogus > /dev/null 2> bad.txt
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || { echo "FAIL: --only bogus exited $rc, not 2"; exit 1; }
+grep -q "not a key=value word" bad.txt || { echo "FAIL: --only bogus gave no reason"; cat bad.txt; exit 1; }
+"$sticky" bench cloth-stability --quick --only size=999 > /dev/null 2> none.txt
+grep -q "no row carries every word of --only" none.txt || { echo "FAIL: an empty --only result was silent"; exit 1; }
+echo "test_bench_formats: JSON array, JSON lines and full-precision CSV agree; --only keeps, refuses and reports"
