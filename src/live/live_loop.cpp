@@ -209,7 +209,7 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
       const double fps = governor.meanCycleS() > 0 ? std::min(s.max_display_fps, 1 / governor.meanCycleS()) : 0;
       lines.emplace_back("display", text::number("%.1f fps", st.wall_s > 0 ? st.presentFps() : 0.0) +
                                         text::number(" (can %.0f)", fps));
-      lines.emplace_back("latency", st.latency_ms.empty() ? std::string("-") : text::number("%.1f ms", st.latency_ms.back()));
+      lines.emplace_back("latency", st.latency_ms.empty() ? std::string("-") : text::number("%.1f ms", st.latency_ms.last()));
       lines.emplace_back("quality", QualityGovernor::levelName(q.level));
       lines.emplace_back("h", "help");
     }
@@ -355,8 +355,8 @@ LoopStats runLiveLoop(session::Session& scene, touch::tuio::TuioReceiver& rx, co
     }
     const double shown = rx.now();
     if (window && pending_input >= 0) {
-      st.latency_ms.push_back((shown - pending_input) * 1000.0);
-      st.latency_wait_ms.push_back((cycle_start - pending_input) * 1000.0);
+      st.latency_ms.push((shown - pending_input) * 1000.0);
+      st.latency_wait_ms.push((cycle_start - pending_input) * 1000.0);
       pending_input = -1;
     }
     // Headless, drawing is already paced at --fps; beside the window, frames closer

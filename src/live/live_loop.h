@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "live/bounded_samples.h"
 #include "session/session.h"
 #include "touch/tilt.h"
 #include "touch/tuio/tuio_receiver.h"
@@ -62,10 +63,11 @@ struct LoopStats {
   double capture_ms_mean = 0;          // copying the state for drawing, per copy (physics thread)
   // Input-to-photon: from a frame's arrival on the socket (the receiver's clock) to
   // the end of the first present of a state stepped after its ingestion, ms.
-  std::vector<double> latency_ms;
-  std::vector<double> latency_wait_ms;  // of each latency sample: arrival -> the start of its render, ms
+  // Bounded (bounded_samples.h): every sample up to its cap, then a thinned subsample.
+  BoundedSamples<double> latency_ms{kLatencySamples};
+  BoundedSamples<double> latency_wait_ms{kLatencySamples};  // of each latency sample: arrival -> the start of its render, ms
   bool shared_memory = false;          // frames went up through MIT-SHM
-  std::vector<float> lateness_ms;      // per step: its start after its due time, ms
+  BoundedSamples<float> lateness_ms{kLatenessSamples};  // per step: its start after its due time, ms
   struct QualityChange {
     double t_s;                        // session time of the change
     int level;

@@ -25,8 +25,13 @@ nlohmann::ordered_json numberOrNull(double x) {
 }
 }  // namespace
 
-double LoopStats::latencyQuantile(double q) const { return quantile(latency_ms, q); }
-double LoopStats::latenessQuantile(double q) const { return quantile(lateness_ms, q); }
+// q = 1 is the exact largest sample (kept apart from the thinned ones).
+double LoopStats::latencyQuantile(double q) const {
+  return q >= 1 && !latency_ms.empty() ? latency_ms.max() : quantile(latency_ms.values(), q);
+}
+double LoopStats::latenessQuantile(double q) const {
+  return q >= 1 && !lateness_ms.empty() ? lateness_ms.max() : quantile(lateness_ms.values(), q);
+}
 
 std::string LoopStats::summary() const {
   char buf[640];
@@ -39,7 +44,7 @@ std::string LoopStats::summary() const {
                 static_cast<unsigned long long>(frames_rendered), render_ms_mean,
                 static_cast<unsigned long long>(frames_presented), presentFps(), present_ms_mean,
                 static_cast<unsigned long long>(video_frames), latencyQuantile(0.5), latencyQuantile(0.95),
-                latency_ms.size(), QualityGovernor::levelName(quality_level).c_str());
+                static_cast<size_t>(latency_ms.count()), QualityGovernor::levelName(quality_level).c_str());
   return buf;
 }
 
@@ -68,11 +73,13 @@ void LoopStats::writeJson(const std::string& path, const LoopSettings& s) const 
   j["video_timing"] = "vfr";  // each frame at the time it was shown (docs/formats.md)
   j["touch_frames"] = touch_frames;
   j["actions"] = actions;
-  j["latency_ms"] = latency_ms;
+  j["latency_ms"] = latency_ms.values();
+  j["latency_count"] = latency_ms.count();    // every sample; latency_ms holds every
+  j["latency_stride"] = latency_ms.stride();  // latency_stride-th of them (1 until thinned)
   j["latency_p50_ms"] = numberOrNull(latencyQuantile(0.5));
   j["latency_p95_ms"] = numberOrNull(latencyQuantile(0.95));
-  j["latency_wait_p50_ms"] = numberOrNull(quantile(latency_wait_ms, 0.5));
-  j["latency_wait_p95_ms"] = numberOrNull(quantile(latency_wait_ms, 0.95));
+  j["latency_wait_p50_ms"] = numberOrNull(quantile(latency_wait_ms.values(), 0.5));
+  j["latency_wait_p95_ms"] = numberOrNull(quantile(latency_wait_ms.values(), 0.95));
   j["quality_level"] = quality_level;
   j["quality"] = QualityGovernor::levelName(quality_level);
   j["multisample"] = multisample;

@@ -112,7 +112,7 @@ void SimThread::run() {
       stats_.steps_dropped += skip;
       next_step += static_cast<double>(skip) * dt;
     }
-    stats_.lateness_ms.push_back(static_cast<float>((now - next_step) * 1000.0));
+    stats_.lateness_ms.push(static_cast<float>((now - next_step) * 1000.0));
     // Inputs up to the clock read under action_mu_: every action posted before it
     // is in `actions`, and the frames are those committed by then.
     double t_read;

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "live/bounded_samples.h"
 #include "live/draw_state.h"
 #include "session/session.h"
 #include "touch/tuio/tuio_receiver.h"
@@ -31,7 +32,7 @@ struct SimStats {
   std::uint64_t touch_frames = 0;    // frames taken from the receiver
   std::uint64_t actions = 0;         // hot-key actions applied
   std::uint64_t states_published = 0;
-  std::vector<float> lateness_ms;    // per step: start of the step - its due time
+  BoundedSamples<float> lateness_ms{kLatenessSamples};  // per step: start of the step - its due time
   double capture_ms_mean = 0;        // captureDrawState, per published state
   double realTimeFactor(double dt) const { return wall_s > 0 ? static_cast<double>(steps) * dt / wall_s : 0; }
 };

@@ -220,3 +220,30 @@ TEST_CASE("live stats: the real-time factor is steps taken over steps due", "[li
   st.physics_wall_s = 0;
   CHECK(st.realTimeFactor() == 0);
 }
+
+TEST_CASE("live stats: samples are bounded, a systematic subsample past the cap, count and max exact", "[live]") {
+  BoundedSamples<int> b(8);
+  for (int i = 0; i < 8; ++i) b.push(i);
+  CHECK(b.stride() == 1);
+  CHECK(b.values() == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7});
+  b.push(8);  // the ninth: thinned to every 2nd, the new one is index 8
+  CHECK(b.stride() == 2);
+  CHECK(b.values() == std::vector<int>{0, 2, 4, 6, 8});
+  for (int i = 9; i < 100; ++i) b.push(i == 37 ? 1000 : i);  // index 37 is not kept (stride 16)
+  CHECK(b.count() == 100);
+  CHECK(b.values().size() <= 8);
+  for (size_t k = 0; k < b.values().size(); ++k)  // exactly the indices that are multiples of the stride
+    CHECK(b.values()[k] == static_cast<int>(k * b.stride()));
+  CHECK(b.max() == 1000);
+  CHECK(b.last() == 99);
+
+  // A long session's lateness: memory stays at the cap, and the quantiles of a ramp
+  // 0..n-1 agree with the whole session's to a stride, the max exactly.
+  LoopStats st;
+  const int n = 3'000'000;
+  for (int i = 0; i < n; ++i) st.lateness_ms.push(static_cast<float>(i) * 1e-3f);
+  CHECK(st.lateness_ms.values().size() <= kLatenessSamples);
+  CHECK(st.lateness_ms.count() == static_cast<std::uint64_t>(n));
+  CHECK(st.latenessQuantile(0.5) == Approx(0.5 * (n - 1) * 1e-3).margin(st.lateness_ms.stride() * 1e-3));
+  CHECK(st.latenessQuantile(1.0) == Approx((n - 1) * 1e-3));
+}
