@@ -4,7 +4,8 @@ namespace sticky::scenario {
 
 const std::vector<MeasureInfo>& measureRegistry() {
   using A = MeasureApp;
-  // name, app, needs object, needs goal, needs along (docs/scenarios.md says what each is).
+  // name, app, needs object, needs goal, needs along, the runner's (docs/scenarios.md
+  // says what each is).
   static const std::vector<MeasureInfo> r = {
       {"footprint_ratio", A::Cloth, false, false, false},
       {"centroid_error", A::Cloth, false, true, false},
@@ -35,7 +36,7 @@ const std::vector<MeasureInfo>& measureRegistry() {
       {"object_com_rise", A::Teleop, true, false, false},
       {"object_yaw_deg", A::Teleop, true, false, false},
       {"tip_object_distance", A::Teleop, true, false, false},
-      {"operator_done", A::Teleop, false, false, false},
+      {"operator_done", A::Teleop, false, false, false, true},
       {"longest_stall_s", A::Teleop, false, false, false},
       {"stall_fraction", A::Teleop, false, false, false},
       {"longest_refused_s", A::Teleop, false, false, false},

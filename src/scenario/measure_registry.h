@@ -24,6 +24,9 @@ struct MeasureInfo {
   bool needs_object = false;  // the criterion names `object: NAME`
   bool needs_goal = false;    // the criterion gives `goal: [x, y]`
   bool needs_along = false;   // the criterion gives `along: [x, y, z]`
+  // Computed by the runner (session/run.cpp), which owns the watching operator, not by
+  // a session: a session's measure() gives NaN for it.
+  bool runners = false;
 };
 
 // In the order of docs/scenarios.md's table.
