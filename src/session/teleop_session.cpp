@@ -175,8 +175,6 @@ double TeleopSession::measure(const scenario::Criterion& c) {
   const mjData* d = app_->data();
   const std::string& k = c.measure;
   if (k == "longest_stall_s") return tracker_.longest_stall_s;
-  const scenario::MeasureInfo* info = scenario::findMeasure(k);
-  if (info && info->runners) return std::nan("");  // the runner's (session/run.cpp): no operator here
   if (k == "stall_fraction") return tracker_.stallFraction();
   if (k == "longest_refused_s") return tracker_.longest_refused_s;
   if (k == "refused_fraction") return tracker_.refusedFraction();
@@ -187,6 +185,8 @@ double TeleopSession::measure(const scenario::Criterion& c) {
     return towel_ && !cloth::allFinite(towel_->world().state) ? 0.0 : 1.0;
   }
   if (k == "held_particles") return towel_ ? towel_->heldParticles() : 0.0;
+  const scenario::MeasureInfo* info = scenario::findMeasure(k);
+  if (info && info->runners) return std::nan("");  // the runner's (session/run.cpp): no operator here
   if (info && info->app == scenario::MeasureApp::Cloth)  // of the towel (NaN, so failing, without one)
     return towel_ ? scenario::clothMeasure(c, towel_->world(), towel_base_, {}) : std::nan("");
   if (!info || !info->needs_object)
