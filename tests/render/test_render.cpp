@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "mj/mj.h"
 #include "render/offscreen_context.h"
 #include "render/scene_renderer.h"
 #include "render/video_writer.h"
@@ -29,19 +30,15 @@ const char* kScene = R"(<mujoco>
 // Fixture: one GL context and model for the whole test program.
 struct Scene {
   Scene() : gl(64, 64) {
-    std::FILE* f = std::fopen("test_render_scene.xml", "w");
-    std::fputs(kScene, f);
-    std::fclose(f);
-    char err[512] = "";
-    m = mj_loadXML("test_render_scene.xml", nullptr, err, sizeof err);
-    if (!m) throw std::runtime_error(err);
+    // From memory: a file in the working directory was shared by the test cases that
+    // ctest runs in parallel, and one's remove could come before another's load.
+    m = sticky::mj::loadModelFromString(kScene).release();
     d = mj_makeData(m);
     mj_forward(m, d);
   }
   ~Scene() {
     mj_deleteData(d);
     mj_deleteModel(m);
-    std::remove("test_render_scene.xml");
   }
   OffscreenContext gl;
   mjModel* m = nullptr;
